@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(rbfnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RBFNAV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RBFNAV_BUILD_APPS "Build the rbfnav program" ON)
+option(RBFNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings and sanitizers are applied per target through this interface
+# library, never at directory scope, so a parent project is not affected.
+add_library(rbfnav_warnings INTERFACE)
+target_compile_options(rbfnav_warnings INTERFACE -Wall -Wextra)
+if(RBFNAV_SANITIZE)
+  target_compile_options(rbfnav_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(rbfnav_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+if(RBFNAV_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps)
+endif()
+if(RBFNAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

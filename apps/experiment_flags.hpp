@@ -1,0 +1,22 @@
+// The flags shared by the subcommands that set up an experiment: --preset
+// and --set key=value, applied in that order on top of the preset.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "rbfnav/options.hpp"
+
+namespace rbfnav::app {
+
+struct ExperimentFlags {
+  std::string preset = "default";
+  std::vector<std::string> sets;
+
+  void add_to(CLI::App& cmd);
+  /// The preset with every --set applied (throws OptionError on a bad one).
+  ExperimentOptions options() const;
+};
+
+}  // namespace rbfnav::app

@@ -1,0 +1,25 @@
+// rbfnav: reinforcement learning of robot navigation with a PRBF value
+// function. Subcommands: train, eval, params.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rbfnav: a robot learns to reach a target in an unknown 2D map, "
+               "its value function a normalized Gaussian RBF network"};
+  app.require_subcommand(1);
+  const rbfnav::app::Command train = rbfnav::app::add_train_command(app);
+  const rbfnav::app::Command eval = rbfnav::app::add_eval_command(app);
+  const rbfnav::app::Command params = rbfnav::app::add_params_command(app);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (app.got_subcommand("train")) return train();
+    if (app.got_subcommand("eval")) return eval();
+    if (app.got_subcommand("params")) return params();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rbfnav: error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,59 @@
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "experiment_flags.hpp"
+#include "rbfnav/experiment.hpp"
+#include "rbfnav/map_loader.hpp"
+
+namespace rbfnav::app {
+
+namespace {
+struct TrainFlags {
+  std::string map = "env1";
+  int epochs = -1;
+  long long seed = -1;
+  std::string out;
+  bool quiet = false;
+  ExperimentFlags experiment;
+};
+}  // namespace
+
+Command add_train_command(CLI::App& app) {
+  auto f = std::make_shared<TrainFlags>();
+  CLI::App* cmd = app.add_subcommand("train", "learn on a map and write the run's outputs");
+  cmd->add_option("--map", f->map, "map file, or a shipped map's name (env1, env2, env3)")
+      ->capture_default_str();
+  cmd->add_option("--epochs", f->epochs, "learning epochs (default: the preset's, 50)");
+  cmd->add_option("--seed", f->seed, "seed of the run (default: 1)");
+  cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)");
+  cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  f->experiment.add_to(*cmd);
+  return [f] {
+    ExperimentOptions o = f->experiment.options();
+    if (f->epochs >= 0) o.epochs = f->epochs;
+    if (f->seed >= 0) o.seed = static_cast<std::uint64_t>(f->seed);
+    validate(o);
+    const MapSpec map = load_map(f->map);
+    const std::string out =
+        f->out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f->out;
+    int reached = 0;
+    const int every = o.epochs >= 20 ? o.epochs / 10 : 1;
+    const TrainResult r = run_training(map, o, out, [&](int epoch, const EpisodeStats& s, double) {
+      reached += s.reached ? 1 : 0;
+      if (!f->quiet && ((epoch + 1) % every == 0 || epoch + 1 == o.epochs))
+        std::fprintf(stderr, "epoch %d/%d: %ld learning steps, %d reflexes, %s; reached so far %d/%d\n",
+                     epoch + 1, o.epochs, s.learning_steps, s.reflexes,
+                     s.reached ? "reached" : "not reached", reached, epoch + 1);
+    });
+    std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
+                "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
+                "value_after.csv, model.json, model.bin)\n",
+                o.epochs, map.name.c_str(), o.preset.c_str(), static_cast<unsigned long long>(o.seed),
+                r.seconds, reached, out.c_str());
+    return 0;
+  };
+}
+
+}  // namespace rbfnav::app

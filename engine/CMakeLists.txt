@@ -1,0 +1,30 @@
+add_library(rbfnav_engine STATIC
+  src/atomic_file.cpp
+  src/candidate_search.cpp
+  src/evaluation.cpp
+  src/experiment.cpp
+  src/geometry.cpp
+  src/kdtree_index.cpp
+  src/learner.cpp
+  src/map_loader.cpp
+  src/model_io.cpp
+  src/neuron_layout.cpp
+  src/options.cpp
+  src/parameters.cpp
+  src/prbf_network.cpp
+  src/rng.cpp
+  src/td_update.cpp
+  src/text_format.cpp
+  src/text_map.cpp
+  src/truncation.cpp
+  src/vector_world.cpp
+  src/world.cpp)
+add_library(rbfnav::engine ALIAS rbfnav_engine)
+target_include_directories(rbfnav_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(rbfnav_engine
+  PUBLIC rbfnav::kernels
+  PRIVATE rbfnav_warnings nanoflann::nanoflann nlohmann_json::nlohmann_json)
+target_compile_definitions(rbfnav_engine PRIVATE
+  RBFNAV_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+set_target_properties(rbfnav_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

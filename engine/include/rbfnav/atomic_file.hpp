@@ -1,0 +1,17 @@
+// Outputs are written to a temporary name beside the target and renamed into
+// place, so a reader (or a crash) never sees a half-written file under the
+// final name.
+#pragma once
+
+#include <string>
+
+namespace rbfnav {
+
+/// Writes `content` to `path` atomically (same directory, then rename).
+/// Throws std::runtime_error naming the path on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+/// Reads a whole file; throws InputError naming the path if it cannot.
+std::string read_file(const std::string& path);
+
+}  // namespace rbfnav

@@ -1,0 +1,41 @@
+// One training run, (map, options) -> an output folder:
+//   metrics.csv       a row per epoch (deterministic: no times in it)
+//   timing.csv        a row per epoch: epoch, seconds
+//   trajectories.csv  the paths of epochs 0, 10, 20, 50, 100, 200, 500, ... and the last
+//   value_before.csv, value_after.csv   V on a regular grid: x, y, v
+//   model.json, model.bin               the learned network (model_io.hpp)
+// Every file is written atomically.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rbfnav/learner.hpp"
+
+namespace rbfnav {
+
+/// Epoch indices whose trajectories are kept: 0, 10, 20, 50, 100, 200, 500,
+/// 1000, ... below `epochs`, and epochs - 1.
+std::vector<int> recorded_epochs(int epochs);
+
+/// Called after each epoch with its index and stats (for progress output).
+using EpochCallback = std::function<void(int epoch, const EpisodeStats&, double seconds)>;
+
+struct TrainResult {
+  std::vector<EpisodeStats> epochs;
+  double seconds = 0.0;
+};
+
+/// Trains options.epochs epochs and writes the outputs into out_dir (created
+/// if needed). options must have passed validate().
+TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
+                         const std::string& out_dir, const EpochCallback& on_epoch = {});
+
+/// metrics.csv's text for these epochs.
+std::string metrics_csv(const std::vector<EpisodeStats>& epochs);
+
+/// V on a grid of options.output.value_grid_points along the larger side: "x,y,v" rows.
+std::string value_grid_csv(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options);
+
+}  // namespace rbfnav

@@ -1,0 +1,90 @@
+// The paper's learner (section 3): a robot moving at constant speed, a
+// learning step every few simulation steps (greedy search, reward, TD update
+// of V), the obstacle reflex and the stuck detector; one epoch runs from a
+// random free start to the target. Every random draw comes from the run's own
+// generator, so (map, options, seed) fixes the run.
+//
+// Thread safety: a Learner is one run's state; distinct Learners may run
+// concurrently and share their NetworkStructure.
+#pragma once
+
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include "rbfnav/candidate_search.hpp"
+#include "rbfnav/options.hpp"
+#include "rbfnav/prbf_network.hpp"
+#include "rbfnav/rng.hpp"
+#include "rbfnav/text_map.hpp"
+
+namespace rbfnav {
+
+/// What one epoch (or one evaluation rollout) did.
+struct EpisodeStats {
+  Vec2 start;
+  double straight_line = 0.0;     ///< start-to-target distance
+  long learning_steps = 0;
+  long simulation_steps = 0;
+  double path_length = 0.0;
+  int reflexes = 0;
+  int escapes = 0;                ///< stuck-detector escapes
+  bool reached = false;
+  double min_clearance = 0.0;     ///< smallest clearance along the path
+};
+
+/// Positions of one episode: the start, every learning step, every reflex
+/// turn, and the end.
+using Trajectory = std::vector<Vec2>;
+
+/// Builds the shared structure of a map's network from the options.
+std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
+                                                               const ExperimentOptions& options);
+
+/// The network before learning: the structure with the initial values of
+/// options.network.init.
+PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
+                                 const MapSpec& map, const ExperimentOptions& options);
+
+/// Limits of one episode.
+struct EpisodeLimits {
+  long max_simulation_steps;
+  double max_path_length;  ///< infinity: none
+};
+
+/// Runs one episode from `start` in `map` with `net`. learn: TD updates as
+/// the paper's section 3 (net changes); otherwise a pure greedy rollout.
+/// rng draws the reflex turns and escape directions. trajectory: filled if
+/// not null.
+EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
+                         Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
+                         Trajectory* trajectory);
+
+class Learner {
+ public:
+  /// A fresh run on `map`, sharing `structure` (from make_network_structure on
+  /// the same map and options). options must have passed validate().
+  Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
+          ExperimentOptions options);
+
+  /// One learning epoch from a random free start drawn from the run's
+  /// generator.
+  EpisodeStats run_epoch(Trajectory* trajectory = nullptr);
+
+  const PrbfNetwork& network() const { return net_; }
+  PrbfNetwork& network() { return net_; }
+  const MapSpec& map() const { return map_; }
+  const ExperimentOptions& options() const { return options_; }
+
+ private:
+  MapSpec map_;
+  ExperimentOptions options_;
+  PrbfNetwork net_;
+  Rng rng_;
+};
+
+/// Seeded random free starts, as epochs draw them.
+std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,
+                              std::uint64_t seed);
+
+}  // namespace rbfnav

@@ -1,0 +1,31 @@
+// A learned network on disk, in a run's output folder:
+//   model.json  the map file, every parameter (key -> value), the neuron count
+//               and a checksum of model.bin
+//   model.bin   the y values, little-endian IEEE doubles, neuron order
+// The structure (centres, index) is rebuilt from the map and parameters, so
+// the files hold only the run's own state.
+#pragma once
+
+#include <string>
+
+#include "rbfnav/options.hpp"
+#include "rbfnav/prbf_network.hpp"
+#include "rbfnav/text_map.hpp"
+
+namespace rbfnav {
+
+/// Writes model.json and model.bin into dir (atomically, each).
+void save_model(const std::string& dir, const MapSpec& map, const ExperimentOptions& options,
+                const PrbfNetwork& net);
+
+struct LoadedModel {
+  MapSpec map;
+  ExperimentOptions options;
+  PrbfNetwork network;
+};
+
+/// Reads a model saved by save_model. Throws InputError naming the file and
+/// what is wrong (missing, malformed, checksum or size mismatch).
+LoadedModel load_model(const std::string& dir);
+
+}  // namespace rbfnav

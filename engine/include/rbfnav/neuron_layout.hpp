@@ -1,0 +1,46 @@
+// The fixed centres of a PRBF network: a uniform lattice over the map's
+// bounds plus one neuron at the target (paper, section 3). Immutable once
+// built, so every run on a map can share one layout.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "rbfnav/geometry.hpp"
+
+namespace rbfnav {
+
+/// Lattice geometry: centre (i, j) sits at origin + (i * spacing, j * spacing),
+/// 0 <= i < nx, 0 <= j < ny; its index is j * nx + i.
+struct Lattice {
+  Vec2 origin;
+  double spacing = 1.0;
+  std::uint32_t nx = 0;
+  std::uint32_t ny = 0;
+};
+
+class NeuronLayout {
+ public:
+  /// A lattice of the given spacing (map units, > 0) whose first centre is
+  /// at bounds.lo and whose last row and column reach or pass bounds.hi, so
+  /// every point of the bounds is within spacing / sqrt(2) of a centre; then
+  /// one neuron at `target` (index lattice_size()).
+  static NeuronLayout lattice_with_target(const Box& bounds, double spacing, Vec2 target);
+
+  std::size_t size() const { return cx_.size(); }
+  std::size_t lattice_size() const { return std::size_t{lattice_.nx} * lattice_.ny; }
+  const Lattice& lattice() const { return lattice_; }
+  std::uint32_t target_index() const { return static_cast<std::uint32_t>(lattice_size()); }
+  Vec2 centre(std::size_t i) const { return {cx_[i], cy_[i]}; }
+  /// Structure-of-arrays centre coordinates, size() each.
+  const double* cx() const { return cx_.data(); }
+  const double* cy() const { return cy_.data(); }
+
+ private:
+  Lattice lattice_;
+  std::vector<double> cx_;
+  std::vector<double> cy_;
+};
+
+}  // namespace rbfnav

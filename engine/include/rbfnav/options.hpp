@@ -1,0 +1,140 @@
+// Every parameter of an experiment, grouped by the component that uses it,
+// with its default. Two presets: `paper` (the paper's rules and values; what
+// it leaves open, as the defaults below) and `default` (the paper's rules plus
+// the named departures that make it learn; see the README's parameter table,
+// which is printed from parameters.cpp, for each one's reason and effect).
+//
+// Units: lengths in map units, steps in simulation steps unless named
+// "learning steps". validate() checks everything, once, at the boundary.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace rbfnav {
+
+/// How V is initialised before learning.
+enum class InitRule {
+  Bump,        ///< paper eq. 6: B exp(-|x_p - x_T|^2 / (2 sigma_T^2))
+  Optimistic,  ///< V_T gamma^(|x_p - x_T| / R), V_T = r_p / (1 - gamma)
+};
+
+/// Which neurons a TD error changes.
+enum class UpdateRule {
+  Nearest,   ///< paper eq. 7': only the neuron nearest x_{t-1}
+  Gradient,  ///< semi-gradient: every neuron of x_{t-1}'s support, by phi_p(x_{t-1})
+};
+
+/// How eligibility traces accumulate (when lambda > 0).
+enum class TraceRule { Accumulating, Replacing };
+
+/// The V(x_t) of the TD target.
+enum class BootstrapRule {
+  Position,  ///< V at the robot's actual position at the learning step
+  Chosen,    ///< V of the point the previous greedy search chose
+};
+
+struct NetworkOptions {
+  /// h: spacing of the lattice of centres. The paper places neurons
+  /// "uniformly", spacing not given.
+  double lattice_spacing = 1.0;
+  /// sigma of neurons with y <= 0. Not given by the paper.
+  double sigma_negative = 0.5;
+  /// sigma of neurons with y > 0, over sigma_negative. Paper: 2.
+  double positive_width_ratio = 2.0;
+  /// eps: |V_truncated - V_dense| <= eps * max |y| (truncation.hpp).
+  double truncation_tolerance = 1e-6;
+  InitRule init = InitRule::Bump;
+  /// B of eq. 6. Paper: 10.
+  double init_peak = 10.0;
+  /// sigma_T of eq. 6 as a fraction of the map's larger side ("dependent on
+  /// the environment size"; not given).
+  double init_sigma_scale = 0.5;
+};
+
+struct RobotOptions {
+  /// Distance per simulation step (constant speed; not given).
+  double speed = 0.1;
+  /// Simulation steps per learning step. Paper: 10.
+  int steps_per_learning_step = 10;
+  /// How far ahead the sensors look for an obstacle on the way (not given);
+  /// must be >= speed so the robot never moves into an obstacle.
+  double sensor_range = 0.3;
+  /// The reflex turn, degrees, left or right at random. Paper: 135.
+  double reflex_turn_degrees = 135.0;
+  /// Straight simulation steps after a reflex turn ("a given number").
+  int reflex_straight_steps = 10;
+  /// The "neighbourhood": r_n when an obstacle is closer than this.
+  double reward_radius = 0.3;
+  /// The target counts as reached within this distance ("a given accuracy").
+  double target_radius = 0.3;
+};
+
+struct LearnerOptions {
+  /// K: candidate points on the circle of the greedy search (not given).
+  int candidates = 32;
+  /// Only candidates the robot can reach in a straight line.
+  bool reachable_candidates = false;
+  double reward_obstacle = -0.1;  ///< r_n. Paper: -0.1.
+  double reward_target = 2.5;     ///< r_p. Paper: 2.5.
+  double eta = 0.1;               ///< step size, in (0, 1]. Paper: 0.1.
+  double gamma = 0.9;             ///< discount per learning step, in [0, 1). Paper: 0.9.
+  UpdateRule update = UpdateRule::Nearest;
+  BootstrapRule bootstrap = BootstrapRule::Position;
+  /// TD(lambda) traces; 0 disables them (the paper has none).
+  double lambda = 0.0;
+  TraceRule traces = TraceRule::Accumulating;
+  /// Traces below this are dropped, to keep them sparse.
+  double trace_threshold = 1e-3;
+  /// Learning steps between stuck checks. Paper: 500.
+  int stuck_check_interval = 500;
+  /// Stuck if the robot moved less than this since the last check.
+  double stuck_threshold = 3.0;
+  /// Simulation steps of random-direction escape once stuck.
+  int escape_steps = 300;
+  /// An epoch that has not reached the target after this many simulation
+  /// steps ends as a failure (the paper has no cap).
+  int max_epoch_steps = 20000;
+  /// Random starts keep at least this clearance ...
+  double start_clearance = 0.5;
+  /// ... and at least this distance from the target.
+  double start_min_distance = 2.0;
+};
+
+struct EvalOptions {
+  /// Greedy rollouts from this many seeded random free starts.
+  int starts = 100;
+  /// A rollout succeeds only with a path no longer than
+  /// budget_factor * straight line + budget_extra_steps * R.
+  double budget_factor = 4.0;
+  double budget_extra_steps = 10.0;
+};
+
+struct OutputOptions {
+  /// Points of the value grid along the map's larger side.
+  int value_grid_points = 101;
+};
+
+/// All parameters. The member initialisers are the `paper` preset;
+/// preset_options("default") applies the departures of the default preset.
+struct ExperimentOptions {
+  std::string preset = "paper";
+  int epochs = 50;
+  std::uint64_t seed = 1;
+  NetworkOptions network;
+  RobotOptions robot;
+  LearnerOptions learner;
+  EvalOptions eval;
+  OutputOptions output;
+
+  /// R: the radius of the greedy search, the distance of one learning step.
+  double search_radius() const { return robot.speed * robot.steps_per_learning_step; }
+};
+
+/// The named preset ("default" or "paper"); throws OptionError otherwise.
+ExperimentOptions preset_options(const std::string& name);
+
+/// Throws OptionError naming the first parameter with an impossible value.
+void validate(const ExperimentOptions& options);
+
+}  // namespace rbfnav

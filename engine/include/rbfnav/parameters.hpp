@@ -1,0 +1,37 @@
+// The parameter table: every option of ExperimentOptions under one key
+// ("learner.eta"), with its meaning and the paper's value. It drives
+// `--set key=value`, the model files and the README's table, so a key is
+// written in one place only.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rbfnav/options.hpp"
+
+namespace rbfnav {
+
+struct ParameterInfo {
+  std::string key;
+  std::string meaning;
+  std::string paper;  ///< the paper's value, or "" where it gives none
+};
+
+/// Every parameter, in a fixed order.
+const std::vector<ParameterInfo>& parameter_table();
+
+/// Sets one parameter from text; throws OptionError for an unknown key or a
+/// value that does not parse (range checks are validate()'s).
+void set_parameter(ExperimentOptions& options, const std::string& key, const std::string& value);
+
+/// The value of one parameter as text (round-trips through set_parameter).
+std::string get_parameter(const ExperimentOptions& options, const std::string& key);
+
+/// All parameters as key -> text, in table order when iterated by the table.
+std::map<std::string, std::string> parameter_values(const ExperimentOptions& options);
+
+/// The README's parameter table in Markdown: key, meaning, default, paper preset, paper value.
+std::string parameter_table_markdown();
+
+}  // namespace rbfnav

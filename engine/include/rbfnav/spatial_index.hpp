@@ -1,0 +1,36 @@
+// Spatial queries over a fixed set of centres. The interface lets the
+// network use whichever index suits its centres.
+//
+// Thread safety: queries are const and safe to call concurrently.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "rbfnav/geometry.hpp"
+
+namespace rbfnav {
+
+class NeuronLayout;
+
+/// One neighbour: its index and its squared distance to the query.
+struct Neighbour {
+  std::uint32_t index;
+  double dist_sq;
+};
+
+class SpatialIndex {
+ public:
+  virtual ~SpatialIndex() = default;
+  /// Every centre c with |c - p|^2 <= radius_sq, in no particular order.
+  /// Clears `out` first.
+  virtual void radius_query(Vec2 p, double radius_sq, std::vector<Neighbour>& out) const = 0;
+  /// The index of the centre nearest to p (ties: any one of them).
+  virtual std::uint32_t nearest(Vec2 p) const = 0;
+};
+
+/// A nanoflann KD-tree over any layout. The layout must outlive the index.
+std::unique_ptr<SpatialIndex> make_kdtree_index(const NeuronLayout& layout);
+
+}  // namespace rbfnav

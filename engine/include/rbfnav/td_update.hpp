@@ -1,0 +1,44 @@
+// The TD update of V (paper eqs. 7, 7') and its extensions, on one
+// transition x_{t-1} -> x_t with reward r:
+//
+//   target = r + gamma * v_next                      (v_next: V(x_t), see BootstrapRule)
+//   nearest:  y* <- y* + eta (target - y*)            (= (1 - eta) y* + eta target: eq. 7')
+//   gradient: y_p <- y_p + eta (target - V(x_{t-1})) phi_p(x_{t-1})  for p in the support
+//
+// With lambda > 0 the features (one-hot of the nearest neuron, or phi) feed
+// sparse eligibility traces e <- gamma lambda e + features (accumulating) or
+// max(gamma lambda e, features) (replacing); entries below trace_threshold
+// are dropped; every traced neuron moves by eta * delta * e_p.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+
+#include "rbfnav/options.hpp"
+#include "rbfnav/prbf_network.hpp"
+
+namespace rbfnav {
+
+class TdUpdate {
+ public:
+  explicit TdUpdate(const LearnerOptions& options) : o_(options) {}
+
+  /// Forgets the traces (the greedy chain broke: epoch start, stuck escape).
+  void reset() { traces_.clear(); }
+
+  /// Applies one update for the transition from `prev` (whose nearest neuron
+  /// is `prev_nearest`) with `reward` and bootstrap value `v_next`; returns
+  /// the TD error delta. ws is scratch space.
+  double apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, double reward,
+               double v_next, EvalWorkspace& ws);
+
+  /// Number of neurons with a live trace.
+  std::size_t live_traces() const { return traces_.size(); }
+
+ private:
+  const LearnerOptions& o_;
+  // neuron -> trace; iteration order never matters (each y_p moves by its own e_p)
+  std::unordered_map<std::uint32_t, double> traces_;
+};
+
+}  // namespace rbfnav

@@ -1,0 +1,54 @@
+// A world of vector obstacles: axis-aligned rectangles, circles and simple
+// polygons (convex or not). Queries are linear in the number of obstacles,
+// which suits the hand-drawn maps (tens of obstacles); grid maps have their
+// own World.
+#pragma once
+
+#include <variant>
+#include <vector>
+
+#include "rbfnav/world.hpp"
+
+namespace rbfnav {
+
+/// An axis-aligned rectangle [lo, hi].
+struct RectObstacle {
+  Box box;
+};
+/// A disc of the given radius.
+struct CircleObstacle {
+  Vec2 centre;
+  double radius = 0.0;
+};
+/// A simple polygon (no self-intersections), vertices in order, at least 3.
+/// Its interior is decided by the even-odd rule, so it may be non-convex.
+struct PolygonObstacle {
+  std::vector<Vec2> vertices;
+};
+
+using Obstacle = std::variant<RectObstacle, CircleObstacle, PolygonObstacle>;
+
+class VectorWorld final : public World {
+ public:
+  VectorWorld(Box bounds, std::vector<Obstacle> obstacles);
+
+  Box bounds() const override { return bounds_; }
+  bool blocked(Vec2 p) const override;
+  bool segment_free(Vec2 a, Vec2 b) const override;
+  double clearance(Vec2 p) const override;
+
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+
+ private:
+  Box bounds_;
+  std::vector<Obstacle> obstacles_;
+};
+
+/// True if p lies inside or on the obstacle.
+bool obstacle_contains(const Obstacle& o, Vec2 p);
+/// Distance from p to the obstacle (0 inside).
+double obstacle_distance(const Obstacle& o, Vec2 p);
+/// True if the closed segment [a, b] touches the obstacle.
+bool obstacle_meets_segment(const Obstacle& o, Vec2 a, Vec2 b);
+
+}  // namespace rbfnav

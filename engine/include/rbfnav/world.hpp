@@ -1,0 +1,38 @@
+// The world the robot moves in: a bounded 2D region with obstacles. The
+// learner only asks these questions; it never sees a file format.
+//
+// The bounds are walls: a point outside them is blocked, and clearance counts
+// the distance to them. Thread safety: all queries are const and safe to call
+// concurrently.
+#pragma once
+
+#include <string>
+
+#include "rbfnav/geometry.hpp"
+
+namespace rbfnav {
+
+class Rng;
+
+class World {
+ public:
+  virtual ~World() = default;
+
+  /// The region the robot may move in, in map units.
+  virtual Box bounds() const = 0;
+  /// True if p is outside the bounds or inside (or on the edge of) an obstacle.
+  virtual bool blocked(Vec2 p) const = 0;
+  /// True if the whole closed segment [a, b] is inside the bounds and touches
+  /// no obstacle.
+  virtual bool segment_free(Vec2 a, Vec2 b) const = 0;
+  /// Distance from p to the nearest obstacle or bound; 0 if p is blocked.
+  virtual double clearance(Vec2 p) const = 0;
+
+  /// A uniformly drawn free point with clearance >= min_clearance and at
+  /// least min_distance from `avoid`. Throws std::runtime_error after
+  /// max_tries failed draws (a map with no such point).
+  Vec2 sample_free(Rng& rng, double min_clearance, Vec2 avoid, double min_distance,
+                   int max_tries = 100000) const;
+};
+
+}  // namespace rbfnav

@@ -1,0 +1,46 @@
+#include "rbfnav/geometry.hpp"
+
+#include <algorithm>
+
+namespace rbfnav {
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len_sq = norm_sq(ab);
+  double t = len_sq > 0.0 ? dot(p - a, ab) / len_sq : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return distance(p, a + t * ab);
+}
+
+namespace {
+// Sign of the orientation of (a, b, c): > 0 counter-clockwise.
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  const double v = cross(b - a, c - a);
+  return (v > 0.0) - (v < 0.0);
+}
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {  // p collinear with [a, b]
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+}  // namespace
+
+bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const int o1 = orientation(a, b, c);
+  const int o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a);
+  const int o4 = orientation(c, d, b);
+  if (o1 != o2 && o3 != o4) return true;
+  if (o1 == 0 && on_segment(a, b, c)) return true;
+  if (o2 == 0 && on_segment(a, b, d)) return true;
+  if (o3 == 0 && on_segment(c, d, a)) return true;
+  if (o4 == 0 && on_segment(c, d, b)) return true;
+  return false;
+}
+
+double segment_segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  if (segments_intersect(a, b, c, d)) return 0.0;
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+}
+
+}  // namespace rbfnav

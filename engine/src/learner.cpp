@@ -1,0 +1,214 @@
+#include "rbfnav/learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include "rbfnav/td_update.hpp"
+
+namespace rbfnav {
+
+std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
+                                                               const ExperimentOptions& options) {
+  const NetworkOptions& n = options.network;
+  return std::make_shared<const NetworkStructure>(
+      NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target),
+      n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance);
+}
+
+PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
+                                 const MapSpec& map, const ExperimentOptions& options) {
+  const NetworkOptions& n = options.network;
+  const NeuronLayout& layout = structure->layout();
+  std::vector<double> y;
+  switch (n.init) {
+    case InitRule::Bump: {
+      const Box b = map.world->bounds();
+      const double sigma_t = n.init_sigma_scale * std::max(b.width(), b.height());
+      y = bump_initial_values(layout, map.target, n.init_peak, sigma_t);
+      break;
+    }
+    case InitRule::Optimistic: {
+      const double g = options.learner.gamma;
+      y = optimistic_initial_values(layout, map.target, options.learner.reward_target / (1.0 - g), g,
+                                    options.search_radius());
+      break;
+    }
+  }
+  return PrbfNetwork(std::move(structure), std::move(y));
+}
+
+namespace {
+
+// One episode's state machine: simulation steps, reflexes, learning steps.
+class Episode {
+ public:
+  Episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& o, bool learn, Rng& rng,
+          Trajectory* trajectory)
+      : net_(net),
+        world_(*map.world),
+        target_(map.target),
+        o_(o),
+        learn_(learn),
+        rng_(rng),
+        trajectory_(trajectory),
+        search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates),
+        turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
+        update_(o.learner) {}
+
+  EpisodeStats run(Vec2 start, const EpisodeLimits& limits) {
+    pos_ = start;
+    stats_.start = start;
+    stats_.straight_line = distance(start, target_);
+    stats_.min_clearance = world_.clearance(start);
+    anchor_ = start;
+    record();
+    if (distance(pos_, target_) <= o_.robot.target_radius) {
+      stats_.reached = true;
+      return stats_;
+    }
+    learning_step(/*first=*/true);
+    const RobotOptions& r = o_.robot;
+    while (stats_.simulation_steps < limits.max_simulation_steps &&
+           stats_.path_length < limits.max_path_length) {
+      ++stats_.simulation_steps;
+      // Obstacle reflex, checked every simulation step: stop, turn 135
+      // degrees left or right at random, then go straight.
+      if (!world_.segment_free(pos_, pos_ + r.sensor_range * direction(heading_))) {
+        heading_ += rng_.coin() ? turn_ : -turn_;
+        straight_left_ = r.reflex_straight_steps;
+        ++stats_.reflexes;
+        reflex_since_learning_ = true;
+        record();
+        continue;
+      }
+      pos_ = pos_ + r.speed * direction(heading_);
+      stats_.path_length += r.speed;
+      stats_.min_clearance = std::min(stats_.min_clearance, world_.clearance(pos_));
+      if (distance(pos_, target_) <= r.target_radius) {
+        stats_.reached = true;
+        if (previous_) td_update(o_.learner.reward_target, net_.value(pos_, ws_));
+        break;
+      }
+      if (escape_left_ > 0) {  // random escape: no learning until it ends
+        if (--escape_left_ == 0) learning_step(/*first=*/true);
+        continue;
+      }
+      if (straight_left_ > 0) {  // after a reflex, learning resumes at its end
+        if (--straight_left_ == 0) learning_step(false);
+        continue;
+      }
+      if (++steps_since_learning_ >= r.steps_per_learning_step) learning_step(false);
+    }
+    record();
+    return stats_;
+  }
+
+ private:
+  struct Previous {
+    Vec2 pos;
+    std::uint32_t nearest;
+    double chosen_value;  // V of the candidate chosen at pos
+  };
+
+  void record() {
+    if (trajectory_) trajectory_->push_back(pos_);
+  }
+
+  // first: a fresh start of the greedy chain (epoch start, end of an escape):
+  // choose a direction, no TD update.
+  void learning_step(bool first) {
+    steps_since_learning_ = 0;
+    const CandidateChoice choice = search_.choose(net_, world_, pos_, ws_);
+    if (!first) {
+      ++stats_.learning_steps;
+      if (previous_) {
+        const bool near_obstacle =
+            reflex_since_learning_ || world_.clearance(pos_) < o_.robot.reward_radius;
+        const double r = near_obstacle ? o_.learner.reward_obstacle : 0.0;
+        const double v_next = o_.learner.bootstrap == BootstrapRule::Position
+                                  ? net_.value(pos_, ws_)
+                                  : previous_->chosen_value;
+        td_update(r, v_next);
+      }
+    }
+    reflex_since_learning_ = false;
+    if (choice.found) heading_ = choice.heading;
+    previous_ = Previous{pos_, learn_ ? net_.nearest(pos_) : 0u, choice.value};
+    record();
+    if (!first && stats_.learning_steps % o_.learner.stuck_check_interval == 0) {
+      // Stuck detector: moved too little since the last check -> escape.
+      if (distance(pos_, anchor_) < o_.learner.stuck_threshold && o_.learner.escape_steps > 0) {
+        heading_ = rng_.uniform(0.0, 2.0 * std::numbers::pi);
+        escape_left_ = o_.learner.escape_steps;
+        ++stats_.escapes;
+        previous_.reset();
+        update_.reset();
+      }
+      anchor_ = pos_;
+    }
+  }
+
+  // TD update of V at the previous learning-step position toward
+  // reward + gamma * v_next.
+  void td_update(double reward, double v_next) {
+    if (learn_) update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_);
+  }
+
+  PrbfNetwork& net_;
+  const World& world_;
+  Vec2 target_;
+  const ExperimentOptions& o_;
+  bool learn_;
+  Rng& rng_;
+  Trajectory* trajectory_;
+  CandidateSearch search_;
+  double turn_;
+  EvalWorkspace ws_;
+  TdUpdate update_;
+  EpisodeStats stats_;
+  Vec2 pos_;
+  double heading_ = 0.0;
+  Vec2 anchor_;
+  std::optional<Previous> previous_;
+  int steps_since_learning_ = 0;
+  int straight_left_ = 0;
+  int escape_left_ = 0;
+  bool reflex_since_learning_ = false;
+};
+
+}  // namespace
+
+EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
+                         Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
+                         Trajectory* trajectory) {
+  return Episode(net, map, options, learn, rng, trajectory).run(start, limits);
+}
+
+Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
+                 ExperimentOptions options)
+    : map_(std::move(map)),
+      options_(std::move(options)),
+      net_(make_initial_network(std::move(structure), map_, options_)),
+      rng_(options_.seed) {}
+
+EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
+  const LearnerOptions& l = options_.learner;
+  const Vec2 start = map_.world->sample_free(rng_, l.start_clearance, map_.target, l.start_min_distance);
+  const EpisodeLimits limits{l.max_epoch_steps, std::numeric_limits<double>::infinity()};
+  return run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, trajectory);
+}
+
+std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,
+                              std::uint64_t seed) {
+  Rng rng(seed, /*stream=*/1);
+  std::vector<Vec2> starts;
+  for (int i = 0; i < count; ++i)
+    starts.push_back(map.world->sample_free(rng, options.learner.start_clearance, map.target,
+                                            options.learner.start_min_distance));
+  return starts;
+}
+
+}  // namespace rbfnav

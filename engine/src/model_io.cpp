@@ -1,0 +1,95 @@
+#include "rbfnav/model_io.hpp"
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "rbfnav/atomic_file.hpp"
+#include "rbfnav/error.hpp"
+#include "rbfnav/learner.hpp"
+#include "rbfnav/map_loader.hpp"
+#include "rbfnav/parameters.hpp"
+
+namespace rbfnav {
+
+static_assert(std::endian::native == std::endian::little, "model.bin is little-endian");
+
+namespace {
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+}  // namespace
+
+void save_model(const std::string& dir, const MapSpec& map, const ExperimentOptions& options,
+                const PrbfNetwork& net) {
+  std::string bin(net.size() * sizeof(double), '\0');
+  std::memcpy(bin.data(), net.ys().data(), bin.size());
+  nlohmann::ordered_json j;
+  j["format"] = "rbfnav-model";
+  j["version"] = 1;
+  j["map"] = map.path;
+  j["neurons"] = net.size();
+  j["values_file"] = "model.bin";
+  j["values_fnv1a64"] = hex(fnv1a(bin));
+  nlohmann::ordered_json params;
+  for (const ParameterInfo& p : parameter_table()) params[p.key] = get_parameter(options, p.key);
+  j["preset"] = options.preset;
+  j["parameters"] = params;
+  write_file_atomic((std::filesystem::path(dir) / "model.bin").string(), bin);
+  write_file_atomic((std::filesystem::path(dir) / "model.json").string(), j.dump(2) + "\n");
+}
+
+LoadedModel load_model(const std::string& dir) {
+  const std::string json_path = (std::filesystem::path(dir) / "model.json").string();
+  const std::string bin_path = (std::filesystem::path(dir) / "model.bin").string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(json_path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(json_path, 0, std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "rbfnav-model" || j.value("version", 0) != 1)
+    throw InputError(json_path, 0, "not an rbfnav model (format rbfnav-model, version 1)");
+  ExperimentOptions options;
+  try {
+    options.preset = j.at("preset").get<std::string>();
+    for (const auto& [key, value] : j.at("parameters").items())
+      set_parameter(options, key, value.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(json_path, 0, std::string("bad model parameters: ") + e.what());
+  } catch (const OptionError& e) {
+    throw InputError(json_path, 0, e.what());
+  }
+  validate(options);
+  MapSpec map = load_map(j.at("map").get<std::string>());
+  const std::string bin = read_file(bin_path);
+  const std::size_t n = j.at("neurons").get<std::size_t>();
+  if (bin.size() != n * sizeof(double))
+    throw InputError(bin_path, 0, "holds " + std::to_string(bin.size()) + " bytes, expected " +
+                                      std::to_string(n * sizeof(double)));
+  if (hex(fnv1a(bin)) != j.at("values_fnv1a64").get<std::string>())
+    throw InputError(bin_path, 0, "checksum does not match model.json");
+  std::vector<double> y(n);
+  std::memcpy(y.data(), bin.data(), bin.size());
+  auto structure = make_network_structure(map, options);
+  if (structure->layout().size() != n)
+    throw InputError(json_path, 0, "the map and parameters give " +
+                                       std::to_string(structure->layout().size()) +
+                                       " neurons, the model has " + std::to_string(n));
+  PrbfNetwork net(std::move(structure), std::move(y));
+  return {std::move(map), std::move(options), std::move(net)};
+}
+
+}  // namespace rbfnav

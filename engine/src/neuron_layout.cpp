@@ -1,0 +1,30 @@
+#include "rbfnav/neuron_layout.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace rbfnav {
+
+NeuronLayout NeuronLayout::lattice_with_target(const Box& bounds, double spacing, Vec2 target) {
+  if (!(spacing > 0.0)) throw std::invalid_argument("lattice spacing must be > 0");
+  const double nx = std::ceil(bounds.width() / spacing - 1e-9) + 1.0;
+  const double ny = std::ceil(bounds.height() / spacing - 1e-9) + 1.0;
+  if (nx * ny >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
+    throw std::invalid_argument("lattice too large: " + std::to_string(nx * ny) + " neurons");
+  NeuronLayout l;
+  l.lattice_ = {bounds.lo, spacing, static_cast<std::uint32_t>(nx), static_cast<std::uint32_t>(ny)};
+  const std::size_t n = l.lattice_size() + 1;
+  l.cx_.reserve(n);
+  l.cy_.reserve(n);
+  for (std::uint32_t j = 0; j < l.lattice_.ny; ++j)
+    for (std::uint32_t i = 0; i < l.lattice_.nx; ++i) {
+      l.cx_.push_back(bounds.lo.x + i * spacing);
+      l.cy_.push_back(bounds.lo.y + j * spacing);
+    }
+  l.cx_.push_back(target.x);
+  l.cy_.push_back(target.y);
+  return l;
+}
+
+}  // namespace rbfnav

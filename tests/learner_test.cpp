@@ -1,0 +1,84 @@
+// The learner end to end: determinism, the stuck case of env3, and learning
+// itself on env1.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rbfnav/evaluation.hpp"
+#include "rbfnav/experiment.hpp"
+#include "rbfnav/learner.hpp"
+#include "rbfnav/text_map.hpp"
+
+namespace rbfnav {
+namespace {
+
+MapSpec shipped(const char* name) {
+  return load_text_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/" + name + ".map");
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Learner, RecordedEpochs) {
+  EXPECT_EQ(recorded_epochs(50), (std::vector<int>{0, 10, 20, 49}));
+  EXPECT_EQ(recorded_epochs(500), (std::vector<int>{0, 10, 20, 50, 100, 200, 499}));
+  EXPECT_EQ(recorded_epochs(1), (std::vector<int>{0}));
+}
+
+TEST(Learner, SameSeedGivesByteIdenticalOutputs) {
+  const MapSpec map = shipped("env2");
+  for (const char* preset : {"paper", "default"}) {
+    ExperimentOptions o = preset_options(preset);
+    o.epochs = 8;
+    o.seed = 42;
+    const auto base = std::filesystem::temp_directory_path() / ("rbfnav_det_" + std::string(preset));
+    std::filesystem::remove_all(base);
+    run_training(map, o, (base / "a").string());
+    run_training(map, o, (base / "b").string());
+    const std::string a = slurp(base / "a" / "metrics.csv");
+    EXPECT_GT(a.size(), 100u);
+    EXPECT_EQ(a, slurp(base / "b" / "metrics.csv")) << preset;
+    EXPECT_EQ(slurp(base / "a" / "trajectories.csv"), slurp(base / "b" / "trajectories.csv"));
+    EXPECT_EQ(slurp(base / "a" / "model.bin"), slurp(base / "b" / "model.bin"));
+    // A different seed gives a different run.
+    o.seed = 43;
+    run_training(map, o, (base / "c").string());
+    EXPECT_NE(a, slurp(base / "c" / "metrics.csv"));
+    std::filesystem::remove_all(base);
+  }
+}
+
+TEST(Learner, Env3TrapIsALocalMaximumOfTheInitialV) {
+  // Inside the U of env3, against its closed end where the wall faces the
+  // target squarely: every reachable candidate has a lower initial V than the
+  // robot's own position, for both presets.
+  const MapSpec map = shipped("env3");
+  for (const char* preset : {"paper", "default"}) {
+    const ExperimentOptions o = preset_options(preset);
+    const PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+    const Vec2 inside{12.95, 10.0};
+    ASSERT_FALSE(map.world->blocked(inside));
+    EvalWorkspace ws;
+    const CandidateSearch reachable(o.learner.candidates, o.search_radius(), true);
+    const CandidateChoice c = reachable.choose(net, *map.world, inside, ws);
+    ASSERT_TRUE(c.found);
+    EXPECT_LT(c.value, net.value(inside, ws)) << preset;
+    // And a greedy rollout from inside the cup, without the stuck detector,
+    // does not get out within its budget.
+    ExperimentOptions no_escape = o;
+    no_escape.learner.escape_steps = 0;
+    PrbfNetwork copy = net;
+    Rng rng(1);
+    const EpisodeStats s = run_episode(copy, map, no_escape, {10.0, 10.0}, false, {20000, 200.0}, rng, nullptr);
+    EXPECT_FALSE(s.reached) << preset;
+  }
+}
+
+}  // namespace
+}  // namespace rbfnav

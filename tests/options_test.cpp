@@ -1,0 +1,92 @@
+// Presets, --set parsing and validation: each impossible value is refused
+// with a message naming its key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "rbfnav/error.hpp"
+#include "rbfnav/parameters.hpp"
+
+namespace rbfnav {
+namespace {
+
+std::string validation_error(const std::string& key, const std::string& value) {
+  ExperimentOptions o = preset_options("default");
+  set_parameter(o, key, value);
+  try {
+    validate(o);
+  } catch (const OptionError& e) {
+    return e.what();
+  }
+  return "valid";
+}
+
+TEST(Options, PaperPresetHasThePapersValues) {
+  const ExperimentOptions p = preset_options("paper");
+  EXPECT_EQ(p.network.init_peak, 10.0);
+  EXPECT_EQ(p.learner.reward_obstacle, -0.1);
+  EXPECT_EQ(p.learner.reward_target, 2.5);
+  EXPECT_EQ(p.learner.eta, 0.1);
+  EXPECT_EQ(p.learner.gamma, 0.9);
+  EXPECT_EQ(p.robot.steps_per_learning_step, 10);
+  EXPECT_EQ(p.learner.stuck_check_interval, 500);
+  EXPECT_EQ(p.robot.reflex_turn_degrees, 135.0);
+  EXPECT_EQ(p.network.positive_width_ratio, 2.0);
+  EXPECT_EQ(p.network.init, InitRule::Bump);
+  EXPECT_EQ(p.learner.update, UpdateRule::Nearest);
+  EXPECT_EQ(p.learner.lambda, 0.0);
+  EXPECT_FALSE(p.learner.reachable_candidates);
+  EXPECT_NO_THROW(validate(p));
+  EXPECT_NO_THROW(validate(preset_options("default")));
+  EXPECT_THROW(preset_options("fast"), OptionError);
+}
+
+TEST(Options, ImpossibleValuesNameTheirKey) {
+  EXPECT_EQ(validation_error("learner.eta", "0"), "option 'learner.eta': must be in (0, 1], got 0");
+  EXPECT_EQ(validation_error("learner.eta", "1.5"), "option 'learner.eta': must be in (0, 1], got 1.5");
+  EXPECT_EQ(validation_error("learner.eta", "1"), "valid");
+  EXPECT_EQ(validation_error("learner.gamma", "1"), "option 'learner.gamma': must be in [0, 1), got 1");
+  EXPECT_EQ(validation_error("learner.gamma", "-0.1"), "option 'learner.gamma': must be in [0, 1), got -0.1");
+  EXPECT_EQ(validation_error("network.lattice_spacing", "0"),
+            "option 'network.lattice_spacing': must be > 0, got 0");
+  EXPECT_EQ(validation_error("network.lattice_spacing", "-2"),
+            "option 'network.lattice_spacing': must be > 0, got -2");
+  EXPECT_EQ(validation_error("robot.sensor_range", "0.05"),
+            "option 'robot.sensor_range': must be >= robot.speed (0.1), got 0.05");
+  EXPECT_EQ(validation_error("learner.candidates", "0"), "option 'learner.candidates': must be >= 1, got 0");
+}
+
+TEST(Options, SetParameterParsesAndRefuses) {
+  ExperimentOptions o = preset_options("paper");
+  set_parameter(o, "learner.update", "gradient");
+  EXPECT_EQ(o.learner.update, UpdateRule::Gradient);
+  set_parameter(o, "learner.reachable_candidates", "true");
+  EXPECT_TRUE(o.learner.reachable_candidates);
+  set_parameter(o, "seed", "18446744073709551615");
+  EXPECT_EQ(o.seed, 18446744073709551615ull);
+  auto message = [&](const std::string& k, const std::string& v) {
+    try {
+      set_parameter(o, k, v);
+    } catch (const OptionError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("learner.etta", "0.1"),
+            "option 'learner.etta': unknown parameter (`rbfnav params` lists them)");
+  EXPECT_EQ(message("learner.eta", "fast"), "option 'learner.eta': expected a number, got 'fast'");
+  EXPECT_EQ(message("learner.eta", "0.1x"), "option 'learner.eta': expected a number, got '0.1x'");
+  EXPECT_EQ(message("learner.candidates", "3.5"), "option 'learner.candidates': expected an integer, got '3.5'");
+  EXPECT_EQ(message("learner.update", "all"), "option 'learner.update': expected nearest or gradient, got 'all'");
+}
+
+TEST(Options, EveryParameterRoundTrips) {
+  const ExperimentOptions d = preset_options("default");
+  ExperimentOptions p = preset_options("paper");
+  for (const ParameterInfo& info : parameter_table()) set_parameter(p, info.key, get_parameter(d, info.key));
+  EXPECT_EQ(parameter_values(p), parameter_values(d));
+  EXPECT_NE(parameter_values(preset_options("paper")), parameter_values(d));
+}
+
+}  // namespace
+}  // namespace rbfnav

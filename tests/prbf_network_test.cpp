@@ -1,0 +1,191 @@
+// The PRBF network: eq. 5 on small cases by hand, widths that follow the
+// sign of y, the truncation bound itself, and truncated against dense
+// evaluation within that bound (initial bump, optimistic and learned values).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rbfnav/learner.hpp"
+#include "rbfnav/prbf_network.hpp"
+#include "rbfnav/rng.hpp"
+#include "rbfnav/text_map.hpp"
+#include "rbfnav/truncation.hpp"
+
+namespace rbfnav {
+namespace {
+
+std::shared_ptr<const NetworkStructure> small_structure(double h = 1.0, double sigma = 0.5,
+                                                        double ratio = 2.0, double eps = 1e-6) {
+  return std::make_shared<const NetworkStructure>(
+      NeuronLayout::lattice_with_target({{0, 0}, {8, 6}}, h, {4.5, 3.5}), sigma, sigma * ratio, eps);
+}
+
+TEST(PrbfNetwork, WidthFollowsSignOfY) {
+  const auto s = small_structure();
+  PrbfNetwork net(s, std::vector<double>(s->layout().size(), 1.0));
+  EXPECT_DOUBLE_EQ(s->w_positive(), 1.0 / (2 * 1.0 * 1.0));  // sigma 1.0
+  EXPECT_DOUBLE_EQ(s->w_negative(), 1.0 / (2 * 0.5 * 0.5));  // sigma 0.5: twice as narrow
+  EXPECT_EQ(net.w(3), s->w_positive());
+  net.set_y(3, -0.2);
+  EXPECT_EQ(net.w(3), s->w_negative());
+  net.set_y(3, 0.0);  // y <= 0 is "negative"
+  EXPECT_EQ(net.w(3), s->w_negative());
+  net.set_y(3, 0.1);
+  EXPECT_EQ(net.w(3), s->w_positive());
+}
+
+TEST(PrbfNetwork, ValueByHand) {
+  // Point (0.5, 0): neurons (0,0) and (1,0) at distance 0.5, (0,1) and (1,1)
+  // at sqrt(1.25), etc. Check eq. 5 against a sum written out here.
+  const auto s = small_structure();
+  std::vector<double> y(s->layout().size(), 0.0);
+  y[0] = 2.0;   // (0, 0), positive: w = 0.5
+  y[1] = -1.0;  // (1, 0), negative: w = 2
+  PrbfNetwork net(s, y);
+  const Vec2 x{0.5, 0.0};
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < s->layout().size(); ++i) {
+    const double w = y[i] > 0 ? 0.5 : 2.0;
+    const double g = std::exp(-w * norm_sq(s->layout().centre(i) - x));
+    num += y[i] * g;
+    den += g;
+  }
+  EXPECT_NEAR(net.value_dense(x), num / den, 1e-14);
+  EvalWorkspace ws;
+  EXPECT_NEAR(net.value(x, ws), num / den, 1e-6 * net.max_abs_y());
+  // A constant y gives that constant everywhere.
+  PrbfNetwork flat(s, std::vector<double>(s->layout().size(), 4.25));
+  EXPECT_NEAR(flat.value({3.3, 2.1}, ws), 4.25, 1e-12);
+  // values() is value() at each point.
+  const std::vector<Vec2> xs{{0.5, 0}, {2, 2}, {7.9, 5.9}};
+  std::vector<double> out(3);
+  net.values(xs, out, ws);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], net.value(xs[i], ws));
+}
+
+TEST(PrbfNetwork, SupportWeightsAreNormalizedAndGiveV) {
+  const auto s = small_structure();
+  Rng rng(2);
+  std::vector<double> y(s->layout().size());
+  for (double& v : y) v = rng.uniform(-3, 3);
+  PrbfNetwork net(s, y);
+  EvalWorkspace ws;
+  const Vec2 x{3.7, 2.2};
+  const double v = net.support(x, ws);
+  double sum = 0, dot = 0;
+  for (std::size_t k = 0; k < ws.index.size(); ++k) {
+    sum += ws.phi[k];
+    dot += ws.phi[k] * net.y(ws.index[k]);
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  EXPECT_NEAR(dot, v, 1e-12);
+  EXPECT_EQ(v, net.value(x, ws));
+}
+
+TEST(Truncation, TailBoundHoldsOnALattice) {
+  // Sum the tail of a large lattice by brute force from points in one cell.
+  // The bound must hold, and be no looser than its construction allows: it
+  // shifts the integral by 2a = sqrt(2) h (and adds the extra neuron), so the
+  // radius at which the bound falls to the true tail is within 2 h of r.
+  const double h = 1.0;
+  for (double s : {0.5, 1.0, 1.7}) {
+    for (double r : {3.0, 5.0, 8.0}) {
+      double worst = 0;
+      Rng rng(9);
+      for (int q = 0; q < 20; ++q) {
+        const Vec2 x{rng.uniform(0, h), rng.uniform(0, h)};
+        double tail = 0;
+        for (int i = -60; i <= 60; ++i)
+          for (int j = -60; j <= 60; ++j) {
+            const double d2 = norm_sq(Vec2{i * h, j * h} - x);
+            if (d2 >= r * r) tail += std::exp(-d2 / (2 * s * s));
+          }
+        worst = std::max(worst, tail);
+      }
+      EXPECT_LE(worst, lattice_tail_bound(r, h, s)) << "s=" << s << " r=" << r;
+      EXPECT_LE(lattice_tail_bound(r + 2 * h, h, s), worst) << "s=" << s << " r=" << r;
+    }
+  }
+  EXPECT_DOUBLE_EQ(lattice_min_denominator(1.0, 0.5), std::exp(-1.0));
+}
+
+TEST(Truncation, CutoffIsTheSmallestRadiusMeetingTheTolerance) {
+  for (double eps : {1e-3, 1e-6, 1e-9}) {
+    const double r = cutoff_for_tolerance(eps, 1.0, 0.5, 1.0);
+    const double d_min = lattice_min_denominator(1.0, 0.5);
+    EXPECT_LE(2 * lattice_tail_bound(r, 1.0, 1.0) / d_min, eps);
+    EXPECT_GT(2 * lattice_tail_bound(r - 0.01, 1.0, 1.0) / d_min, eps);
+  }
+  // Tighter tolerance, wider neurons: larger cutoff.
+  EXPECT_LT(cutoff_for_tolerance(1e-3, 1, 0.5, 1), cutoff_for_tolerance(1e-9, 1, 0.5, 1));
+  EXPECT_LT(cutoff_for_tolerance(1e-6, 1, 0.5, 1), cutoff_for_tolerance(1e-6, 1, 0.5, 2));
+}
+
+// Worst |truncated - dense| over random points, relative to max |y|.
+double worst_relative_error(const PrbfNetwork& net, Box b, int points, std::uint64_t seed) {
+  Rng rng(seed);
+  EvalWorkspace ws;
+  double worst = 0;
+  for (int i = 0; i < points; ++i) {
+    const Vec2 x{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
+    worst = std::max(worst, std::abs(net.value(x, ws) - net.value_dense(x)));
+  }
+  return worst / net.max_abs_y();
+}
+
+TEST(Truncation, TruncatedMatchesDenseWithinBound) {
+  const MapSpec map = parse_text_map("bounds 0 0 30 24\ntarget 25 20\nrect 10 5 12 18\n", "t.map");
+  for (double eps : {1e-3, 1e-6}) {
+    ExperimentOptions o = preset_options("paper");
+    o.network.truncation_tolerance = eps;
+    o.network.lattice_spacing = 0.8;
+    const auto s = make_network_structure(map, o);
+    // Initial (bump) network: every y > 0, widest neurons everywhere.
+    const PrbfNetwork bump = make_initial_network(s, map, o);
+    const double e_bump = worst_relative_error(bump, map.world->bounds(), 2000, 1);
+    EXPECT_LE(e_bump, eps) << "eps " << eps;
+    // The truncation must matter at the loose tolerance: not all neurons are summed.
+    EXPECT_LT(s->cutoff(), 30.0);
+    // Mixed signs (a "learned" shape): random y in [-5, 10].
+    Rng rng(4);
+    std::vector<double> y(s->layout().size());
+    for (double& v : y) v = rng.uniform(-5, 10);
+    const PrbfNetwork mixed(s, y);
+    EXPECT_LE(worst_relative_error(mixed, map.world->bounds(), 2000, 2), eps) << "eps " << eps;
+    // Optimistic values.
+    ExperimentOptions d = preset_options("default");
+    d.network = o.network;
+    d.network.init = InitRule::Optimistic;
+    const PrbfNetwork opt = make_initial_network(s, map, d);
+    EXPECT_LE(worst_relative_error(opt, map.world->bounds(), 2000, 3), eps) << "eps " << eps;
+  }
+}
+
+TEST(Truncation, TruncatedMatchesDenseOnALearnedNetwork) {
+  const MapSpec map = parse_text_map("bounds 0 0 20 20\ntarget 17 10\nrect 11 5 13 15\n", "t.map");
+  for (const char* preset : {"paper", "default"}) {
+    ExperimentOptions o = preset_options(preset);
+    o.network.truncation_tolerance = 1e-4;
+    Learner learner(map, make_network_structure(map, o), o);
+    for (int e = 0; e < 5; ++e) learner.run_epoch();
+    const PrbfNetwork& net = learner.network();
+    const PrbfNetwork initial = make_initial_network(net.shared_structure(), map, o);
+    double changed = 0;
+    for (std::size_t i = 0; i < net.size(); ++i) changed = std::max(changed, std::abs(net.y(i) - initial.y(i)));
+    EXPECT_GT(changed, 1e-3) << preset << ": learning changed nothing";
+    EXPECT_LE(worst_relative_error(net, map.world->bounds(), 2000, 5), 1e-4) << preset;
+  }
+}
+
+TEST(PrbfNetwork, InitialValues) {
+  const NeuronLayout l = NeuronLayout::lattice_with_target({{0, 0}, {4, 4}}, 1.0, {2, 2});
+  const auto bump = bump_initial_values(l, {2, 2}, 10.0, 2.0);
+  EXPECT_DOUBLE_EQ(bump[l.target_index()], 10.0);
+  EXPECT_DOUBLE_EQ(bump[0], 10.0 * std::exp(-8.0 / 8.0));  // (0,0): |d|^2 = 8
+  const auto opt = optimistic_initial_values(l, {2, 2}, 25.0, 0.9, 1.0);
+  EXPECT_DOUBLE_EQ(opt[l.target_index()], 25.0);
+  EXPECT_NEAR(opt[2], 25.0 * std::pow(0.9, 2.0), 1e-12);  // (2,0): distance 2
+}
+
+}  // namespace
+}  // namespace rbfnav
