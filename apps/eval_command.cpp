@@ -18,6 +18,7 @@ struct EvalFlags {
   int starts = -1;
   long long seed = 1000;
   bool initial = false;
+  bool details = false;
   std::vector<std::string> sets;
 };
 }  // namespace
@@ -31,6 +32,7 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--seed", f->seed, "seed of the starts and the rollouts")->capture_default_str();
   cmd->add_flag("--initial", f->initial,
                 "evaluate the network before learning (same map and parameters) instead");
+  cmd->add_flag("--details", f->details, "add every rollout (start, reached, path, reflexes) to the JSON");
   cmd->add_option("--set", f->sets, "override an eval.* parameter, KEY=VALUE (repeatable)");
   return [f] {
     LoadedModel m = load_model(f->model);
@@ -60,6 +62,19 @@ Command add_eval_command(CLI::App& app) {
     j["mean_learning_steps"] = s.mean_learning_steps;
     j["budget"] = get_parameter(m.options, "eval.budget_factor") + " * straight line + " +
                   get_parameter(m.options, "eval.budget_extra_steps") + " * R";
+    if (f->details) {
+      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+      for (const Rollout& r : s.rollouts)
+        rows.push_back({{"start", {r.stats.start.x, r.stats.start.y}},
+                        {"success", r.success},
+                        {"reached", r.stats.reached},
+                        {"path_length", r.stats.path_length},
+                        {"budget", r.budget},
+                        {"reflexes", r.stats.reflexes},
+                        {"escapes", r.stats.escapes},
+                        {"min_clearance", r.stats.min_clearance}});
+      j["rollouts"] = rows;
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   };

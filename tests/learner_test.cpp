@@ -12,11 +12,12 @@
 #include "rbfnav/text_map.hpp"
 
 namespace rbfnav {
-namespace {
 
-MapSpec shipped(const char* name) {
+static MapSpec shipped(const char* name) {
   return load_text_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/" + name + ".map");
 }
+
+namespace {
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -77,6 +78,35 @@ TEST(Learner, Env3TrapIsALocalMaximumOfTheInitialV) {
     Rng rng(1);
     const EpisodeStats s = run_episode(copy, map, no_escape, {10.0, 10.0}, false, {20000, 200.0}, rng, nullptr);
     EXPECT_FALSE(s.reached) << preset;
+  }
+}
+
+}  // namespace
+}  // namespace rbfnav
+
+namespace rbfnav {
+namespace {
+
+// The bar: after 50 epochs on env1 with the default preset, greedy
+// rollouts reach the target within the budget from >= 95% of 100 seeded
+// random starts, with fewer reflexes than the initial policy; fixed seeds.
+TEST(Learner, DefaultPresetLearnsEnv1In50Epochs) {
+  const MapSpec map = shipped("env1");
+  for (std::uint64_t seed : {1, 2, 3}) {
+    ExperimentOptions o = preset_options("default");
+    o.seed = seed;
+    o.epochs = 50;
+    Learner learner(map, make_network_structure(map, o), o);
+    const PrbfNetwork initial = learner.network();
+    for (int e = 0; e < o.epochs; ++e) learner.run_epoch();
+    const EvalSummary before = evaluate(initial, map, o, 1000);
+    const EvalSummary after = evaluate(learner.network(), map, o, 1000);
+    EXPECT_EQ(after.starts, 100);
+    EXPECT_GE(after.success_rate, 0.95) << "seed " << seed;
+    EXPECT_LT(after.mean_reflexes, before.mean_reflexes) << "seed " << seed;
+    // The initial policy runs into the wall: learning is what gets it round.
+    EXPECT_LT(before.success_rate, 0.8) << "seed " << seed;
+    EXPECT_LT(after.mean_path_ratio, 1.5) << "seed " << seed;
   }
 }
 

@@ -22,7 +22,9 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
     const EpisodeStats r = run_episode(copy, map, options, starts[i], /*learn=*/false, limits, rng, nullptr);
     s.mean_reflexes += r.reflexes;
     s.min_clearance = std::min(s.min_clearance, r.min_clearance);
-    if (r.reached && r.path_length <= limits.max_path_length) {
+    const bool success = r.reached && r.path_length <= limits.max_path_length;
+    s.rollouts.push_back({r, limits.max_path_length, success});
+    if (success) {
       ++successes;
       s.mean_path_length += r.path_length;
       s.mean_straight_line += straight;

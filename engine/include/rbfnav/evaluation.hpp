@@ -5,10 +5,18 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "rbfnav/learner.hpp"
 
 namespace rbfnav {
+
+/// One rollout of an evaluation.
+struct Rollout {
+  EpisodeStats stats;
+  double budget = 0.0;   ///< the path budget it had
+  bool success = false;  ///< reached the target within the budget
+};
 
 struct EvalSummary {
   int starts = 0;
@@ -19,6 +27,7 @@ struct EvalSummary {
   double mean_reflexes = 0.0;       ///< over all rollouts
   double min_clearance = 0.0;       ///< smallest clearance along any rollout
   double mean_learning_steps = 0.0; ///< over successful rollouts
+  std::vector<Rollout> rollouts;    ///< each one, in start order
 };
 
 /// Evaluates `net` (left unchanged) from options.eval.starts starts drawn with

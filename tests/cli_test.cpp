@@ -1,0 +1,149 @@
+// The rbfnav program as a user runs it: exit codes, one-line error messages
+// naming the file and line or the option, no outputs left behind on bad
+// input, and train -> eval giving the JSON the README documents.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(RBFNAV_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Result run_stdout(const std::string& args) {  // stdout only (stderr dropped)
+  return run(args + " 2>/dev/null");
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rbfnav_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpForEverySubcommand) {
+  for (const char* sub : {"", "train", "eval", "params"}) {
+    const Result r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << sub;
+  }
+  EXPECT_NE(run("train --help").out.find("--map"), std::string::npos);
+  EXPECT_NE(run("eval --help").out.find("--model"), std::string::npos);
+  EXPECT_NE(run("").status, 0);  // a subcommand is required
+}
+
+TEST_F(Cli, MalformedMapNamesFileAndLine) {
+  write("bad.map", "bounds 0 0 10 10\ntarget 5 5\nrect 1 1 2\n");
+  const Result r = run("train --map " + path("bad.map") + " --out " + path("out"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "rbfnav: error: " + path("bad.map") + ":3: 'rect' takes 4 numbers (X0 Y0 X1 Y1), got 3\n");
+  EXPECT_FALSE(fs::exists(path("out")));
+  write("inside.map", "bounds 0 0 10 10\ntarget 5 5\ncircle 5 5 2\n");
+  const Result t = run("train --map " + path("inside.map") + " --out " + path("out"));
+  EXPECT_EQ(t.status, 1);
+  EXPECT_EQ(t.out, "rbfnav: error: " + path("inside.map") + ":2: target is inside the obstacle of line 3\n");
+  const Result m = run("train --map " + path("missing.map") + " --out " + path("out"));
+  EXPECT_EQ(m.status, 1);
+  EXPECT_NE(m.out.find("missing.map: no such map file"), std::string::npos) << m.out;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(Cli, ImpossibleParametersNameTheOption) {
+  const struct {
+    const char* set;
+    const char* message;
+  } cases[] = {
+      {"learner.eta=1.5", "option 'learner.eta': must be in (0, 1], got 1.5"},
+      {"learner.eta=0", "option 'learner.eta': must be in (0, 1], got 0"},
+      {"learner.gamma=1", "option 'learner.gamma': must be in [0, 1), got 1"},
+      {"network.lattice_spacing=0", "option 'network.lattice_spacing': must be > 0, got 0"},
+      {"learner.nope=1", "option 'learner.nope': unknown parameter (`rbfnav params` lists them)"},
+      {"learner.eta", "option 'learner.eta': --set needs KEY=VALUE"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(std::string("train --set ") + c.set + " --out " + path("out"));
+    EXPECT_EQ(r.status, 1) << c.set;
+    EXPECT_EQ(r.out, std::string("rbfnav: error: ") + c.message + "\n");
+  }
+  EXPECT_EQ(run("train --preset fast --out " + path("out")).out,
+            "rbfnav: error: option 'preset': unknown preset 'fast' (default or paper)\n");
+  EXPECT_NE(run("train --epochs abc").status, 0);
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(Cli, TrainThenEval) {
+  const Result t = run_stdout("train --epochs 12 --seed 3 --out " + path("run"));
+  ASSERT_EQ(t.status, 0) << t.out;
+  EXPECT_NE(t.out.find("outputs in " + path("run")), std::string::npos) << t.out;
+  for (const char* f : {"metrics.csv", "timing.csv", "trajectories.csv", "value_before.csv",
+                        "value_after.csv", "model.json", "model.bin"})
+    EXPECT_TRUE(fs::exists(path("run/") + f)) << f;
+  std::ifstream metrics(path("run/metrics.csv"));
+  std::string header;
+  std::getline(metrics, header);
+  EXPECT_EQ(header,
+            "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,"
+            "start_y,straight_line");
+  int rows = 0;
+  for (std::string line; std::getline(metrics, line);) ++rows;
+  EXPECT_EQ(rows, 12);
+
+  const Result e = run_stdout("eval --model " + path("run") + " --starts 20 --seed 5");
+  ASSERT_EQ(e.status, 0) << e.out;
+  const auto j = nlohmann::json::parse(e.out);
+  for (const char* k : {"success_rate", "mean_path_length", "mean_straight_line", "mean_reflexes",
+                        "min_clearance", "starts"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["starts"], 20);
+  EXPECT_GE(j.at("success_rate").get<double>(), 0.0);
+  EXPECT_LE(j.at("success_rate").get<double>(), 1.0);
+  // The same evaluation again gives the same JSON.
+  EXPECT_EQ(run_stdout("eval --model " + path("run") + " --starts 20 --seed 5").out, e.out);
+  // A damaged model is refused, naming the file.
+  std::ofstream(path("run/model.bin"), std::ios::app) << "x";
+  const Result bad = run("eval --model " + path("run"));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find(path("run/model.bin") + ": holds"), std::string::npos) << bad.out;
+  EXPECT_EQ(run("eval --model " + path("nowhere")).out,
+            "rbfnav: error: " + path("nowhere/model.json") + ": cannot open the file\n");
+}
+
+TEST_F(Cli, ParamsListsEveryKey) {
+  const Result r = run_stdout("params --preset paper");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("learner.eta = 0.1\n"), std::string::npos);
+  EXPECT_NE(r.out.find("learner.gamma = 0.9\n"), std::string::npos);
+  const Result d = run_stdout("params");
+  EXPECT_NE(d.out.find("learner.gamma = 0.99\n"), std::string::npos);
+  const Result m = run_stdout("params --markdown");
+  EXPECT_NE(m.out.find("| `learner.eta` |"), std::string::npos);
+}
+
+}  // namespace
