@@ -57,6 +57,8 @@ TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
   auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
+  // metrics.csv marks a finished run: an older run's must not vouch for this one.
+  fs::remove(file("metrics.csv"));
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
 
