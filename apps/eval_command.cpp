@@ -59,6 +59,7 @@ Command add_eval_command(CLI::App& app) {
     j["mean_path_ratio"] = s.mean_path_ratio;
     j["mean_reflexes"] = s.mean_reflexes;
     j["min_clearance"] = s.min_clearance;
+    j["mean_min_clearance"] = s.mean_min_clearance;
     j["mean_learning_steps"] = s.mean_learning_steps;
     j["budget"] = get_parameter(m.options, "eval.budget_factor") + " * straight line + " +
                   get_parameter(m.options, "eval.budget_extra_steps") + " * R";

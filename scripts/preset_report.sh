@@ -3,7 +3,8 @@
 # counts (env1 50, env2 100, env3 500): per (map, preset), the mean over
 # seeds of the greedy success rate (100 seeded starts, the eval budget), the
 # path length over the straight line (successful rollouts), the reflexes per
-# rollout and the training time. Prints a Markdown table.
+# rollout and the training time. Prints a Markdown table. The path ratio is
+# averaged over the seeds with at least one successful rollout.
 #   usage: scripts/preset_report.sh [BUILD_DIR] [SEEDS...]   (default: build 1 2 3)
 #   extra parameters for every run: RBFNAV_SETS="key=value key=value"
 set -euo pipefail
@@ -39,7 +40,8 @@ for spec in env1:50 env2:100 env3:500; do
       rm -rf "$out"
     done
     awk -v map="$map" -v ep="$epochs" -v preset="$preset" -v per="$per_seed" '
-      { s += $1; r += $2; f += $3; t += $4; n++ }
-      END { printf "| %s | %s | %s | %s | %.3f | %.3f | %.2f | %.2f |\n", map, ep, preset, per, s/n, r/n, f/n, t/n }' "$rows"
+      { s += $1; f += $3; t += $4; n++; if ($1 > 0) { r += $2; m++ } }
+      END { ratio = m > 0 ? sprintf("%.3f", r/m) : "-"
+            printf "| %s | %s | %s | %s | %.3f | %s | %.2f | %.2f |\n", map, ep, preset, per, s/n, ratio, f/n, t/n }' "$rows"
   done
 done

@@ -22,6 +22,7 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
     const EpisodeStats r = run_episode(copy, map, options, starts[i], /*learn=*/false, limits, rng, nullptr);
     s.mean_reflexes += r.reflexes;
     s.min_clearance = std::min(s.min_clearance, r.min_clearance);
+    s.mean_min_clearance += r.min_clearance;
     const bool success = r.reached && r.path_length <= limits.max_path_length;
     s.rollouts.push_back({r, limits.max_path_length, success});
     if (success) {
@@ -34,6 +35,7 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
   }
   s.success_rate = static_cast<double>(successes) / e.starts;
   s.mean_reflexes /= e.starts;
+  s.mean_min_clearance /= e.starts;
   if (successes > 0) {
     s.mean_path_length /= successes;
     s.mean_straight_line /= successes;

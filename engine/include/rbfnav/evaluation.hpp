@@ -26,6 +26,7 @@ struct EvalSummary {
   double mean_path_ratio = 0.0;     ///< path / straight line, over successful rollouts
   double mean_reflexes = 0.0;       ///< over all rollouts
   double min_clearance = 0.0;       ///< smallest clearance along any rollout
+  double mean_min_clearance = 0.0;  ///< each rollout's smallest clearance, averaged over all
   double mean_learning_steps = 0.0; ///< over successful rollouts
   std::vector<Rollout> rollouts;    ///< each one, in start order
 };
