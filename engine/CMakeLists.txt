@@ -5,6 +5,7 @@ add_library(rbfnav_engine STATIC
   src/experiment.cpp
   src/geometry.cpp
   src/kdtree_index.cpp
+  src/lattice_index.cpp
   src/learner.cpp
   src/map_loader.cpp
   src/model_io.cpp
@@ -24,7 +25,7 @@ target_include_directories(rbfnav_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rbfnav_engine
   PUBLIC rbfnav::kernels
-  PRIVATE rbfnav_warnings nanoflann::nanoflann nlohmann_json::nlohmann_json)
+  PRIVATE rbfnav_warnings nanoflann::nanoflann nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(rbfnav_engine PRIVATE
   RBFNAV_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
 set_target_properties(rbfnav_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -14,6 +14,11 @@
 namespace rbfnav {
 namespace {
 
+// value()'s float rounding on top of the truncation bound: the kernel's
+// (|e| + 4 + n / L) 2^-23 per term, with the exponents that matter (|e| of a
+// few) and about 200 neighbours over >= 4 lanes: well below 2e-5 relative.
+constexpr double kFloatSlack = 2e-5;
+
 std::shared_ptr<const NetworkStructure> small_structure(double h = 1.0, double sigma = 0.5,
                                                         double ratio = 2.0, double eps = 1e-6) {
   return std::make_shared<const NetworkStructure>(
@@ -52,10 +57,11 @@ TEST(PrbfNetwork, ValueByHand) {
   }
   EXPECT_NEAR(net.value_dense(x), num / den, 1e-14);
   EvalWorkspace ws;
-  EXPECT_NEAR(net.value(x, ws), num / den, 1e-6 * net.max_abs_y());
+  EXPECT_NEAR(net.value_truncated_f64(x, ws), num / den, 1e-6 * net.max_abs_y());
+  EXPECT_NEAR(net.value(x, ws), num / den, (1e-6 + kFloatSlack) * net.max_abs_y());
   // A constant y gives that constant everywhere.
   PrbfNetwork flat(s, std::vector<double>(s->layout().size(), 4.25));
-  EXPECT_NEAR(flat.value({3.3, 2.1}, ws), 4.25, 1e-12);
+  EXPECT_NEAR(flat.value({3.3, 2.1}, ws), 4.25, 4.25 * 1e-6);  // float sums
   // values() is value() at each point.
   const std::vector<Vec2> xs{{0.5, 0}, {2, 2}, {7.9, 5.9}};
   std::vector<double> out(3);
@@ -79,7 +85,7 @@ TEST(PrbfNetwork, SupportWeightsAreNormalizedAndGiveV) {
   }
   EXPECT_NEAR(sum, 1.0, 1e-12);
   EXPECT_NEAR(dot, v, 1e-12);
-  EXPECT_EQ(v, net.value(x, ws));
+  EXPECT_NEAR(v, net.value(x, ws), kFloatSlack * net.max_abs_y());
 }
 
 TEST(Truncation, TailBoundHoldsOnALattice) {
@@ -121,17 +127,27 @@ TEST(Truncation, CutoffIsTheSmallestRadiusMeetingTheTolerance) {
   EXPECT_LT(cutoff_for_tolerance(1e-6, 1, 0.5, 1), cutoff_for_tolerance(1e-6, 1, 0.5, 2));
 }
 
-// Worst |truncated - dense| over random points, relative to max |y|.
-double worst_relative_error(const PrbfNetwork& net, Box b, int points, std::uint64_t seed) {
+// Worst |truncated - dense| over random points, relative to max |y|: for the
+// double truncated sum (the truncation error alone) and for value() (float).
+struct Worst {
+  double f64 = 0, f32 = 0;
+};
+Worst worst_relative_error(const PrbfNetwork& net, Box b, int points, std::uint64_t seed) {
   Rng rng(seed);
   EvalWorkspace ws;
-  double worst = 0;
+  Worst w;
   for (int i = 0; i < points; ++i) {
     const Vec2 x{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
-    worst = std::max(worst, std::abs(net.value(x, ws) - net.value_dense(x)));
+    const double dense = net.value_dense(x);
+    w.f64 = std::max(w.f64, std::abs(net.value_truncated_f64(x, ws) - dense));
+    w.f32 = std::max(w.f32, std::abs(net.value(x, ws) - dense));
   }
-  return worst / net.max_abs_y();
+  w.f64 /= net.max_abs_y();
+  w.f32 /= net.max_abs_y();
+  return w;
 }
+
+
 
 TEST(Truncation, TruncatedMatchesDenseWithinBound) {
   const MapSpec map = parse_text_map("bounds 0 0 30 24\ntarget 25 20\nrect 10 5 12 18\n", "t.map");
@@ -142,8 +158,9 @@ TEST(Truncation, TruncatedMatchesDenseWithinBound) {
     const auto s = make_network_structure(map, o);
     // Initial (bump) network: every y > 0, widest neurons everywhere.
     const PrbfNetwork bump = make_initial_network(s, map, o);
-    const double e_bump = worst_relative_error(bump, map.world->bounds(), 2000, 1);
-    EXPECT_LE(e_bump, eps) << "eps " << eps;
+    const Worst e_bump = worst_relative_error(bump, map.world->bounds(), 2000, 1);
+    EXPECT_LE(e_bump.f64, eps) << "eps " << eps;
+    EXPECT_LE(e_bump.f32, eps + kFloatSlack) << "eps " << eps;
     // The truncation must matter at the loose tolerance: not all neurons are summed.
     EXPECT_LT(s->cutoff(), 30.0);
     // Mixed signs (a "learned" shape): random y in [-5, 10].
@@ -151,13 +168,17 @@ TEST(Truncation, TruncatedMatchesDenseWithinBound) {
     std::vector<double> y(s->layout().size());
     for (double& v : y) v = rng.uniform(-5, 10);
     const PrbfNetwork mixed(s, y);
-    EXPECT_LE(worst_relative_error(mixed, map.world->bounds(), 2000, 2), eps) << "eps " << eps;
+    const Worst e_mixed = worst_relative_error(mixed, map.world->bounds(), 2000, 2);
+    EXPECT_LE(e_mixed.f64, eps) << "eps " << eps;
+    EXPECT_LE(e_mixed.f32, eps + kFloatSlack) << "eps " << eps;
     // Optimistic values.
     ExperimentOptions d = preset_options("default");
     d.network = o.network;
     d.network.init = InitRule::Optimistic;
     const PrbfNetwork opt = make_initial_network(s, map, d);
-    EXPECT_LE(worst_relative_error(opt, map.world->bounds(), 2000, 3), eps) << "eps " << eps;
+    const Worst e_opt = worst_relative_error(opt, map.world->bounds(), 2000, 3);
+    EXPECT_LE(e_opt.f64, eps) << "eps " << eps;
+    EXPECT_LE(e_opt.f32, eps + kFloatSlack) << "eps " << eps;
   }
 }
 
@@ -173,7 +194,9 @@ TEST(Truncation, TruncatedMatchesDenseOnALearnedNetwork) {
     double changed = 0;
     for (std::size_t i = 0; i < net.size(); ++i) changed = std::max(changed, std::abs(net.y(i) - initial.y(i)));
     EXPECT_GT(changed, 1e-3) << preset << ": learning changed nothing";
-    EXPECT_LE(worst_relative_error(net, map.world->bounds(), 2000, 5), 1e-4) << preset;
+    const Worst e = worst_relative_error(net, map.world->bounds(), 2000, 5);
+    EXPECT_LE(e.f64, 1e-4) << preset;
+    EXPECT_LE(e.f32, 1e-4 + kFloatSlack) << preset;
   }
 }
 

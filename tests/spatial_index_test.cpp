@@ -23,9 +23,11 @@ TEST(SpatialIndex, LatticeHasExpectedShape) {
   EXPECT_EQ(m.lattice().ny, 3u);  // 0 3 6
 }
 
-TEST(SpatialIndex, KdTreeMatchesLinearScan) {
+class BothIndexes : public ::testing::TestWithParam<IndexKind> {};
+
+TEST_P(BothIndexes, MatchLinearScan) {
   const NeuronLayout l = NeuronLayout::lattice_with_target({{-3, 2}, {17, 14}}, 0.7, {5.05, 7.3});
-  const auto index = make_kdtree_index(l);
+  const auto index = GetParam() == IndexKind::KdTree ? make_kdtree_index(l) : make_lattice_index(l);
   Rng rng(5);
   std::vector<Neighbour> got;
   for (int q = 0; q < 300; ++q) {
@@ -46,7 +48,16 @@ TEST(SpatialIndex, KdTreeMatchesLinearScan) {
     EXPECT_EQ(got_ids, want) << "query " << p.x << "," << p.y << " r " << r;
     EXPECT_DOUBLE_EQ(norm_sq(l.centre(index->nearest(p)) - p), norm_sq(l.centre(best) - p));
   }
+  // Exactly on lattice points and on the circle's edge.
+  index->radius_query({-3, 2}, 0.7 * 0.7 * (1 + 1e-12), got);
+  EXPECT_EQ(got.size(), 3u);  // itself, right and up neighbours
 }
+
+INSTANTIATE_TEST_SUITE_P(SpatialIndex, BothIndexes,
+                         ::testing::Values(IndexKind::KdTree, IndexKind::Lattice),
+                         [](const auto& info) {
+                           return std::string(info.param == IndexKind::KdTree ? "KdTree" : "Lattice");
+                         });
 
 }  // namespace
 }  // namespace rbfnav

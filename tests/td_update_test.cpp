@@ -62,9 +62,10 @@ TEST(TdUpdate, GradientMovesTheSupportByPhi) {
   const double v = (2.0 * g[0] + 1.0 * g[1] + 3.0 * g[2]) / den;
   const double target = 0.0 + 0.9 * 1.5;
   const double delta = td.apply(net, x, 0, 0.0, 1.5, ws);
-  EXPECT_NEAR(delta, target - v, 1e-12);
+  // The support's Gaussians are float (kernels/gaussian_sums.hpp): 1e-6 relative.
+  EXPECT_NEAR(delta, target - v, 1e-6 * std::abs(v));
   for (int p = 0; p < 3; ++p)
-    EXPECT_NEAR(net.y(p), y0[p] + 0.5 * (target - v) * g[p] / den, 1e-12) << "neuron " << p;
+    EXPECT_NEAR(net.y(p), y0[p] + 0.5 * (target - v) * g[p] / den, 1e-6 * y0[p]) << "neuron " << p;
 }
 
 TEST(TdUpdate, AccumulatingAndReplacingTraces) {

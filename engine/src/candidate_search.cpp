@@ -1,12 +1,17 @@
 #include "rbfnav/candidate_search.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <numbers>
 
+#include "rbfnav/kernels/gaussian_sums.hpp"
+
 namespace rbfnav {
 
-CandidateSearch::CandidateSearch(int k, double radius, bool reachable_only)
-    : radius_(radius), reachable_only_(reachable_only) {
+CandidateSearch::CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options)
+    : radius_(radius), reachable_only_(reachable_only), options_(options) {
   for (int i = 0; i < k; ++i) {
     const double a = 2.0 * std::numbers::pi * i / k;
     angles_.push_back(a);
@@ -14,22 +19,74 @@ CandidateSearch::CandidateSearch(int k, double radius, bool reachable_only)
   }
 }
 
+void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWorkspace& ws) const {
+  Neighbourhood& nb = ws.search;
+  const double need = radius_ + net.structure().cutoff();
+  const bool cached = options_.cache_margin > 0.0 && nb.network_id == net.id() &&
+                      distance(pos, nb.origin) + need <= nb.radius;
+  if (!cached)
+    net.gather(pos, need + options_.cache_margin, nb, ws);
+  else if (nb.version != net.version())
+    net.refresh(nb);
+  const std::size_t k = ws.candidate.size();
+  ws.qx.resize(k);
+  ws.qy.resize(k);
+  ws.num.resize(k);
+  ws.den.resize(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    const Vec2 c = pos + radius_ * directions_[ws.candidate[j]];
+    ws.qx[j] = static_cast<float>(c.x - nb.origin.x);
+    ws.qy[j] = static_cast<float>(c.y - nb.origin.y);
+  }
+  const std::size_t n = nb.size();
+  auto block = [&](std::size_t b, std::size_t e) {
+    kernels::gaussian_sums_batch_f32(e - b, ws.qx.data() + b, ws.qy.data() + b, n, nb.cx.data(),
+                                     nb.cy.data(), nb.w.data(), nb.y.data(), ws.num.data() + b,
+                                     ws.den.data() + b);
+  };
+  const auto threshold = static_cast<std::size_t>(options_.parallel_threshold);
+  if (threshold > 0 && k * n >= threshold && k >= 4) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 2),
+                      [&](const tbb::blocked_range<std::size_t>& r) { block(r.begin(), r.end()); });
+  } else {
+    block(0, k);
+  }
+}
+
 CandidateChoice CandidateSearch::choose(const PrbfNetwork& net, const World& world, Vec2 pos,
                                         EvalWorkspace& ws) const {
-  CandidateChoice best;
   const Box bounds = world.bounds();
+  ws.candidate.clear();
   for (std::size_t i = 0; i < directions_.size(); ++i) {
     const Vec2 c = pos + radius_ * directions_[i];
     if (!bounds.contains(c)) continue;
     if (reachable_only_ && !world.segment_free(pos, c)) continue;
-    const double v = net.value(c, ws);
-    if (!best.found || v > best.value) {
+    ws.candidate.push_back(static_cast<int>(i));
+  }
+  CandidateChoice best;
+  if (ws.candidate.empty()) return best;
+  const std::size_t k = ws.candidate.size();
+  std::vector<double>& values = ws.num;  // num / den, or the values themselves
+  if (options_.shared_gather) {
+    evaluate_shared(net, pos, ws);
+    for (std::size_t j = 0; j < k; ++j) {
+      const Vec2 c = pos + radius_ * directions_[ws.candidate[j]];
+      values[j] = ws.den[j] > 0.0 ? ws.num[j] / ws.den[j] : net.y(net.nearest(c));
+    }
+  } else {
+    values.resize(k);
+    for (std::size_t j = 0; j < k; ++j)
+      values[j] = net.value(pos + radius_ * directions_[ws.candidate[j]], ws);
+  }
+  for (std::size_t j = 0; j < k; ++j) {
+    if (!best.found || values[j] > best.value) {
       best.found = true;
-      best.point = c;
-      best.value = v;
-      best.heading = angles_[i];
+      best.candidate = ws.candidate[j];
+      best.value = values[j];
     }
   }
+  best.point = pos + radius_ * directions_[best.candidate];
+  best.heading = angles_[best.candidate];
   return best;
 }
 

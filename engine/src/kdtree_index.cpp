@@ -30,7 +30,9 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<do
 class KdTreeIndex final : public SpatialIndex {
  public:
   explicit KdTreeIndex(const NeuronLayout& layout)
-      : adaptor_{layout}, tree_(2, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+      : adaptor_{layout}, tree_(2, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    memory_ = sizeof(*this) + tree_.usedMemory(tree_);
+  }
 
   void radius_query(Vec2 p, double radius_sq, std::vector<Neighbour>& out) const override {
     thread_local std::vector<std::pair<std::uint32_t, double>> hits;
@@ -49,9 +51,12 @@ class KdTreeIndex final : public SpatialIndex {
     return index;
   }
 
+  std::size_t memory_bytes() const override { return memory_; }
+
  private:
   LayoutAdaptor adaptor_;
   Tree tree_;
+  std::size_t memory_ = 0;
 };
 
 }  // namespace

@@ -15,7 +15,7 @@ std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& ma
   const NetworkOptions& n = options.network;
   return std::make_shared<const NetworkStructure>(
       NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target),
-      n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance);
+      n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
 }
 
 PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
@@ -54,7 +54,7 @@ class Episode {
         learn_(learn),
         rng_(rng),
         trajectory_(trajectory),
-        search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates),
+        search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search),
         turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
         update_(o.learner) {}
 

@@ -80,6 +80,9 @@ void validate(const ExperimentOptions& o) {
   check(e.budget_factor >= 1, "eval.budget_factor", "must be >= 1, got " + num(e.budget_factor));
   check(e.budget_extra_steps >= 0, "eval.budget_extra_steps",
         "must be >= 0, got " + num(e.budget_extra_steps));
+  check(o.search.cache_margin >= 0, "search.cache_margin", "must be >= 0, got " + num(o.search.cache_margin));
+  check(o.search.parallel_threshold >= 0, "search.parallel_threshold",
+        "must be >= 0, got " + std::to_string(o.search.parallel_threshold));
   check(o.output.value_grid_points >= 2, "output.value_grid_points",
         "must be >= 2, got " + std::to_string(o.output.value_grid_points));
 }

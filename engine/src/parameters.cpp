@@ -18,6 +18,11 @@ namespace {
 template <class E>
 struct EnumNames;
 template <>
+struct EnumNames<IndexKind> {
+  static constexpr std::pair<IndexKind, const char*> v[] = {{IndexKind::Lattice, "lattice"},
+                                                            {IndexKind::KdTree, "kdtree"}};
+};
+template <>
 struct EnumNames<InitRule> {
   static constexpr std::pair<InitRule, const char*> v[] = {{InitRule::Bump, "bump"},
                                                            {InitRule::Optimistic, "optimistic"}};
@@ -128,6 +133,8 @@ const std::vector<Entry>& entries() {
       entry("network.init_peak", "B of eq. 6", "10", RBFNAV_FIELD(network.init_peak)),
       entry("network.init_sigma_scale", "sigma_T of eq. 6 over the map's larger side", "",
             RBFNAV_FIELD(network.init_sigma_scale)),
+      entry("network.index", "spatial index: lattice (index arithmetic) or kdtree (nanoflann)", "",
+            RBFNAV_FIELD(network.index)),
       entry("robot.speed", "distance per simulation step (map units)", "",
             RBFNAV_FIELD(robot.speed)),
       entry("robot.steps_per_learning_step", "simulation steps per learning step", "10",
@@ -182,6 +189,12 @@ const std::vector<Entry>& entries() {
             RBFNAV_FIELD(eval.budget_factor)),
       entry("eval.budget_extra_steps", "the extra of the budget, in learning steps R", "",
             RBFNAV_FIELD(eval.budget_extra_steps)),
+      entry("search.shared_gather", "one spatial query for all candidates (speed only)", "",
+            RBFNAV_FIELD(search.shared_gather)),
+      entry("search.cache_margin", "reuse the gathered neurons within this distance (map units; 0: never)", "",
+            RBFNAV_FIELD(search.cache_margin)),
+      entry("search.parallel_threshold", "candidates x neighbours from which TBB evaluates candidates in parallel (0: never)", "",
+            RBFNAV_FIELD(search.parallel_threshold)),
       entry("output.value_grid_points", "points of value_*.csv along the larger map side", "",
             RBFNAV_FIELD(output.value_grid_points)),
   };

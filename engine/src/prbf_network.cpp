@@ -1,6 +1,7 @@
 #include "rbfnav/prbf_network.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,9 +11,10 @@
 namespace rbfnav {
 
 NetworkStructure::NetworkStructure(NeuronLayout layout, double sigma_negative,
-                                   double sigma_positive, double tolerance)
+                                   double sigma_positive, double tolerance, IndexKind index)
     : layout_(std::move(layout)),
-      index_(make_kdtree_index(layout_)),
+      index_kind_(index),
+      index_(index == IndexKind::Lattice ? make_lattice_index(layout_) : make_kdtree_index(layout_)),
       w_negative_(1.0 / (2.0 * sigma_negative * sigma_negative)),
       w_positive_(1.0 / (2.0 * sigma_positive * sigma_positive)),
       tolerance_(tolerance),
@@ -20,17 +22,33 @@ NetworkStructure::NetworkStructure(NeuronLayout layout, double sigma_negative,
                                    std::min(sigma_negative, sigma_positive),
                                    std::max(sigma_negative, sigma_positive))) {}
 
+std::size_t NetworkStructure::memory_bytes() const {
+  return layout_.memory_bytes() + index_->memory_bytes();
+}
+
+namespace {
+std::uint64_t new_network_id() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+PrbfNetwork::PrbfNetwork(const PrbfNetwork& other)
+    : structure_(other.structure_), y_(other.y_), version_(other.version_), id_(new_network_id()) {}
+
+PrbfNetwork& PrbfNetwork::operator=(const PrbfNetwork& other) {
+  structure_ = other.structure_;
+  y_ = other.y_;
+  version_ = other.version_;
+  id_ = new_network_id();
+  return *this;
+}
+
 PrbfNetwork::PrbfNetwork(std::shared_ptr<const NetworkStructure> structure, std::vector<double> y)
-    : structure_(std::move(structure)), y_(std::move(y)), w_(y_.size()) {
+    : structure_(std::move(structure)), y_(std::move(y)), id_(new_network_id()) {
   if (y_.size() != structure_->layout().size())
     throw std::invalid_argument("PrbfNetwork: " + std::to_string(y_.size()) + " values for " +
                                 std::to_string(structure_->layout().size()) + " neurons");
-  for (std::size_t i = 0; i < y_.size(); ++i) set_y(i, y_[i]);
-}
-
-void PrbfNetwork::set_y(std::size_t i, double value) {
-  y_[i] = value;
-  w_[i] = value > 0.0 ? structure_->w_positive() : structure_->w_negative();
 }
 
 double PrbfNetwork::max_abs_y() const {
@@ -39,30 +57,44 @@ double PrbfNetwork::max_abs_y() const {
   return m;
 }
 
-void PrbfNetwork::gather(Vec2 x, EvalWorkspace& ws) const {
-  const double r = structure_->cutoff();
-  structure_->index().radius_query(x, r * r, ws.hits);
+void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
+  structure_->index().radius_query(origin, radius * radius, ws.hits);
   const std::size_t n = ws.hits.size();
-  ws.index.resize(n);
-  ws.cx.resize(n);
-  ws.cy.resize(n);
-  ws.w.resize(n);
-  ws.y.resize(n);
+  nb.network_id = id_;
+  nb.origin = origin;
+  nb.radius = radius;
+  nb.index.resize(n);
+  nb.cx.resize(n);
+  nb.cy.resize(n);
   const NeuronLayout& layout = structure_->layout();
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = ws.hits[k].index;
-    ws.index[k] = i;
-    ws.cx[k] = layout.cx()[i];
-    ws.cy[k] = layout.cy()[i];
-    ws.w[k] = w_[i];
-    ws.y[k] = y_[i];
+    nb.index[k] = i;
+    nb.cx[k] = static_cast<float>(layout.cx()[i] - origin.x);
+    nb.cy[k] = static_cast<float>(layout.cy()[i] - origin.y);
   }
+  refresh(nb);
+}
+
+void PrbfNetwork::refresh(Neighbourhood& nb) const {
+  const std::size_t n = nb.index.size();
+  nb.w.resize(n);
+  nb.y.resize(n);
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  for (std::size_t k = 0; k < n; ++k) {
+    const double v = y_[nb.index[k]];
+    nb.y[k] = static_cast<float>(v);
+    nb.w[k] = v > 0.0 ? wp : wn;
+  }
+  nb.version = version_;
 }
 
 double PrbfNetwork::value(Vec2 x, EvalWorkspace& ws) const {
-  gather(x, ws);
-  const auto s = kernels::gaussian_sums(x.x, x.y, ws.index.size(), ws.cx.data(), ws.cy.data(),
-                                        ws.w.data(), ws.y.data());
+  gather(x, structure_->cutoff(), ws.near, ws);
+  const Neighbourhood& nb = ws.near;
+  const auto s = kernels::gaussian_sums_f32(0.0f, 0.0f, nb.size(), nb.cx.data(), nb.cy.data(),
+                                            nb.w.data(), nb.y.data());
   if (!(s.den > 0.0)) return y_[nearest(x)];
   return s.num / s.den;
 }
@@ -71,28 +103,52 @@ void PrbfNetwork::values(std::span<const Vec2> xs, std::span<double> out, EvalWo
   for (std::size_t i = 0; i < xs.size(); ++i) out[i] = value(xs[i], ws);
 }
 
+double PrbfNetwork::value_truncated_f64(Vec2 x, EvalWorkspace& ws) const {
+  const double r = structure_->cutoff();
+  structure_->index().radius_query(x, r * r, ws.hits);
+  const NeuronLayout& layout = structure_->layout();
+  double num = 0.0, den = 0.0;
+  for (const Neighbour& h : ws.hits) {
+    const double g = std::exp(-w(h.index) * norm_sq(layout.centre(h.index) - x));
+    num += y_[h.index] * g;
+    den += g;
+  }
+  if (!(den > 0.0)) return y_[nearest(x)];
+  return num / den;
+}
+
 double PrbfNetwork::value_dense(Vec2 x) const {
   const NeuronLayout& layout = structure_->layout();
-  const auto s =
-      kernels::gaussian_sums(x.x, x.y, size(), layout.cx(), layout.cy(), w_.data(), y_.data());
-  if (!(s.den > 0.0)) return y_[nearest(x)];
-  return s.num / s.den;
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < y_.size(); ++i) {
+    const double g = std::exp(-w(i) * norm_sq(layout.centre(i) - x));
+    num += y_[i] * g;
+    den += g;
+  }
+  if (!(den > 0.0)) return y_[nearest(x)];
+  return num / den;
 }
 
 double PrbfNetwork::support(Vec2 x, EvalWorkspace& ws) const {
-  gather(x, ws);
-  const std::size_t n = ws.index.size();
-  ws.phi.resize(n);
-  const double den = kernels::gaussian_terms_scalar(x.x, x.y, n, ws.cx.data(), ws.cy.data(),
-                                                    ws.w.data(), ws.phi.data());
-  double num = 0.0;
-  for (std::size_t k = 0; k < n; ++k) num += ws.y[k] * ws.phi[k];
+  gather(x, structure_->cutoff(), ws.near, ws);
+  const Neighbourhood& nb = ws.near;
+  const std::size_t n = nb.size();
+  ws.g.resize(n);
+  kernels::gaussian_terms_f32(0.0f, 0.0f, n, nb.cx.data(), nb.cy.data(), nb.w.data(), ws.g.data());
+  double den = 0.0;  // in double, so that the phi sum to 1 to double precision
+  for (float g : ws.g) den += g;
   if (!(den > 0.0)) {  // no support: the nearest neuron alone
     ws.index.assign(1, nearest(x));
     ws.phi.assign(1, 1.0);
     return y_[ws.index[0]];
   }
-  for (double& p : ws.phi) p /= den;
+  ws.index.assign(nb.index.begin(), nb.index.end());
+  ws.phi.resize(n);
+  double num = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    ws.phi[k] = ws.g[k] / den;
+    num += y_[nb.index[k]] * ws.g[k];
+  }
   return num / den;
 }
 

@@ -1,33 +1,29 @@
-#include "rbfnav/kernels/gaussian_sums.hpp"
-
+// The scalar references of the Gaussian sums (gaussian_sums.hpp).
 #include <cmath>
 
+#include "rbfnav/kernels/gaussian_sums.hpp"
+
 namespace rbfnav::kernels {
+
+namespace {
+template <class T>
+inline double term(double qx, double qy, T cx, T cy, T w) {
+  const double dx = qx - static_cast<double>(cx);
+  const double dy = qy - static_cast<double>(cy);
+  return std::exp(-static_cast<double>(w) * (dx * dx + dy * dy));
+}
+}  // namespace
 
 GaussianSums gaussian_sums_scalar(double qx, double qy, std::size_t n,
                                   const double* cx, const double* cy,
                                   const double* w, const double* y) noexcept {
   GaussianSums s;
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = qx - cx[i];
-    const double dy = qy - cy[i];
-    const double g = std::exp(-w[i] * (dx * dx + dy * dy));
+    const double g = term(qx, qy, cx[i], cy[i], w[i]);
     s.num += y[i] * g;
     s.den += g;
   }
   return s;
-}
-
-double gaussian_terms_scalar(double qx, double qy, std::size_t n, const double* cx,
-                             const double* cy, const double* w, double* g) noexcept {
-  double den = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = qx - cx[i];
-    const double dy = qy - cy[i];
-    g[i] = std::exp(-w[i] * (dx * dx + dy * dy));
-    den += g[i];
-  }
-  return den;
 }
 
 void gaussian_sums_batch_scalar(std::size_t k, const double* qx,
@@ -40,6 +36,49 @@ void gaussian_sums_batch_scalar(std::size_t k, const double* qx,
     num[j] = s.num;
     den[j] = s.den;
   }
+}
+
+double gaussian_terms_scalar(double qx, double qy, std::size_t n, const double* cx,
+                             const double* cy, const double* w, double* g) noexcept {
+  double den = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    g[i] = term(qx, qy, cx[i], cy[i], w[i]);
+    den += g[i];
+  }
+  return den;
+}
+
+GaussianSums gaussian_sums_f32_scalar(float qx, float qy, std::size_t n, const float* cx,
+                                      const float* cy, const float* w, const float* y) noexcept {
+  GaussianSums s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double g = term(qx, qy, cx[i], cy[i], w[i]);
+    s.num += static_cast<double>(y[i]) * g;
+    s.den += g;
+  }
+  return s;
+}
+
+void gaussian_sums_batch_f32_scalar(std::size_t k, const float* qx, const float* qy,
+                                    std::size_t n, const float* cx, const float* cy,
+                                    const float* w, const float* y, double* num,
+                                    double* den) noexcept {
+  for (std::size_t j = 0; j < k; ++j) {
+    const GaussianSums s = gaussian_sums_f32_scalar(qx[j], qy[j], n, cx, cy, w, y);
+    num[j] = s.num;
+    den[j] = s.den;
+  }
+}
+
+double gaussian_terms_f32_scalar(float qx, float qy, std::size_t n, const float* cx,
+                                 const float* cy, const float* w, float* g) noexcept {
+  double den = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = term(qx, qy, cx[i], cy[i], w[i]);
+    g[i] = static_cast<float>(t);
+    den += t;
+  }
+  return den;
 }
 
 }  // namespace rbfnav::kernels

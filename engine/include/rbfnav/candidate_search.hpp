@@ -1,19 +1,35 @@
 // The greedy search of a learning step (paper section 3, step 1): V at K
 // points on the circle of radius R around the robot (R: the distance it
 // covers until the next learning step); the best gives the new direction.
+//
+// How V is evaluated there (SearchOptions):
+//  - per candidate: K truncated evaluations, K spatial queries;
+//  - shared gather (default): one query of radius R + cutoff (+ margin)
+//    around the robot finds every neuron any candidate needs; the batched
+//    float kernel evaluates all K against that one set. A superset of each
+//    candidate's cutoff ball, so the truncation bound still holds.
+//  - cache: the gathered set is kept in the EvalWorkspace and reused while
+//    |robot - its origin| <= margin (then it still covers every candidate's
+//    ball); y and w are recopied when the network changed since.
+//  - parallel: with candidates x neighbours >= the threshold, TBB evaluates
+//    blocks of candidates in parallel. Each candidate's sums are the same
+//    bits as in the serial path (the kernel's order does not depend on the
+//    split), so results do not depend on the number of threads.
 #pragma once
 
 #include <vector>
 
+#include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
 #include "rbfnav/world.hpp"
 
 namespace rbfnav {
 
 struct CandidateChoice {
-  bool found = false;  ///< false if no candidate was admissible
-  Vec2 point;          ///< the chosen candidate
-  double value = 0.0;  ///< V there
+  bool found = false;    ///< false if no candidate was admissible
+  int candidate = -1;    ///< index of the chosen one (angle 2 pi i / K)
+  Vec2 point;            ///< the chosen candidate
+  double value = 0.0;    ///< V there
   double heading = 0.0;  ///< radians, from the robot to the chosen point
 };
 
@@ -21,7 +37,7 @@ class CandidateSearch {
  public:
   /// k candidates at angles 2 pi i / k (i = 0 .. k-1) on a circle of radius r.
   /// reachable_only: skip candidates the straight segment to which is not free.
-  CandidateSearch(int k, double radius, bool reachable_only);
+  CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options = {});
 
   /// The admissible candidate of largest V; ties go to the lowest angle.
   /// Candidates outside the world's bounds are never admissible.
@@ -30,12 +46,17 @@ class CandidateSearch {
 
   const std::vector<Vec2>& directions() const { return directions_; }
   double radius() const { return radius_; }
+  const SearchOptions& options() const { return options_; }
 
  private:
+  // V at the admissible candidates ws.candidate, into ws.num / ws.den (or values).
+  void evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWorkspace& ws) const;
+
   std::vector<Vec2> directions_;
   std::vector<double> angles_;
   double radius_;
   bool reachable_only_;
+  SearchOptions options_;
 };
 
 }  // namespace rbfnav

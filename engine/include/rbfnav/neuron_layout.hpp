@@ -36,6 +36,8 @@ class NeuronLayout {
   /// Structure-of-arrays centre coordinates, size() each.
   const double* cx() const { return cx_.data(); }
   const double* cy() const { return cy_.data(); }
+  /// Bytes held by the centres.
+  std::size_t memory_bytes() const { return (cx_.capacity() + cy_.capacity()) * sizeof(double); }
 
  private:
   Lattice lattice_;

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <string>
 
+#include "rbfnav/spatial_index.hpp"
+
 namespace rbfnav {
 
 /// How V is initialised before learning.
@@ -50,6 +52,8 @@ struct NetworkOptions {
   /// sigma_T of eq. 6 as a fraction of the map's larger side ("dependent on
   /// the environment size"; not given).
   double init_sigma_scale = 0.5;
+  /// The spatial index: lattice (index arithmetic) or kdtree (nanoflann).
+  IndexKind index = IndexKind::Lattice;
 };
 
 struct RobotOptions {
@@ -110,6 +114,20 @@ struct EvalOptions {
   double budget_extra_steps = 10.0;
 };
 
+/// How the greedy search evaluates its candidates (candidate_search.hpp).
+/// Speed only: the choices agree with the per-candidate path up to float
+/// rounding on near-ties.
+struct SearchOptions {
+  /// One spatial query for all K candidates, then the batched kernel.
+  bool shared_gather = true;
+  /// Reuse the gathered set while the robot is within this distance (map
+  /// units) of where it was gathered; 0: gather every search.
+  double cache_margin = 1.0;
+  /// Candidates x neighbours from which TBB evaluates the candidates in
+  /// parallel; 0: never.
+  long parallel_threshold = 0;
+};
+
 struct OutputOptions {
   /// Points of the value grid along the map's larger side.
   int value_grid_points = 101;
@@ -125,6 +143,7 @@ struct ExperimentOptions {
   RobotOptions robot;
   LearnerOptions learner;
   EvalOptions eval;
+  SearchOptions search;
   OutputOptions output;
 
   /// R: the radius of the greedy search, the distance of one learning step.

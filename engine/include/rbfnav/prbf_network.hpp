@@ -15,6 +15,10 @@
 //
 // Thread safety: const members may run concurrently, each thread with its own
 // EvalWorkspace; set_y() needs exclusive access.
+//
+// Accuracy of value(): the truncation bound above plus the float kernel's
+// rounding (kernels/gaussian_sums.hpp), about 1e-6 * max |y| with the
+// default widths; value_truncated_f64() has the truncation error alone.
 #pragma once
 
 #include <cstdint>
@@ -27,24 +31,30 @@
 
 namespace rbfnav {
 
-/// The shared, immutable part of a network.
+/// The shared, immutable part of a network: the centres, the spatial index
+/// over them, the two widths and the truncation radius.
 class NetworkStructure {
  public:
   /// sigma_negative, sigma_positive: widths (map units, > 0) of neurons with
-  /// y <= 0 and y > 0; tolerance: the relative truncation error eps.
+  /// y <= 0 and y > 0; tolerance: the relative truncation error eps; index:
+  /// IndexKind::Lattice needs a lattice layout (it has one here).
   NetworkStructure(NeuronLayout layout, double sigma_negative, double sigma_positive,
-                   double tolerance);
+                   double tolerance, IndexKind index = IndexKind::Lattice);
 
   const NeuronLayout& layout() const { return layout_; }
   const SpatialIndex& index() const { return *index_; }
+  IndexKind index_kind() const { return index_kind_; }
   double w_negative() const { return w_negative_; }
   double w_positive() const { return w_positive_; }
   double tolerance() const { return tolerance_; }
   /// The radius (map units) beyond which neurons are left out of the sums.
   double cutoff() const { return cutoff_; }
+  /// Bytes held: centres plus index (the part every run on the map shares).
+  std::size_t memory_bytes() const;
 
  private:
   NeuronLayout layout_;
+  IndexKind index_kind_;
   std::unique_ptr<SpatialIndex> index_;
   double w_negative_;
   double w_positive_;
@@ -52,18 +62,45 @@ class NetworkStructure {
   double cutoff_;
 };
 
+/// Neurons gathered around an origin, laid out as the float kernels take
+/// them: coordinates relative to the origin (so float keeps them exact to
+/// about 1e-6 map units), widths and values.
+struct Neighbourhood {
+  std::uint64_t network_id = 0;       ///< the PrbfNetwork it was gathered from (0: none)
+  Vec2 origin;
+  double radius = 0.0;                ///< every neuron within it of origin
+  std::uint64_t version = 0;          ///< the network's version when y and w were copied
+  std::vector<std::uint32_t> index;   ///< neuron indices
+  std::vector<float> cx, cy, w, y;    ///< SoA, index.size() each
+  std::size_t size() const { return index.size(); }
+};
+
 /// Scratch space for evaluations; reuse one per thread to avoid allocation.
 struct EvalWorkspace {
   std::vector<Neighbour> hits;
-  std::vector<std::uint32_t> index;   ///< the support of the last gather
-  std::vector<double> cx, cy, w, y;   ///< its SoA copy, as the kernels take it
-  std::vector<double> phi;            ///< normalized weights, from support()
+  Neighbourhood near;          ///< value() and support(): the cutoff ball of one point
+  std::vector<std::uint32_t> index;  ///< support(): the neurons ...
+  std::vector<double> phi;           ///< ... and their normalized weights
+  std::vector<float> g;
+  Neighbourhood search;        ///< CandidateSearch: the shared gather, kept as a cache
+  std::vector<float> qx, qy;   ///< CandidateSearch: admissible candidates, local coordinates
+  std::vector<double> num, den;
+  std::vector<int> candidate;
 };
 
 class PrbfNetwork {
  public:
   /// y: one initial value per neuron of structure->layout().
   PrbfNetwork(std::shared_ptr<const NetworkStructure> structure, std::vector<double> y);
+  /// A copy is a distinct network: it gets its own id, so gathers of the
+  /// original are never mistaken for its own.
+  PrbfNetwork(const PrbfNetwork& other);
+  PrbfNetwork& operator=(const PrbfNetwork& other);
+  PrbfNetwork(PrbfNetwork&&) noexcept = default;
+  PrbfNetwork& operator=(PrbfNetwork&&) noexcept = default;
+
+  /// Unique among the networks of this process.
+  std::uint64_t id() const { return id_; }
 
   const NetworkStructure& structure() const { return *structure_; }
   const std::shared_ptr<const NetworkStructure>& shared_structure() const { return structure_; }
@@ -71,31 +108,47 @@ class PrbfNetwork {
 
   double y(std::size_t i) const { return y_[i]; }
   std::span<const double> ys() const { return y_; }
-  /// The width w_p currently in use (it follows the sign of y_p).
-  double w(std::size_t i) const { return w_[i]; }
-  /// Sets y_p, and w_p from its sign.
-  void set_y(std::size_t i, double value);
+  /// The width w_p in use: it follows the sign of y_p.
+  double w(std::size_t i) const {
+    return y_[i] > 0.0 ? structure_->w_positive() : structure_->w_negative();
+  }
+  /// Sets y_p (and so w_p); bumps version().
+  void set_y(std::size_t i, double value) {
+    y_[i] = value;
+    ++version_;
+  }
+  /// Changes with every set_y: gathered copies of y older than it are stale.
+  std::uint64_t version() const { return version_; }
   double max_abs_y() const;
+  /// Bytes of this run's own state (the y values).
+  std::size_t memory_bytes() const { return y_.size() * sizeof(double); }
 
-  /// V(x), truncated to the neurons within cutoff(). If none is (x far
-  /// outside the bounds), the y of the nearest neuron.
+  /// V(x), truncated to the neurons within cutoff(), float SIMD kernel. If
+  /// no neuron is that close (x far outside the bounds), the y of the nearest.
   double value(Vec2 x, EvalWorkspace& ws) const;
   /// V at many points: out[i] = value(xs[i]).
   void values(std::span<const Vec2> xs, std::span<double> out, EvalWorkspace& ws) const;
-  /// V(x) summed over every neuron: the reference for value().
+  /// V(x) truncated as value(), but summed in double (scalar): isolates the
+  /// truncation error from the float rounding.
+  double value_truncated_f64(Vec2 x, EvalWorkspace& ws) const;
+  /// V(x) summed over every neuron in double: the reference for both.
   double value_dense(Vec2 x) const;
   /// The index of the neuron nearest to x.
   std::uint32_t nearest(Vec2 x) const { return structure_->index().nearest(x); }
-  /// Gathers the truncated support of x into ws.index, with the normalized
-  /// weights phi_p = g_p / sum g in ws.phi (the gradient of V in y); returns V(x).
+  /// The truncated support of x into ws.index, with the normalized weights
+  /// phi_p = g_p / sum g in ws.phi (the gradient of V in y); returns V(x).
   double support(Vec2 x, EvalWorkspace& ws) const;
 
- private:
-  void gather(Vec2 x, EvalWorkspace& ws) const;
+  /// Gathers every neuron within `radius` of `origin` into nb.
+  void gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const;
+  /// Recopies nb's y and w from the current values (after set_y calls).
+  void refresh(Neighbourhood& nb) const;
 
+ private:
   std::shared_ptr<const NetworkStructure> structure_;
   std::vector<double> y_;
-  std::vector<double> w_;
+  std::uint64_t version_ = 0;
+  std::uint64_t id_;
 };
 
 /// Paper eq. 6: y_p = peak * exp(-|x_p - target|^2 / (2 sigma_target^2)).

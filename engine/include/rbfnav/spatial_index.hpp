@@ -4,6 +4,7 @@
 // Thread safety: queries are const and safe to call concurrently.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -28,9 +29,23 @@ class SpatialIndex {
   virtual void radius_query(Vec2 p, double radius_sq, std::vector<Neighbour>& out) const = 0;
   /// The index of the centre nearest to p (ties: any one of them).
   virtual std::uint32_t nearest(Vec2 p) const = 0;
+  /// Bytes the index holds beyond the layout it refers to.
+  virtual std::size_t memory_bytes() const = 0;
 };
 
 /// A nanoflann KD-tree over any layout. The layout must outlive the index.
+/// Memory: about 4 bytes per centre plus one node per 16.
 std::unique_ptr<SpatialIndex> make_kdtree_index(const NeuronLayout& layout);
+
+/// Index arithmetic over a lattice layout (NeuronLayout::lattice_with_target):
+/// no memory of its own; neighbours in row-major order, then the target
+/// neuron. The layout must outlive the index.
+std::unique_ptr<SpatialIndex> make_lattice_index(const NeuronLayout& layout);
+
+/// Which SpatialIndex a network uses.
+enum class IndexKind {
+  KdTree,   ///< nanoflann: any set of centres
+  Lattice,  ///< index arithmetic: lattice layouts only
+};
 
 }  // namespace rbfnav

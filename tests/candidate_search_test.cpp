@@ -1,0 +1,94 @@
+// The greedy search's fast paths (one shared gather, the cache, TBB) against
+// the per-candidate path: the same chosen direction, except on near-ties
+// within the float rounding, which must be rare.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "rbfnav/candidate_search.hpp"
+#include "rbfnav/learner.hpp"
+#include "rbfnav/rng.hpp"
+#include "rbfnav/text_map.hpp"
+
+namespace rbfnav {
+namespace {
+
+MapSpec env(const char* name) {
+  return load_text_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/" + name + ".map");
+}
+
+// A learned network to search on (values of every shape, both signs).
+PrbfNetwork trained(const MapSpec& map, const ExperimentOptions& o, int epochs) {
+  Learner l(map, make_network_structure(map, o), o);
+  for (int e = 0; e < epochs; ++e) l.run_epoch();
+  return l.network();
+}
+
+TEST(CandidateSearch, FastPathsChooseAsPerCandidate) {
+  for (const char* name : {"env1", "env3"}) {
+    const MapSpec map = env(name);
+    for (const char* preset : {"default", "paper"}) {
+      ExperimentOptions o = preset_options(preset);
+      const PrbfNetwork net = trained(map, o, 20);
+      SearchOptions per;
+      per.shared_gather = false;
+      SearchOptions shared;
+      shared.cache_margin = 0.0;
+      SearchOptions cached;  // default: shared + cache
+      SearchOptions parallel;  // shared, no cache, threads at every search
+      parallel.cache_margin = 0.0;
+      parallel.parallel_threshold = 1;
+      const CandidateSearch a(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, per);
+      const CandidateSearch b(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, shared);
+      const CandidateSearch c(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, cached);
+      const CandidateSearch d(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, parallel);
+      EvalWorkspace wa, wb, wc, wd;
+      Rng rng(8);
+      int compared = 0, near_ties = 0;
+      Vec2 pos = map.world->sample_free(rng, 0.2, map.target, 0.0);
+      for (int q = 0; q < 400; ++q) {
+        // A walk, so the cache is both hit and missed.
+        const Vec2 next = pos + rng.uniform(0.0, 0.8) * direction(rng.uniform(0, 6.3));
+        pos = map.world->blocked(next) ? map.world->sample_free(rng, 0.2, map.target, 0.0) : next;
+        const CandidateChoice ca = a.choose(net, *map.world, pos, wa);
+        const CandidateChoice cb = b.choose(net, *map.world, pos, wb);
+        const CandidateChoice cc = c.choose(net, *map.world, pos, wc);
+        const CandidateChoice cd = d.choose(net, *map.world, pos, wd);
+        ASSERT_EQ(ca.found, cb.found);
+        if (!ca.found) continue;
+        ++compared;
+        // Threads change nothing: the same bits as the serial shared gather.
+        EXPECT_EQ(cb.value, cd.value);
+        EXPECT_EQ(cb.candidate, cd.candidate);
+        // Per candidate, shared and cached gathers sum over nested supersets
+        // of each cutoff ball: the same choice up to rounding on near-ties.
+        for (const CandidateChoice* other : {&cb, &cc}) {
+          EXPECT_NEAR(ca.value, other->value, 1e-4 * net.max_abs_y());
+          if (ca.candidate != other->candidate) {
+            const double v_other = net.value(ca.point, wa);
+            EXPECT_NEAR(v_other, other->value, 1e-4 * net.max_abs_y()) << name << " " << preset;
+            ++near_ties;
+          }
+        }
+      }
+      EXPECT_GT(compared, 300);
+      EXPECT_LE(near_ties, 2 * compared / 50) << name << " " << preset;
+    }
+  }
+}
+
+TEST(CandidateSearch, ThreadCountDoesNotChangeARun) {
+  const MapSpec map = env("env2");
+  ExperimentOptions o = preset_options("default");
+  o.search.parallel_threshold = 1;  // parallel at every search
+  std::vector<double> ys[2];
+  for (int t : {1, 2}) {
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, t);
+    Learner l(map, make_network_structure(map, o), o);
+    for (int e = 0; e < 5; ++e) l.run_epoch();
+    ys[t - 1].assign(l.network().ys().begin(), l.network().ys().end());
+  }
+  EXPECT_EQ(ys[0], ys[1]);
+}
+
+}  // namespace
+}  // namespace rbfnav
