@@ -148,8 +148,8 @@ TEST_F(SimdTargets, EveryTargetMatchesTheScalarReference) {
       const GaussianSums ref = gaussian_sums_f32_scalar(qx, qy, n, a.cx.data(), a.cy.data(), a.w.data(), a.y.data());
       const GaussianSums s = gaussian_sums_f32(qx, qy, n, a.cx.data(), a.cy.data(), a.w.data(), a.y.data());
       const Bound b = f32_bound(qx, qy, a, 4);
-      EXPECT_NEAR(s.den, ref.den, b.den + 2e-38 * n);
-      EXPECT_NEAR(s.num, ref.num, b.num + 500e-38 * n);
+      EXPECT_NEAR(s.den, ref.den, b.den + 5e-38 * n);
+      EXPECT_NEAR(s.num, ref.num, b.num + 1250e-38 * n);
       if (n == 0) {
         EXPECT_EQ(s.den, 0.0);
       }
@@ -157,11 +157,11 @@ TEST_F(SimdTargets, EveryTargetMatchesTheScalarReference) {
       std::vector<float> g(n), g_ref(n);
       const double sum = gaussian_terms_f32(qx, qy, n, a.cx.data(), a.cy.data(), a.w.data(), g.data());
       const double sum_ref = gaussian_terms_f32_scalar(qx, qy, n, a.cx.data(), a.cy.data(), a.w.data(), g_ref.data());
-      EXPECT_NEAR(sum, sum_ref, b.den + 2e-38 * n);
+      EXPECT_NEAR(sum, sum_ref, b.den + 5e-38 * n);
       for (std::size_t i = 0; i < n; ++i) {
         const double dx = qx - a.cx[i], dy = qy - a.cy[i];
         const double e = a.w[i] * (dx * dx + dy * dy);
-        EXPECT_NEAR(g[i], g_ref[i], g_ref[i] * (2 * e + 4) * 0x1.0p-23 + 2e-38) << "i=" << i;
+        EXPECT_NEAR(g[i], g_ref[i], g_ref[i] * (2 * e + 4) * 0x1.0p-23 + 5e-38) << "i=" << i;
       }
 
       // Batched: k queries, odd and even k, each as the single kernel gives it.
@@ -182,8 +182,8 @@ TEST_F(SimdTargets, EveryTargetMatchesTheScalarReference) {
           EXPECT_EQ(num[j], one.num) << "k=" << k << " j=" << j;
           EXPECT_EQ(den[j], one.den) << "k=" << k << " j=" << j;
           const Bound bj = f32_bound(bx[j], by[j], a, 4);
-          EXPECT_NEAR(den[j], den_ref[j], bj.den + 2e-38 * n) << "k=" << k << " j=" << j;
-          EXPECT_NEAR(num[j], num_ref[j], bj.num + 500e-38 * n) << "k=" << k << " j=" << j;
+          EXPECT_NEAR(den[j], den_ref[j], bj.den + 5e-38 * n) << "k=" << k << " j=" << j;
+          EXPECT_NEAR(num[j], num_ref[j], bj.num + 1250e-38 * n) << "k=" << k << " j=" << j;
         }
       }
     }
@@ -199,7 +199,7 @@ TEST_F(SimdTargets, FarTermsFlushToZeroAndExactCasesAreExact) {
     const GaussianSums s = gaussian_sums_f32(0, 0, 40, zero.data(), zero.data(), w.data(), y.data());
     EXPECT_EQ(s.den, 40.0);
     EXPECT_EQ(s.num, 120.0);
-    // Exponent -100: below the flush threshold, contributes exactly 0.
+    // Exponent -100: below the flush threshold (-86), contributes exactly 0.
     const float far = 10.0f, one = 1.0f, yy = 1.0f;
     EXPECT_EQ(gaussian_sums_f32(0, 0, 1, &far, &zero[0], &one, &yy).den, 0.0);
   }

@@ -110,5 +110,23 @@ TEST(Learner, DefaultPresetLearnsEnv1In50Epochs) {
   }
 }
 
+// Accumulating traces grow to 1 / (1 - gamma lambda) where the robot
+// circles; with eta 0.5 the updates then overshoot and V diverged (to 1e9 on
+// env3, seed 2, in one measured run). The default's replacing traces keep an
+// update's change of V within eta * delta: V stays bounded by the values of
+// straight paths, V_T = r_p / (1 - gamma), and the policy keeps working.
+TEST(Learner, DefaultPresetStaysBoundedOnEnv3) {
+  const MapSpec map = shipped("env3");
+  for (std::uint64_t seed : {1, 2, 3}) {
+    ExperimentOptions o = preset_options("default");
+    o.seed = seed;
+    Learner learner(map, make_network_structure(map, o), o);
+    for (int e = 0; e < 500; ++e) learner.run_epoch();
+    const double v_t = o.learner.reward_target / (1 - o.learner.gamma);
+    EXPECT_LE(learner.network().max_abs_y(), 1.5 * v_t) << "seed " << seed;
+    EXPECT_GE(evaluate(learner.network(), map, o, 1000).success_rate, 0.9) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace rbfnav

@@ -90,9 +90,8 @@ TEST(PrbfNetwork, SupportWeightsAreNormalizedAndGiveV) {
 
 TEST(Truncation, TailBoundHoldsOnALattice) {
   // Sum the tail of a large lattice by brute force from points in one cell.
-  // The bound must hold, and be no looser than its construction allows: it
-  // shifts the integral by 2a = sqrt(2) h (and adds the extra neuron), so the
-  // radius at which the bound falls to the true tail is within 2 h of r.
+  // The bound must hold, and be tight: the radius at which the bound falls to
+  // the true tail is within h of r.
   const double h = 1.0;
   for (double s : {0.5, 1.0, 1.7}) {
     for (double r : {3.0, 5.0, 8.0}) {
@@ -109,16 +108,39 @@ TEST(Truncation, TailBoundHoldsOnALattice) {
         worst = std::max(worst, tail);
       }
       EXPECT_LE(worst, lattice_tail_bound(r, h, s)) << "s=" << s << " r=" << r;
-      EXPECT_LE(lattice_tail_bound(r + 2 * h, h, s), worst) << "s=" << s << " r=" << r;
+      EXPECT_LE(lattice_tail_bound(r + h, h, s), worst) << "s=" << s << " r=" << r;
     }
   }
-  EXPECT_DOUBLE_EQ(lattice_min_denominator(1.0, 0.5), std::exp(-1.0));
+}
+
+TEST(Truncation, MinDenominatorHoldsOnALattice) {
+  // The smallest denominator over many points of a cell, by brute force with
+  // the narrowest width everywhere: at least the bound, and not far above it.
+  for (double s : {0.3, 0.5, 1.0}) {
+    const double w = 1 / (2 * s * s);
+    double lowest = INFINITY;
+    for (int a = 0; a <= 50; ++a)
+      for (int b = 0; b <= 50; ++b) {
+        const Vec2 x{a / 50.0, b / 50.0};
+        double d = 0;
+        for (int i = -8; i <= 8; ++i)
+          for (int j = -8; j <= 8; ++j) d += std::exp(-w * norm_sq(Vec2{double(i), double(j)} - x));
+        lowest = std::min(lowest, d);
+      }
+    for (int ring : {1, 2}) {
+      const double bound = lattice_min_denominator(1.0, s, ring);
+      EXPECT_LE(bound, lowest) << "s=" << s << " ring " << ring;
+      EXPECT_GE(bound, std::exp(-1 / (4 * s * s))) << "s=" << s;  // never below one neuron's
+    }
+    EXPECT_GE(lattice_min_denominator(1.0, s, 2), 0.75 * lowest) << "s=" << s;
+  }
 }
 
 TEST(Truncation, CutoffIsTheSmallestRadiusMeetingTheTolerance) {
   for (double eps : {1e-3, 1e-6, 1e-9}) {
     const double r = cutoff_for_tolerance(eps, 1.0, 0.5, 1.0);
-    const double d_min = lattice_min_denominator(1.0, 0.5);
+    ASSERT_GE(r, 2 * std::sqrt(2.0));  // so the 4 x 4 block's denominator bound applies
+    const double d_min = lattice_min_denominator(1.0, 0.5, 2);
     EXPECT_LE(2 * lattice_tail_bound(r, 1.0, 1.0) / d_min, eps);
     EXPECT_GT(2 * lattice_tail_bound(r - 0.01, 1.0, 1.0) / d_min, eps);
   }

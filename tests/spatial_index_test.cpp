@@ -46,6 +46,14 @@ TEST_P(BothIndexes, MatchLinearScan) {
     }
     std::sort(got_ids.begin(), got_ids.end());
     EXPECT_EQ(got_ids, want) << "query " << p.x << "," << p.y << " r " << r;
+    // The spans cover the same centres, each once.
+    std::vector<IndexSpan> spans;
+    index->radius_spans(p, r * r, spans);
+    std::vector<std::uint32_t> from_spans;
+    for (const IndexSpan& s : spans)
+      for (std::uint32_t i = s.first; i < s.first + s.count; ++i) from_spans.push_back(i);
+    std::sort(from_spans.begin(), from_spans.end());
+    EXPECT_EQ(from_spans, want) << "spans, query " << p.x << "," << p.y << " r " << r;
     EXPECT_DOUBLE_EQ(norm_sq(l.centre(index->nearest(p)) - p), norm_sq(l.centre(best) - p));
   }
   // Exactly on lattice points and on the circle's edge.

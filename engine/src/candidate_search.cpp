@@ -54,13 +54,16 @@ void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWork
 }
 
 CandidateChoice CandidateSearch::choose(const PrbfNetwork& net, const World& world, Vec2 pos,
-                                        EvalWorkspace& ws) const {
+                                        EvalWorkspace& ws, double clearance_hint) const {
   const Box bounds = world.bounds();
+  const bool all_clear = clearance_hint > radius_ * (1.0 + 1e-9);
   ws.candidate.clear();
   for (std::size_t i = 0; i < directions_.size(); ++i) {
-    const Vec2 c = pos + radius_ * directions_[i];
-    if (!bounds.contains(c)) continue;
-    if (reachable_only_ && !world.segment_free(pos, c)) continue;
+    if (!all_clear) {
+      const Vec2 c = pos + radius_ * directions_[i];
+      if (!bounds.contains(c)) continue;
+      if (reachable_only_ && !world.segment_free(pos, c)) continue;
+    }
     ws.candidate.push_back(static_cast<int>(i));
   }
   CandidateChoice best;

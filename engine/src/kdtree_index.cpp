@@ -43,6 +43,13 @@ class KdTreeIndex final : public SpatialIndex {
     for (std::size_t i = 0; i < hits.size(); ++i) out[i] = {hits[i].first, hits[i].second};
   }
 
+  void radius_spans(Vec2 p, double radius_sq, std::vector<IndexSpan>& out) const override {
+    thread_local std::vector<Neighbour> hits;
+    radius_query(p, radius_sq, hits);
+    out.resize(hits.size());
+    for (std::size_t i = 0; i < hits.size(); ++i) out[i] = {hits[i].index, 1};
+  }
+
   std::uint32_t nearest(Vec2 p) const override {
     std::uint32_t index = 0;
     double dist_sq = 0.0;

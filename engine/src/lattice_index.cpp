@@ -42,6 +42,26 @@ class LatticeIndex final : public SpatialIndex {
     if (dt <= radius_sq) out.push_back({t, dt});
   }
 
+  void radius_spans(Vec2 p, double radius_sq, std::vector<IndexSpan>& out) const override {
+    out.clear();
+    const double h = lat_.spacing;
+    const double r = std::sqrt(radius_sq);
+    const long ny = lat_.ny, nx = lat_.nx;
+    const long j0 = std::max(0L, static_cast<long>(std::ceil((p.y - r - lat_.origin.y) / h)));
+    const long j1 = std::min(ny - 1, static_cast<long>(std::floor((p.y + r - lat_.origin.y) / h)));
+    const double slack = 1e-9 * h;  // rounding may only add centres, never drop one
+    for (long j = j0; j <= j1; ++j) {
+      const double dy = lat_.origin.y + j * h - p.y;
+      const double half = std::sqrt(std::max(0.0, radius_sq - dy * dy)) + slack;
+      const long i0 = std::max(0L, static_cast<long>(std::ceil((p.x - half - lat_.origin.x) / h)));
+      const long i1 = std::min(nx - 1, static_cast<long>(std::floor((p.x + half - lat_.origin.x) / h)));
+      if (i1 >= i0)
+        out.push_back({static_cast<std::uint32_t>(j * nx + i0), static_cast<std::uint32_t>(i1 - i0 + 1)});
+    }
+    const std::uint32_t t = layout_.target_index();
+    if (norm_sq(layout_.centre(t) - p) <= radius_sq) out.push_back({t, 1});
+  }
+
   std::uint32_t nearest(Vec2 p) const override {
     const double h = lat_.spacing;
     const long i = std::clamp(std::lround((p.x - lat_.origin.x) / h), 0L, static_cast<long>(lat_.nx) - 1);

@@ -62,7 +62,8 @@ class Episode {
     pos_ = start;
     stats_.start = start;
     stats_.straight_line = distance(start, target_);
-    stats_.min_clearance = world_.clearance(start);
+    track_clearance_ = !learn_;
+    stats_.min_clearance = track_clearance_ ? world_.clearance(start) : 0.0;
     anchor_ = start;
     record();
     if (distance(pos_, target_) <= o_.robot.target_radius) {
@@ -75,18 +76,21 @@ class Episode {
            stats_.path_length < limits.max_path_length) {
       ++stats_.simulation_steps;
       // Obstacle reflex, checked every simulation step: stop, turn 135
-      // degrees left or right at random, then go straight.
-      if (!world_.segment_free(pos_, pos_ + r.sensor_range * direction(heading_))) {
-        heading_ += rng_.coin() ? turn_ : -turn_;
+      // degrees left or right at random, then go straight. (Skipped where
+      // the clearance bound proves the way ahead free: same outcome.)
+      if (clearance_at_least(r.sensor_range) < r.sensor_range + kMargin &&
+          !world_.segment_free(pos_, pos_ + r.sensor_range * dir_)) {
+        set_heading(heading_ + (rng_.coin() ? turn_ : -turn_));
         straight_left_ = r.reflex_straight_steps;
         ++stats_.reflexes;
         reflex_since_learning_ = true;
         record();
         continue;
       }
-      pos_ = pos_ + r.speed * direction(heading_);
+      pos_ = pos_ + r.speed * dir_;
+      free_lb_ -= r.speed;
       stats_.path_length += r.speed;
-      stats_.min_clearance = std::min(stats_.min_clearance, world_.clearance(pos_));
+      if (track_clearance_) stats_.min_clearance = std::min(stats_.min_clearance, world_.clearance(pos_));
       if (distance(pos_, target_) <= r.target_radius) {
         stats_.reached = true;
         if (previous_) td_update(o_.learner.reward_target, net_.value(pos_, ws_));
@@ -113,20 +117,37 @@ class Episode {
     double chosen_value;  // V of the candidate chosen at pos
   };
 
+  // Rounding slack of the clearance bound (map units).
+  static constexpr double kMargin = 1e-9;
+
   void record() {
     if (trajectory_) trajectory_->push_back(pos_);
+  }
+
+  void set_heading(double h) {
+    heading_ = h;
+    dir_ = direction(h);
+  }
+
+  // free_lb_ is a lower bound on the clearance at pos_ (the exact clearance
+  // where it was last computed, minus the distance moved since). Returns it,
+  // recomputed exactly first if it is below `need`.
+  double clearance_at_least(double need) {
+    if (free_lb_ < need + kMargin) free_lb_ = world_.clearance(pos_);
+    return free_lb_;
   }
 
   // first: a fresh start of the greedy chain (epoch start, end of an escape):
   // choose a direction, no TD update.
   void learning_step(bool first) {
     steps_since_learning_ = 0;
-    const CandidateChoice choice = search_.choose(net_, world_, pos_, ws_);
+    const CandidateChoice choice =
+        search_.choose(net_, world_, pos_, ws_, clearance_at_least(search_.radius()));
     if (!first) {
       ++stats_.learning_steps;
       if (previous_) {
         const bool near_obstacle =
-            reflex_since_learning_ || world_.clearance(pos_) < o_.robot.reward_radius;
+            reflex_since_learning_ || clearance_at_least(o_.robot.reward_radius) < o_.robot.reward_radius;
         const double r = near_obstacle ? o_.learner.reward_obstacle : 0.0;
         const double v_next = o_.learner.bootstrap == BootstrapRule::Position
                                   ? net_.value(pos_, ws_)
@@ -135,13 +156,13 @@ class Episode {
       }
     }
     reflex_since_learning_ = false;
-    if (choice.found) heading_ = choice.heading;
+    if (choice.found) set_heading(choice.heading);
     previous_ = Previous{pos_, learn_ ? net_.nearest(pos_) : 0u, choice.value};
     record();
     if (!first && stats_.learning_steps % o_.learner.stuck_check_interval == 0) {
       // Stuck detector: moved too little since the last check -> escape.
       if (distance(pos_, anchor_) < o_.learner.stuck_threshold && o_.learner.escape_steps > 0) {
-        heading_ = rng_.uniform(0.0, 2.0 * std::numbers::pi);
+        set_heading(rng_.uniform(0.0, 2.0 * std::numbers::pi));
         escape_left_ = o_.learner.escape_steps;
         ++stats_.escapes;
         previous_.reset();
@@ -171,6 +192,9 @@ class Episode {
   EpisodeStats stats_;
   Vec2 pos_;
   double heading_ = 0.0;
+  Vec2 dir_{1.0, 0.0};     // direction(heading_)
+  double free_lb_ = 0.0;   // lower bound on the clearance at pos_
+  bool track_clearance_ = false;
   Vec2 anchor_;
   std::optional<Previous> previous_;
   int steps_since_learning_ = 0;

@@ -58,22 +58,33 @@ double PrbfNetwork::max_abs_y() const {
 }
 
 void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
-  structure_->index().radius_query(origin, radius * radius, ws.hits);
-  const std::size_t n = ws.hits.size();
+  structure_->index().radius_spans(origin, radius * radius, ws.spans);
+  std::size_t n = 0;
+  for (const IndexSpan& s : ws.spans) n += s.count;
   nb.network_id = id_;
   nb.origin = origin;
   nb.radius = radius;
   nb.index.resize(n);
   nb.cx.resize(n);
   nb.cy.resize(n);
-  const NeuronLayout& layout = structure_->layout();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = ws.hits[k].index;
-    nb.index[k] = i;
-    nb.cx[k] = static_cast<float>(layout.cx()[i] - origin.x);
-    nb.cy[k] = static_cast<float>(layout.cy()[i] - origin.y);
+  nb.w.resize(n);
+  nb.y.resize(n);
+  const double* cx = structure_->layout().cx();
+  const double* cy = structure_->layout().cy();
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  std::size_t k = 0;
+  for (const IndexSpan& s : ws.spans) {
+    for (std::uint32_t i = s.first, end = s.first + s.count; i < end; ++i, ++k) {
+      nb.index[k] = i;
+      nb.cx[k] = static_cast<float>(cx[i] - origin.x);
+      nb.cy[k] = static_cast<float>(cy[i] - origin.y);
+      const double v = y_[i];
+      nb.y[k] = static_cast<float>(v);
+      nb.w[k] = v > 0.0 ? wp : wn;
+    }
   }
-  refresh(nb);
+  nb.version = version_;
 }
 
 void PrbfNetwork::refresh(Neighbourhood& nb) const {

@@ -23,15 +23,30 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     return delta;
   }
   const double decay = o_.gamma * o_.lambda;
-  for (auto it = traces_.begin(); it != traces_.end();) {
-    it->second *= decay;
-    it = std::abs(it->second) < o_.trace_threshold ? traces_.erase(it) : std::next(it);
+  const double threshold = o_.trace_threshold;
+  features_.clear();
+  for (std::size_t k = 0; k < ws.index.size(); ++k)
+    if (std::abs(ws.phi[k]) >= threshold) features_.emplace_back(ws.index[k], ws.phi[k]);
+  if (!std::is_sorted(features_.begin(), features_.end()))
+    std::sort(features_.begin(), features_.end());  // a KD-tree support comes unsorted
+  // Merge decayed traces with the features, dropping what falls below the
+  // threshold, then move every traced neuron.
+  merged_.clear();
+  auto f = features_.begin();
+  const bool accumulate = o_.traces == TraceRule::Accumulating;
+  for (const Trace& t : traces_) {
+    for (; f != features_.end() && f->first < t.first; ++f) merged_.push_back(*f);
+    double e = t.second * decay;
+    if (f != features_.end() && f->first == t.first) {
+      e = accumulate ? e + f->second : std::max(e, f->second);
+      ++f;
+    }
+    if (std::abs(e) >= threshold) merged_.emplace_back(t.first, e);
   }
-  for (std::size_t k = 0; k < ws.index.size(); ++k) {
-    double& e = traces_[ws.index[k]];
-    e = o_.traces == TraceRule::Accumulating ? e + ws.phi[k] : std::max(e, ws.phi[k]);
-  }
-  for (const auto& [i, e] : traces_) net.set_y(i, net.y(i) + o_.eta * delta * e);
+  merged_.insert(merged_.end(), f, features_.end());
+  std::swap(traces_, merged_);
+  const double step = o_.eta * delta;
+  for (const Trace& t : traces_) net.set_y(t.first, net.y(t.first) + step * t.second);
   return delta;
 }
 

@@ -41,8 +41,11 @@ class CandidateSearch {
 
   /// The admissible candidate of largest V; ties go to the lowest angle.
   /// Candidates outside the world's bounds are never admissible.
+  /// clearance_hint: a known lower bound on world.clearance(pos); where it
+  /// exceeds the radius every candidate is reachable and inside the bounds,
+  /// and the geometric tests are skipped (same result).
   CandidateChoice choose(const PrbfNetwork& net, const World& world, Vec2 pos,
-                         EvalWorkspace& ws) const;
+                         EvalWorkspace& ws, double clearance_hint = 0.0) const;
 
   const std::vector<Vec2>& directions() const { return directions_; }
   double radius() const { return radius_; }

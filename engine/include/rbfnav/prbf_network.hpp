@@ -78,6 +78,7 @@ struct Neighbourhood {
 /// Scratch space for evaluations; reuse one per thread to avoid allocation.
 struct EvalWorkspace {
   std::vector<Neighbour> hits;
+  std::vector<IndexSpan> spans;
   Neighbourhood near;          ///< value() and support(): the cutoff ball of one point
   std::vector<std::uint32_t> index;  ///< support(): the neurons ...
   std::vector<double> phi;           ///< ... and their normalized weights

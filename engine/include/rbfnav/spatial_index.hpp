@@ -21,9 +21,20 @@ struct Neighbour {
   double dist_sq;
 };
 
+/// A run of consecutive centre indices [first, first + count).
+struct IndexSpan {
+  std::uint32_t first;
+  std::uint32_t count;
+};
+
 class SpatialIndex {
  public:
   virtual ~SpatialIndex() = default;
+  /// Every centre within sqrt(radius_sq) of p as runs of consecutive
+  /// indices, in no particular order; may include centres up to 1e-9
+  /// spacing beyond the radius. Clears `out` first. The gathers use this:
+  /// a lattice returns one run per row.
+  virtual void radius_spans(Vec2 p, double radius_sq, std::vector<IndexSpan>& out) const = 0;
   /// Every centre c with |c - p|^2 <= radius_sq, in no particular order.
   /// Clears `out` first.
   virtual void radius_query(Vec2 p, double radius_sq, std::vector<Neighbour>& out) const = 0;

@@ -8,11 +8,17 @@
 // With lambda > 0 the features (one-hot of the nearest neuron, or phi) feed
 // sparse eligibility traces e <- gamma lambda e + features (accumulating) or
 // max(gamma lambda e, features) (replacing); entries below trace_threshold
-// are dropped; every traced neuron moves by eta * delta * e_p.
+// are dropped, after the decay and before entering (a feature that small
+// would be dropped at the next step anyway); every traced neuron moves by
+// eta * delta * e_p.
+//
+// The traces are a vector sorted by neuron index, merged with the (sorted)
+// features each step: linear, no hashing, no allocation once warm.
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
@@ -36,9 +42,11 @@ class TdUpdate {
   std::size_t live_traces() const { return traces_.size(); }
 
  private:
+  using Trace = std::pair<std::uint32_t, double>;  // neuron, e
   const LearnerOptions& o_;
-  // neuron -> trace; iteration order never matters (each y_p moves by its own e_p)
-  std::unordered_map<std::uint32_t, double> traces_;
+  std::vector<Trace> traces_;   // sorted by neuron
+  std::vector<Trace> merged_;   // the next traces_, swapped in
+  std::vector<Trace> features_; // this step's, sorted
 };
 
 }  // namespace rbfnav

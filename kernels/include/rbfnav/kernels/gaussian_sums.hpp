@@ -17,13 +17,13 @@
 //  - float (the hot path): a SIMD version chosen at run time for the CPU
 //    (Google Highway: AVX-512, AVX2, SSE4, SSSE3, ...), and its scalar
 //    reference, which computes in double from the same float inputs. The
-//    SIMD version evaluates in float (the exponent e_i rounds about 3 times,
-//    Highway's Exp adds 1 ulp) and sums in float lanes, so against the
-//    reference
+//    SIMD version evaluates in float (the exponent e_i rounds about 3 times;
+//    exp is 2^n times a degree-6 polynomial, about 1 ulp) and sums in float
+//    lanes, so against the reference
 //        |den - den_ref| <= sum_i g_i (2 |e_i| + 4 + n / L) 2^-23,
 //    and the same for num with |y_i| g_i (L >= 4 lanes; tests check this
 //    bound for every compiled target over lengths around the vector widths).
-//    Exponents below -87 (g < 1.7e-38) flush the term to 0. Use local
+//    Exponents below -86 (g < 4.5e-38) flush the term to 0. Use local
 //    coordinates (centres relative to a nearby origin) so that |q - c| is
 //    not rounded away in float.
 #pragma once

@@ -1,0 +1,138 @@
+// The network's operations on a room of 10^6 neurons (bench_maps.hpp), the
+// default parameters: a spatial query (KD-tree against lattice arithmetic),
+// V(x) truncated against dense (the dense sum through the same SIMD kernel),
+// the greedy search (per candidate, one gather, cached, parallel with 2
+// threads), and learning epochs. Counters give per-item rates.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <vector>
+
+#include "bench_maps.hpp"
+#include "rbfnav/candidate_search.hpp"
+#include "rbfnav/kernels/gaussian_sums.hpp"
+#include "rbfnav/learner.hpp"
+#include "rbfnav/rng.hpp"
+
+namespace {
+
+using namespace rbfnav;
+
+constexpr long kNeurons = 1000000;
+
+struct Fixture {
+  MapSpec map = bench::room_map(kNeurons);
+  ExperimentOptions options = preset_options("default");
+  std::shared_ptr<const NetworkStructure> lattice, kdtree;
+  std::unique_ptr<PrbfNetwork> net;
+  std::vector<Vec2> random_points, walk;
+  Fixture() {
+    options.network.index = IndexKind::KdTree;
+    kdtree = make_network_structure(map, options);
+    options.network.index = IndexKind::Lattice;
+    lattice = make_network_structure(map, options);
+    net = std::make_unique<PrbfNetwork>(make_initial_network(lattice, map, options));
+    Rng rng(1);
+    const Box b = map.world->bounds();
+    for (int i = 0; i < 4096; ++i) random_points.push_back({rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)});
+    Vec2 p{0.1 * b.width(), 0.5 * b.height()};
+    for (int i = 0; i < 4096; ++i) {
+      const Vec2 q = p + options.search_radius() * direction(rng.uniform(-0.5, 0.5));
+      p = b.contains(q) && !map.world->blocked(q) ? q : Vec2{0.1 * b.width(), 0.5 * b.height()};
+      walk.push_back(p);
+    }
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_RadiusQuery(benchmark::State& state, bool lattice, bool along_walk) {
+  Fixture& f = fixture();
+  const SpatialIndex& index = (lattice ? f.lattice : f.kdtree)->index();
+  const auto& points = along_walk ? f.walk : f.random_points;
+  const double r = f.lattice->cutoff();
+  std::vector<Neighbour> out;
+  std::size_t i = 0, found = 0;
+  for (auto _ : state) {
+    index.radius_query(points[i++ % points.size()], r * r, out);
+    found += out.size();
+  }
+  state.counters["neighbours"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+}
+
+void BM_ValueTruncated(benchmark::State& state) {
+  Fixture& f = fixture();
+  EvalWorkspace ws;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(f.net->value(f.random_points[i++ % 4096], ws));
+}
+
+// The dense sum through the same float SIMD kernel: every neuron, laid out
+// once in local float coordinates (relative to the map's centre).
+void BM_ValueDenseSimd(benchmark::State& state) {
+  Fixture& f = fixture();
+  const NeuronLayout& l = f.lattice->layout();
+  const Box b = f.map.world->bounds();
+  const Vec2 c{0.5 * (b.lo.x + b.hi.x), 0.5 * (b.lo.y + b.hi.y)};
+  std::vector<float> cx(l.size()), cy(l.size()), w(l.size()), y(l.size());
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    cx[i] = static_cast<float>(l.cx()[i] - c.x);
+    cy[i] = static_cast<float>(l.cy()[i] - c.y);
+    w[i] = static_cast<float>(f.net->w(i));
+    y[i] = static_cast<float>(f.net->y(i));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Vec2 p = f.random_points[i++ % 4096] - c;
+    benchmark::DoNotOptimize(kernels::gaussian_sums_f32(static_cast<float>(p.x), static_cast<float>(p.y),
+                                                        l.size(), cx.data(), cy.data(), w.data(), y.data()));
+  }
+}
+
+void BM_GreedySearch(benchmark::State& state, SearchOptions so, int threads) {
+  Fixture& f = fixture();
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, threads);
+  const ExperimentOptions& o = f.options;
+  const CandidateSearch cs(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, so);
+  EvalWorkspace ws;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(cs.choose(*f.net, *f.map.world, f.walk[i++ % 4096], ws).value);
+}
+
+void BM_LearningEpochs(benchmark::State& state) {
+  Fixture& f = fixture();
+  Learner learner(f.map, f.lattice, f.options);
+  long steps = 0;
+  for (auto _ : state) steps += learner.run_epoch().learning_steps;
+  state.counters["learning_steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+const int kRegistered = [] {
+  benchmark::RegisterBenchmark("query/kdtree/random", BM_RadiusQuery, false, false);
+  benchmark::RegisterBenchmark("query/kdtree/walk", BM_RadiusQuery, false, true);
+  benchmark::RegisterBenchmark("query/lattice/random", BM_RadiusQuery, true, false);
+  benchmark::RegisterBenchmark("query/lattice/walk", BM_RadiusQuery, true, true);
+  benchmark::RegisterBenchmark("value/truncated", BM_ValueTruncated);
+  benchmark::RegisterBenchmark("value/dense_simd", BM_ValueDenseSimd)->Unit(benchmark::kMillisecond);
+  SearchOptions per;
+  per.shared_gather = false;
+  SearchOptions shared;
+  shared.cache_margin = 0.0;
+  SearchOptions cached;
+  SearchOptions parallel = shared;
+  parallel.parallel_threshold = 1;
+  benchmark::RegisterBenchmark("search/per_candidate", BM_GreedySearch, per, 1);
+  benchmark::RegisterBenchmark("search/shared", BM_GreedySearch, shared, 1);
+  benchmark::RegisterBenchmark("search/cached", BM_GreedySearch, cached, 1);
+  benchmark::RegisterBenchmark("search/shared_parallel_2threads", BM_GreedySearch, parallel, 2);
+  benchmark::RegisterBenchmark("learning/epochs", BM_LearningEpochs)->Unit(benchmark::kMillisecond);
+  return 0;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,151 @@
+// The scaling run: for one network size (neurons, on the command line), on a
+// room of that size (bench_maps.hpp), with the default parameters, one core:
+//   index build time, ns per V(x) at random points, ns per greedy search
+//   (per-candidate, one gather, cached), learning steps per second, bytes of
+//   the shared structure and of a run's state, and the peak resident memory.
+// Prints one JSON object. Each size runs in its own process (bench/run.sh),
+// so the peak memory is that size's own.
+//   usage: scaling_benchmark NEURONS [SECONDS_PER_FIGURE [learn]] [KEY=VALUE ...]
+//   ("learn": the learning figure only, for profiling; KEY=VALUE: parameters)
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench_maps.hpp"
+#include "rbfnav/candidate_search.hpp"
+#include "rbfnav/kernels/gaussian_sums.hpp"
+#include "rbfnav/learner.hpp"
+#include "rbfnav/parameters.hpp"
+#include "rbfnav/rng.hpp"
+
+using namespace rbfnav;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Median over 5 rounds of ns per call of f, each round >= budget / 5 seconds.
+template <class F>
+double median_ns(double budget, F&& f) {
+  std::vector<double> rounds;
+  for (int r = 0; r < 5; ++r) {
+    long calls = 0;
+    const auto t0 = Clock::now();
+    do {
+      for (int i = 0; i < 64; ++i) f();
+      calls += 64;
+    } while (seconds_since(t0) < budget / 5);
+    rounds.push_back(seconds_since(t0) * 1e9 / calls);
+  }
+  std::sort(rounds.begin(), rounds.end());
+  return rounds[2];
+}
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s NEURONS [SECONDS_PER_FIGURE]\n", argv[0]);
+    return 2;
+  }
+  const long neurons = std::stol(argv[1]);
+  const double budget = argc > 2 ? std::stod(argv[2]) : 1.0;
+  bool learn_only = false;
+  std::vector<std::string> sets;
+  for (int a = 3; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "learn") learn_only = true;
+    else sets.push_back(arg);
+  }
+  const MapSpec map = bench::room_map(neurons);
+  ExperimentOptions o = preset_options("default");
+  nlohmann::ordered_json j;
+  for (const std::string& kv : sets) {
+    const auto eq = kv.find('=');
+    set_parameter(o, kv.substr(0, eq), kv.substr(eq + 1));
+    j["set"].push_back(kv);
+  }
+  validate(o);
+  j["neurons_requested"] = neurons;
+  j["simd_target"] = kernels::simd_target_name();
+
+  for (IndexKind kind : {IndexKind::KdTree, IndexKind::Lattice}) {
+    if (learn_only) break;
+    o.network.index = kind;
+    const auto t0 = Clock::now();
+    const auto s = make_network_structure(map, o);
+    j[kind == IndexKind::KdTree ? "build_s_kdtree" : "build_s_lattice"] = seconds_since(t0);
+    j[kind == IndexKind::KdTree ? "structure_bytes_kdtree" : "structure_bytes_lattice"] = s->memory_bytes();
+  }
+  o.network.index = IndexKind::Lattice;
+  const auto structure = make_network_structure(map, o);
+  j["neurons"] = structure->layout().size();
+  j["cutoff"] = structure->cutoff();
+
+  PrbfNetwork net = make_initial_network(structure, map, o);
+  j["run_state_bytes"] = net.memory_bytes();
+  EvalWorkspace ws;
+  Rng rng(1);
+  const Box b = map.world->bounds();
+  std::vector<Vec2> points(4096);
+  for (Vec2& p : points) p = {rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
+  std::size_t next = 0;
+  double sink = 0;
+  if (!learn_only) {
+  j["ns_per_value"] = median_ns(budget, [&] { sink += net.value(points[next++ % points.size()], ws); });
+  net.value(points[0], ws);
+  j["neighbours_per_value"] = ws.near.size();
+
+  // Greedy searches along a walk of steps of R (the robot's own pattern).
+  std::vector<Vec2> walk(4096);
+  Vec2 p{0.1 * b.width(), 0.5 * b.height()};
+  for (Vec2& w : walk) {
+    const Vec2 q = p + o.search_radius() * direction(rng.uniform(-0.5, 0.5));
+    p = b.contains(q) && !map.world->blocked(q) ? q : Vec2{0.1 * b.width(), 0.5 * b.height()};
+    w = p;
+  }
+  const auto search_ns = [&](SearchOptions so) {
+    const CandidateSearch cs(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, so);
+    EvalWorkspace w2;
+    std::size_t k = 0;
+    return median_ns(budget, [&] { sink += cs.choose(net, *map.world, walk[k++ % walk.size()], w2).value; });
+  };
+  SearchOptions per;
+  per.shared_gather = false;
+  SearchOptions shared;
+  shared.cache_margin = 0.0;
+  j["ns_per_search_per_candidate"] = search_ns(per);
+  j["ns_per_search_shared"] = search_ns(shared);
+  j["ns_per_search_cached"] = search_ns(SearchOptions{});
+  }
+
+  // Learning: whole epochs from random starts until the budget is spent.
+  Learner learner(map, structure, o);
+  long steps = 0, epochs = 0;
+  const auto t0 = Clock::now();
+  do {
+    steps += learner.run_epoch().learning_steps;
+    ++epochs;
+  } while (seconds_since(t0) < 2 * budget);
+  j["learning_steps_per_s"] = steps / seconds_since(t0);
+  j["learning_epochs"] = epochs;
+  j["learning_steps"] = steps;
+  j["peak_rss_mib"] = peak_rss_mib();
+  j["sink"] = sink != 0;
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
