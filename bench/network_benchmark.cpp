@@ -4,7 +4,9 @@
 // the greedy search (per candidate, one gather, cached, parallel with 2
 // threads), and learning epochs. Counters give per-item rates.
 #include <benchmark/benchmark.h>
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <memory>
 #include <vector>
@@ -103,6 +105,38 @@ void BM_GreedySearch(benchmark::State& state, SearchOptions so, int threads) {
   for (auto _ : state) benchmark::DoNotOptimize(cs.choose(*f.net, *f.map.world, f.walk[i++ % 4096], ws).value);
 }
 
+// The batched kernel over K = 32 candidates and n neighbours, serial against
+// TBB blocks of 2 candidates on 2 threads: where the threshold lies.
+void BM_BatchThreads(benchmark::State& state) {
+  const std::size_t n = state.range(0), k = 32;
+  const int threads = static_cast<int>(state.range(1));
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, threads);
+  Rng rng(2);
+  std::vector<float> cx(n), cy(n), w(n), y(n), qx(k), qy(k);
+  std::vector<double> num(k), den(k);
+  for (std::size_t i = 0; i < n; ++i) {
+    cx[i] = static_cast<float>(rng.uniform(-7, 7));
+    cy[i] = static_cast<float>(rng.uniform(-7, 7));
+    w[i] = 0.5f;
+    y[i] = 1.0f;
+  }
+  for (std::size_t j = 0; j < k; ++j) qx[j] = qy[j] = static_cast<float>(rng.uniform(-1, 1));
+  for (auto _ : state) {
+    if (threads == 1) {
+      kernels::gaussian_sums_batch_f32(k, qx.data(), qy.data(), n, cx.data(), cy.data(), w.data(), y.data(),
+                                       num.data(), den.data());
+    } else {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 2), [&](const tbb::blocked_range<std::size_t>& r) {
+        kernels::gaussian_sums_batch_f32(r.end() - r.begin(), qx.data() + r.begin(), qy.data() + r.begin(), n,
+                                         cx.data(), cy.data(), w.data(), y.data(), num.data() + r.begin(),
+                                         den.data() + r.begin());
+      });
+    }
+    benchmark::DoNotOptimize(num.data());
+  }
+  state.counters["work"] = static_cast<double>(k * n);
+}
+
 void BM_LearningEpochs(benchmark::State& state) {
   Fixture& f = fixture();
   Learner learner(f.map, f.lattice, f.options);
@@ -130,6 +164,8 @@ const int kRegistered = [] {
   benchmark::RegisterBenchmark("search/cached", BM_GreedySearch, cached, 1);
   benchmark::RegisterBenchmark("search/shared_parallel_2threads", BM_GreedySearch, parallel, 2);
   benchmark::RegisterBenchmark("learning/epochs", BM_LearningEpochs)->Unit(benchmark::kMillisecond);
+  for (long n : {32, 64, 128, 256, 512, 1024, 2048})
+    for (long t : {1, 2}) benchmark::RegisterBenchmark("batch32_threads", BM_BatchThreads)->Args({n, t});
   return 0;
 }();
 

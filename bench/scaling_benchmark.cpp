@@ -5,14 +5,17 @@
 //   the shared structure and of a run's state, and the peak resident memory.
 // Prints one JSON object. Each size runs in its own process (bench/run.sh),
 // so the peak memory is that size's own.
-//   usage: scaling_benchmark NEURONS [SECONDS_PER_FIGURE [learn]] [KEY=VALUE ...]
-//   ("learn": the learning figure only, for profiling; KEY=VALUE: parameters)
+//   usage: scaling_benchmark NEURONS [SECONDS_PER_FIGURE [learn|runs=R]] [KEY=VALUE ...]
+//   ("learn": the learning figure only, for profiling; "runs=R": only R runs
+//   sharing one structure, an epoch each, for the memory figure; KEY=VALUE:
+//   parameters)
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,10 +68,12 @@ int main(int argc, char** argv) {
   const long neurons = std::stol(argv[1]);
   const double budget = argc > 2 ? std::stod(argv[2]) : 1.0;
   bool learn_only = false;
+  int shared_runs = 0;
   std::vector<std::string> sets;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "learn") learn_only = true;
+    else if (arg.rfind("runs=", 0) == 0) shared_runs = std::stoi(arg.substr(5));
     else sets.push_back(arg);
   }
   const MapSpec map = bench::room_map(neurons);
@@ -83,6 +88,27 @@ int main(int argc, char** argv) {
   j["neurons_requested"] = neurons;
   j["simd_target"] = kernels::simd_target_name();
 
+  if (shared_runs > 0) {  // memory: R runs on one shared structure
+    const auto t0 = Clock::now();
+    const auto st = make_network_structure(map, o);
+    std::vector<std::unique_ptr<Learner>> runs;
+    long steps = 0;
+    for (int r = 0; r < shared_runs; ++r) {
+      ExperimentOptions ro = o;
+      ro.seed = static_cast<std::uint64_t>(r + 1);
+      runs.push_back(std::make_unique<Learner>(map, st, ro));
+      steps += runs.back()->run_epoch().learning_steps;
+    }
+    j["neurons"] = st->layout().size();
+    j["runs"] = shared_runs;
+    j["structure_bytes"] = st->memory_bytes();
+    j["run_state_bytes"] = runs.front()->network().memory_bytes();
+    j["learning_steps"] = steps;
+    j["seconds"] = seconds_since(t0);
+    j["peak_rss_mib"] = peak_rss_mib();
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  }
   for (IndexKind kind : {IndexKind::KdTree, IndexKind::Lattice}) {
     if (learn_only) break;
     o.network.index = kind;
@@ -133,17 +159,29 @@ int main(int argc, char** argv) {
   j["ns_per_search_cached"] = search_ns(SearchOptions{});
   }
 
-  // Learning: whole epochs from random starts until the budget is spent.
-  Learner learner(map, structure, o);
-  long steps = 0, epochs = 0;
-  const auto t0 = Clock::now();
-  do {
-    steps += learner.run_epoch().learning_steps;
-    ++epochs;
-  } while (seconds_since(t0) < 2 * budget);
-  j["learning_steps_per_s"] = steps / seconds_since(t0);
-  j["learning_epochs"] = epochs;
-  j["learning_steps"] = steps;
+  // Learning: whole epochs from random starts until the budget is spent, in
+  // the room with obstacles and in the open room (where every step does the
+  // same work at every size); the median of 3 rounds each.
+  const auto learning_rate = [&](const MapSpec& m, std::shared_ptr<const NetworkStructure> st,
+                                 const char* key) {
+    std::vector<double> rates;
+    Learner learner(m, st, o);
+    long total = 0;
+    for (int round = 0; round < 3; ++round) {
+      long steps = 0;
+      const auto t0 = Clock::now();
+      do steps += learner.run_epoch().learning_steps;
+      while (seconds_since(t0) < budget);
+      rates.push_back(steps / seconds_since(t0));
+      total += steps;
+    }
+    std::sort(rates.begin(), rates.end());
+    j[key] = rates[1];
+    j[std::string(key) + "_steps"] = total;
+  };
+  learning_rate(map, structure, "learning_steps_per_s");
+  const MapSpec open = bench::room_map(neurons, false);
+  learning_rate(open, make_network_structure(open, o), "learning_steps_per_s_open");
   j["peak_rss_mib"] = peak_rss_mib();
   j["sink"] = sink != 0;
   std::printf("%s\n", j.dump().c_str());

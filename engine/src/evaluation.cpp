@@ -1,6 +1,7 @@
 #include "rbfnav/evaluation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace rbfnav {
@@ -14,10 +15,12 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
   s.starts = e.starts;
   s.min_clearance = std::numeric_limits<double>::infinity();
   int successes = 0;
+  const Box b = map.world->bounds();
+  const double diagonal = std::hypot(b.width(), b.height());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     Rng rng(seed, /*stream=*/100 + i);
     const double straight = distance(starts[i], map.target);
-    const EpisodeLimits limits{options.learner.max_epoch_steps,
+    const EpisodeLimits limits{options.max_epoch_simulation_steps(diagonal),
                                e.budget_factor * straight + e.budget_extra_steps * options.search_radius()};
     const EpisodeStats r = run_episode(copy, map, options, starts[i], /*learn=*/false, limits, rng, nullptr);
     s.mean_reflexes += r.reflexes;

@@ -221,7 +221,9 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
 EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const LearnerOptions& l = options_.learner;
   const Vec2 start = map_.world->sample_free(rng_, l.start_clearance, map_.target, l.start_min_distance);
-  const EpisodeLimits limits{l.max_epoch_steps, std::numeric_limits<double>::infinity()};
+  const Box b = map_.world->bounds();
+  const EpisodeLimits limits{options_.max_epoch_simulation_steps(std::hypot(b.width(), b.height())),
+                             std::numeric_limits<double>::infinity()};
   return run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, trajectory);
 }
 

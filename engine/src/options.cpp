@@ -1,5 +1,6 @@
 #include "rbfnav/options.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rbfnav/error.hpp"
@@ -38,6 +39,10 @@ std::string num(double v) {
 
 }  // namespace
 
+long ExperimentOptions::max_epoch_simulation_steps(double diagonal) const {
+  return std::max(1L, std::lround(learner.max_epoch_length * diagonal / robot.speed));
+}
+
 void validate(const ExperimentOptions& o) {
   const auto& n = o.network;
   const auto& r = o.robot;
@@ -72,8 +77,7 @@ void validate(const ExperimentOptions& o) {
         "must be >= 1, got " + std::to_string(l.stuck_check_interval));
   check(l.stuck_threshold >= 0, "learner.stuck_threshold", "must be >= 0, got " + num(l.stuck_threshold));
   check(l.escape_steps >= 0, "learner.escape_steps", "must be >= 0, got " + std::to_string(l.escape_steps));
-  check(l.max_epoch_steps >= 1, "learner.max_epoch_steps",
-        "must be >= 1, got " + std::to_string(l.max_epoch_steps));
+  check(l.max_epoch_length > 0, "learner.max_epoch_length", "must be > 0, got " + num(l.max_epoch_length));
   check(l.start_clearance >= 0, "learner.start_clearance", "must be >= 0, got " + num(l.start_clearance));
   check(l.start_min_distance >= 0, "learner.start_min_distance",
         "must be >= 0, got " + num(l.start_min_distance));

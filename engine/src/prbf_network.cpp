@@ -69,20 +69,28 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   nb.cy.resize(n);
   nb.w.resize(n);
   nb.y.resize(n);
-  const double* cx = structure_->layout().cx();
-  const double* cy = structure_->layout().cy();
+  const double* __restrict cx = structure_->layout().cx();
+  const double* __restrict cy = structure_->layout().cy();
+  const double* __restrict y = y_.data();
+  std::uint32_t* __restrict out_index = nb.index.data();
+  float* __restrict out_cx = nb.cx.data();
+  float* __restrict out_cy = nb.cy.data();
+  float* __restrict out_w = nb.w.data();
+  float* __restrict out_y = nb.y.data();
   const float wp = static_cast<float>(structure_->w_positive());
   const float wn = static_cast<float>(structure_->w_negative());
+  const double ox = origin.x, oy = origin.y;
   std::size_t k = 0;
   for (const IndexSpan& s : ws.spans) {
-    for (std::uint32_t i = s.first, end = s.first + s.count; i < end; ++i, ++k) {
-      nb.index[k] = i;
-      nb.cx[k] = static_cast<float>(cx[i] - origin.x);
-      nb.cy[k] = static_cast<float>(cy[i] - origin.y);
-      const double v = y_[i];
-      nb.y[k] = static_cast<float>(v);
-      nb.w[k] = v > 0.0 ? wp : wn;
+    const std::uint32_t f = s.first;
+    for (std::uint32_t t = 0; t < s.count; ++t) {  // contiguous: vectorizes
+      out_index[k + t] = f + t;
+      out_cx[k + t] = static_cast<float>(cx[f + t] - ox);
+      out_cy[k + t] = static_cast<float>(cy[f + t] - oy);
+      out_y[k + t] = static_cast<float>(y[f + t]);
+      out_w[k + t] = y[f + t] > 0.0 ? wp : wn;
     }
+    k += s.count;
   }
   nb.version = version_;
 }

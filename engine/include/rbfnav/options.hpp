@@ -96,9 +96,10 @@ struct LearnerOptions {
   double stuck_threshold = 3.0;
   /// Simulation steps of random-direction escape once stuck.
   int escape_steps = 300;
-  /// An epoch that has not reached the target after this many simulation
-  /// steps ends as a failure (the paper has no cap).
-  int max_epoch_steps = 20000;
+  /// An epoch that has not reached the target after a path this many times
+  /// the map's diagonal ends as a failure (the paper has no cap). 70: about
+  /// 20000 simulation steps on the 20 x 20 maps; scales with the map.
+  double max_epoch_length = 70.0;
   /// Random starts keep at least this clearance ...
   double start_clearance = 0.5;
   /// ... and at least this distance from the target.
@@ -124,8 +125,11 @@ struct SearchOptions {
   /// units) of where it was gathered; 0: gather every search.
   double cache_margin = 1.0;
   /// Candidates x neighbours from which TBB evaluates the candidates in
-  /// parallel; 0: never.
-  long parallel_threshold = 0;
+  /// parallel; 0: never. Measured (bench/RESULTS.md): on 2 cores, parallel
+  /// blocks break even near K x n = 8000 and win from about 16000 (K = 32
+  /// candidates with 500 neighbours each: wide neurons); the defaults give
+  /// 32 x 155, so they run serially.
+  long parallel_threshold = 16384;
 };
 
 struct OutputOptions {
@@ -148,6 +152,8 @@ struct ExperimentOptions {
 
   /// R: the radius of the greedy search, the distance of one learning step.
   double search_radius() const { return robot.speed * robot.steps_per_learning_step; }
+  /// The epoch cap in simulation steps on a map of this diagonal.
+  long max_epoch_simulation_steps(double diagonal) const;
 };
 
 /// The named preset ("default" or "paper"); throws OptionError otherwise.

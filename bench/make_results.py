@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""Writes bench/RESULTS.md (to stdout) from the raw outputs of bench/run.sh."""
+import json
+import os
+import platform
+import subprocess
+import sys
+
+out = sys.argv[1]
+
+
+def load(name):
+    with open(os.path.join(out, name)) as f:
+        return json.load(f)
+
+
+def lines(name):
+    with open(os.path.join(out, name)) as f:
+        return [json.loads(l) for l in f if l.strip()]
+
+
+def medians(doc):
+    """name -> benchmark entry of its median aggregate."""
+    return {b["run_name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "median"}
+
+
+def ns(b, key="cpu_time"):
+    unit = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
+    return b[key] * unit
+
+
+def fmt_rate(x):
+    return f"{x / 1e9:.2f} G/s" if x >= 1e9 else f"{x / 1e6:.0f} M/s"
+
+
+def cpu_model():
+    try:
+        for l in open("/proc/cpuinfo"):
+            if l.startswith("model name"):
+                return l.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor()
+
+
+commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True).stdout.strip()
+kernel = medians(load("kernel.json"))
+network = medians(load("network.json"))
+ctx = load("kernel.json")["context"]
+scaling = lines("scaling.jsonl")
+memory = lines("memory.jsonl")
+large = open(os.path.join(out, "large_map.txt")).read().strip()
+target = scaling[0]["simd_target"]
+
+p = print
+p("# Benchmarks")
+p()
+p(f"Machine: {cpu_model()}, {ctx['num_cpus']} cores, {ctx['mhz_per_cpu']} MHz, "
+  f"caches {', '.join(str(c['size'] // 1024) + ' KiB L' + str(c['level']) for c in ctx['caches'] if c['type'] != 'Instruction')}; "
+  f"Linux {platform.release()}; SIMD target chosen at run time: {target}. "
+  f"Commit {commit}{' (with uncommitted changes)' if dirty else ''}, Release build (-O3, no -march).")
+p()
+p("Rerun: `bash bench/run.sh` (about 10 minutes; raw JSON in `build/bench-results/`). The machine is a shared, "
+  "noisy VM: every figure is the median of 5 repetitions (Google Benchmark) or of 3 rounds (scaling), "
+  "CPU time for single-threaded work, wall time where threads are compared; compare ratios within one run.")
+p()
+p("## Kernels: Gaussian sums (`kernel_benchmark`)")
+p()
+p("Contributions (neurons x queries) per second, one core, float inputs; `scalar_f64` is the engine's double "
+  "reference (std::exp), `scalar_f32_ref` the float kernels' scalar reference, `simd_f32/T` the Highway kernel "
+  "forced to target T.")
+p()
+sizes = [64, 170, 256, 1024, 4096]
+variants = ["scalar_f64", "scalar_f32_ref"] + sorted(
+    {k.split("/")[2] for k in kernel if k.startswith("kernel/simd_f32/")}, key=lambda t: ["AVX3", "AVX2", "SSE4", "SSSE3", "SCALAR"].index(t) if t in ["AVX3", "AVX2", "SSE4", "SSSE3", "SCALAR"] else 9)
+p("| kernel | " + " | ".join(f"n = {n}" for n in sizes) + " |")
+p("|---|" + "---|" * len(sizes))
+for v in variants:
+    name = f"kernel/{v}" if v.startswith("scalar") else f"kernel/simd_f32/{v}"
+    row = [fmt_rate(kernel[f"{name}/{n}"]["contributions/s"]) if f"{name}/{n}" in kernel else "-" for n in sizes]
+    p(f"| {v} | " + " | ".join(row) + " |")
+p()
+p("Batched, 32 queries against the same neighbours (the greedy search):")
+p()
+p("| kernel | n = 170 | n = 256 | speed-up over the scalar reference (n = 170) |")
+p("|---|---|---|---|")
+ref = kernel["kernel_batch32/scalar_f32_ref/170"]["contributions/s"]
+for k in sorted(b for b in kernel if b.startswith("kernel_batch32/") and b.endswith("/170")):
+    v = k[len("kernel_batch32/"):-len("/170")]
+    r170 = kernel[k]["contributions/s"]
+    r256 = kernel[k.replace("/170", "/256")]["contributions/s"]
+    p(f"| {v} | {fmt_rate(r170)} | {fmt_rate(r256)} | {r170 / ref:.1f}x |")
+p()
+p("## Network operations at 10^6 neurons (`network_benchmark`)")
+p()
+p("A 999 x 999 room (`bench/bench_maps.hpp`: a wall and two discs), lattice spacing 1, the default parameters "
+  "(sigma 0.5 / 1.0, eps 1e-6: cutoff radius %.2f). Median CPU time per operation." % scaling[3]["cutoff"])
+p()
+p("| operation | time | note |")
+p("|---|---|---|")
+notes = {
+    "query/kdtree/random": "nanoflann radius query (unsorted), random points",
+    "query/kdtree/walk": "nanoflann, points along a walk of steps R",
+    "query/lattice/random": "lattice index arithmetic, random points",
+    "query/lattice/walk": "lattice, along a walk",
+    "value/truncated": "V(x) at random points: gather + SIMD kernel",
+    "value/dense_simd": "V(x) over all 10^6 neurons, same SIMD kernel",
+    "search/per_candidate": "greedy search, K = 32: one truncated V per candidate",
+    "search/shared": "one gather of radius R + cutoff, batched kernel",
+    "search/cached": "shared gather kept while within 1 map unit (refreshing y)",
+    "search/shared_parallel_2threads": "shared, candidates in TBB blocks on 2 threads (wall time)",
+}
+for k, note in notes.items():
+    if k in network:
+        b = network[k]
+        t = ns(b, "real_time" if "threads" in k else "cpu_time")
+        extra = f" ({b['neighbours']:.0f} neighbours)" if "neighbours" in b else ""
+        p(f"| `{k}` | {t / 1e3:.2f} us | {note}{extra} |")
+vt = ns(network["value/truncated"])
+vd = ns(network["value/dense_simd"])
+sp = ns(network["search/per_candidate"])
+ss = ns(network["search/shared"])
+p()
+p(f"V(x) truncated against dense with the same kernel: **{vd / vt:.0f}x** faster (target 100x). "
+  f"A whole greedy search against 32 dense evaluations: **{32 * vd / ss:.0f}x** (target 1,000x). "
+  f"One gather against per-candidate queries: **{sp / ss:.1f}x**.")
+p()
+p("Serial against TBB (2 threads, blocks of 2 candidates) for the batched kernel, K = 32, wall time:")
+p()
+p("| neighbours n | K x n | 1 thread | 2 threads | speed-up |")
+p("|---|---|---|---|---|")
+for n in [32, 64, 128, 256, 512, 1024, 2048]:
+    a, b = network.get(f"batch32_threads/{n}/1"), network.get(f"batch32_threads/{n}/2")
+    if a and b:
+        p(f"| {n} | {32 * n} | {ns(a, 'real_time') / 1e3:.1f} us | {ns(b, 'real_time') / 1e3:.1f} us | "
+          f"{ns(a, 'real_time') / ns(b, 'real_time'):.2f}x |")
+p()
+p("`search.parallel_threshold` (default 16384 = K x n) follows from this table.")
+p()
+p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
+p()
+p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core. Learning steps per second over "
+  "whole epochs from random starts: in the room with obstacles, and in the open room (no obstacles: the same "
+  "work per step at every size). Median of 3 rounds of 1 s.")
+p()
+p("| neurons | build: lattice / KD-tree | V(x), random points | greedy search: per candidate / shared / cached | "
+  "learning steps/s (obstacles) | learning steps/s (open) | shared bytes / neuron | run bytes / neuron | peak RSS |")
+p("|---|---|---|---|---|---|---|---|---|")
+for s in scaling:
+    n = s["neurons"]
+    p(f"| {n:,} | {s['build_s_lattice'] * 1e3:.1f} ms / {s['build_s_kdtree'] * 1e3:.0f} ms | "
+      f"{s['ns_per_value'] / 1e3:.2f} us | {s['ns_per_search_per_candidate'] / 1e3:.1f} / "
+      f"{s['ns_per_search_shared'] / 1e3:.1f} / {s['ns_per_search_cached'] / 1e3:.1f} us | "
+      f"{s['learning_steps_per_s']:,.0f} | {s['learning_steps_per_s_open']:,.0f} | "
+      f"{s['structure_bytes_lattice'] / n:.1f} | {s['run_state_bytes'] / n:.1f} | {s['peak_rss_mib']:.0f} MiB |")
+first, last = scaling[0], scaling[-1]
+p()
+p(f"Open room, 10^7 against 10^3 neurons: {first['learning_steps_per_s_open'] / last['learning_steps_per_s_open']:.2f}x "
+  f"the cost per learning step (target: within 1.5x). With the KD-tree the shared part is "
+  f"{last['structure_bytes_kdtree'] / last['neurons']:.1f} bytes / neuron.")
+p()
+p("## Memory: runs sharing one structure")
+p()
+p("| neurons | runs | shared structure | one run's state (y) | peak RSS, all runs after an epoch each |")
+p("|---|---|---|---|---|")
+for m in memory:
+    p(f"| {m['neurons']:,} | {m['runs']} | {m['structure_bytes'] / 2**20:.0f} MiB | "
+      f"{m['run_state_bytes'] / 2**20:.1f} MiB | {m['peak_rss_mib'] / 1024:.2f} GiB |")
+p()
+p("## A large map that learns")
+p()
+p(large)

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Runs every benchmark and rewrites bench/RESULTS.md (one command):
+#   bash bench/run.sh [BUILD_DIR]        (default: build, configured Release)
+# Raw outputs go to BUILD_DIR/bench-results/. Takes about 10 minutes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j"$(nproc)" --target kernel_benchmark network_benchmark scaling_benchmark rbfnav
+out="$build/bench-results"
+mkdir -p "$out"
+gb=(--benchmark_format=json --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+"$build/bench/kernel_benchmark" "${gb[@]}" >"$out/kernel.json"
+"$build/bench/network_benchmark" "${gb[@]}" >"$out/network.json"
+: >"$out/scaling.jsonl"
+for n in 1000 10000 100000 1000000 10000000; do
+  "$build/bench/scaling_benchmark" "$n" 1 >>"$out/scaling.jsonl"
+done
+: >"$out/memory.jsonl"
+"$build/bench/scaling_benchmark" 10000000 1 runs=16 >>"$out/memory.jsonl"
+"$build/bench/scaling_benchmark" 1000000 1 runs=64 >>"$out/memory.jsonl"
+bash scripts/large_map_run.sh "$build" >"$out/large_map.txt"
+python3 bench/make_results.py "$out" >bench/RESULTS.md.tmp
+mv bench/RESULTS.md.tmp bench/RESULTS.md
+echo "bench/RESULTS.md rewritten from $out"
