@@ -108,8 +108,11 @@ notes = {
     "value/dense_simd": "V(x) over all 10^6 neurons, same SIMD kernel",
     "search/per_candidate": "greedy search, K = 32: one truncated V per candidate",
     "search/shared": "one gather of radius R + cutoff, batched kernel",
-    "search/cached": "shared gather kept while within 1 map unit (refreshing y)",
+    "search/cached": "shared gather kept while within 1 map unit (refreshing y); off by default",
     "search/shared_parallel_2threads": "shared, candidates in TBB blocks on 2 threads (wall time)",
+    "search/kdtree_per_candidate": "the same three with the KD-tree index: per candidate",
+    "search/kdtree_shared": "KD-tree, one gather",
+    "search/kdtree_cached": "KD-tree, cached gather",
 }
 for k, note in notes.items():
     if k in network:
@@ -121,6 +124,13 @@ vt = ns(network["value/truncated"])
 vd = ns(network["value/dense_simd"])
 sp = ns(network["search/per_candidate"])
 ss = ns(network["search/shared"])
+p()
+nb = network["search/shared"]["neighbours"]
+batch = kernel["kernel_batch32/simd_f32/" + target + "/170"]["contributions/s"]
+kernel_ns = 32 * nb / batch
+p(f"The shared search gathers {nb:.0f} neighbours; at the batched kernel's rate ({fmt_rate(batch)}) its 32 x {nb:.0f} "
+  f"contributions take {kernel_ns / 1e3:.2f} us of the search's {ss / 1e3:.2f} us: **{100 * kernel_ns / ss:.0f}%** of "
+  f"the search is kernel (target at least 50%); the rest is the gather, candidate set-up and the clearance bound.")
 p()
 p(f"V(x) truncated against dense with the same kernel: **{vd / vt:.0f}x** faster (target 100x). "
   f"A whole greedy search against 32 dense evaluations: **{32 * vd / ss:.0f}x** (target 1,000x). "
@@ -136,7 +146,8 @@ for n in [32, 64, 128, 256, 512, 1024, 2048]:
         p(f"| {n} | {32 * n} | {ns(a, 'real_time') / 1e3:.1f} us | {ns(b, 'real_time') / 1e3:.1f} us | "
           f"{ns(a, 'real_time') / ns(b, 'real_time'):.2f}x |")
 p()
-p("`search.parallel_threshold` (default 16384 = K x n) follows from this table.")
+p("`search.parallel_threshold` (default 32768 = K x n) follows from this table: on this 2-vCPU VM the second "
+  "thread only pays for wide neurons (about 1,000 neighbours per candidate), and then little.")
 p()
 p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
 p()

@@ -27,7 +27,7 @@ struct Fixture {
   MapSpec map = bench::room_map(kNeurons);
   ExperimentOptions options = preset_options("default");
   std::shared_ptr<const NetworkStructure> lattice, kdtree;
-  std::unique_ptr<PrbfNetwork> net;
+  std::unique_ptr<PrbfNetwork> net, net_kdtree;
   std::vector<Vec2> random_points, walk;
   Fixture() {
     options.network.index = IndexKind::KdTree;
@@ -35,6 +35,7 @@ struct Fixture {
     options.network.index = IndexKind::Lattice;
     lattice = make_network_structure(map, options);
     net = std::make_unique<PrbfNetwork>(make_initial_network(lattice, map, options));
+    net_kdtree = std::make_unique<PrbfNetwork>(make_initial_network(kdtree, map, options));
     Rng rng(1);
     const Box b = map.world->bounds();
     for (int i = 0; i < 4096; ++i) random_points.push_back({rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)});
@@ -95,14 +96,22 @@ void BM_ValueDenseSimd(benchmark::State& state) {
   }
 }
 
-void BM_GreedySearch(benchmark::State& state, SearchOptions so, int threads) {
+void BM_GreedySearch(benchmark::State& state, SearchOptions so, int threads, bool kdtree) {
   Fixture& f = fixture();
+  const PrbfNetwork& net = kdtree ? *f.net_kdtree : *f.net;
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, threads);
   const ExperimentOptions& o = f.options;
   const CandidateSearch cs(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, so);
   EvalWorkspace ws;
-  std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(cs.choose(*f.net, *f.map.world, f.walk[i++ % 4096], ws).value);
+  std::size_t i = 0, gathered = 0;
+  for (auto _ : state) {
+    // As the learner does: the clearance bound lets open space skip the
+    // reachability tests.
+    const Vec2 p = f.walk[i++ % 4096];
+    benchmark::DoNotOptimize(cs.choose(net, *f.map.world, p, ws, f.map.world->clearance(p)).value);
+    gathered += so.shared_gather ? ws.search.size() : 0;
+  }
+  state.counters["neighbours"] = static_cast<double>(gathered) / static_cast<double>(state.iterations());
 }
 
 // The batched kernel over K = 32 candidates and n neighbours, serial against
@@ -157,12 +166,16 @@ const int kRegistered = [] {
   SearchOptions shared;
   shared.cache_margin = 0.0;
   SearchOptions cached;
+  cached.cache_margin = 1.0;
   SearchOptions parallel = shared;
   parallel.parallel_threshold = 1;
-  benchmark::RegisterBenchmark("search/per_candidate", BM_GreedySearch, per, 1);
-  benchmark::RegisterBenchmark("search/shared", BM_GreedySearch, shared, 1);
-  benchmark::RegisterBenchmark("search/cached", BM_GreedySearch, cached, 1);
-  benchmark::RegisterBenchmark("search/shared_parallel_2threads", BM_GreedySearch, parallel, 2);
+  benchmark::RegisterBenchmark("search/per_candidate", BM_GreedySearch, per, 1, false);
+  benchmark::RegisterBenchmark("search/shared", BM_GreedySearch, shared, 1, false);
+  benchmark::RegisterBenchmark("search/cached", BM_GreedySearch, cached, 1, false);
+  benchmark::RegisterBenchmark("search/shared_parallel_2threads", BM_GreedySearch, parallel, 2, false);
+  benchmark::RegisterBenchmark("search/kdtree_per_candidate", BM_GreedySearch, per, 1, true);
+  benchmark::RegisterBenchmark("search/kdtree_shared", BM_GreedySearch, shared, 1, true);
+  benchmark::RegisterBenchmark("search/kdtree_cached", BM_GreedySearch, cached, 1, true);
   benchmark::RegisterBenchmark("learning/epochs", BM_LearningEpochs)->Unit(benchmark::kMillisecond);
   for (long n : {32, 64, 128, 256, 512, 1024, 2048})
     for (long t : {1, 2}) benchmark::RegisterBenchmark("batch32_threads", BM_BatchThreads)->Args({n, t});

@@ -33,7 +33,8 @@ TEST(CandidateSearch, FastPathsChooseAsPerCandidate) {
       per.shared_gather = false;
       SearchOptions shared;
       shared.cache_margin = 0.0;
-      SearchOptions cached;  // default: shared + cache
+      SearchOptions cached;  // shared + cache
+      cached.cache_margin = 1.0;
       SearchOptions parallel;  // shared, no cache, threads at every search
       parallel.cache_margin = 0.0;
       parallel.parallel_threshold = 1;
