@@ -118,7 +118,7 @@ for k, note in notes.items():
     if k in network:
         b = network[k]
         t = ns(b, "real_time" if "threads" in k else "cpu_time")
-        extra = f" ({b['neighbours']:.0f} neighbours)" if "neighbours" in b else ""
+        extra = f" ({b['neighbours']:.0f} neighbours)" if b.get("neighbours", 0) > 0 else ""
         p(f"| `{k}` | {t / 1e3:.2f} us | {note}{extra} |")
 vt = ns(network["value/truncated"])
 vd = ns(network["value/dense_simd"])
@@ -127,7 +127,7 @@ ss = ns(network["search/shared"])
 p()
 nb = network["search/shared"]["neighbours"]
 batch = kernel["kernel_batch32/simd_f32/" + target + "/170"]["contributions/s"]
-kernel_ns = 32 * nb / batch
+kernel_ns = 32 * nb / batch * 1e9
 p(f"The shared search gathers {nb:.0f} neighbours; at the batched kernel's rate ({fmt_rate(batch)}) its 32 x {nb:.0f} "
   f"contributions take {kernel_ns / 1e3:.2f} us of the search's {ss / 1e3:.2f} us: **{100 * kernel_ns / ss:.0f}%** of "
   f"the search is kernel (target at least 50%); the rest is the gather, candidate set-up and the clearance bound.")
@@ -154,6 +154,8 @@ p()
 p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core. Learning steps per second over "
   "whole epochs from random starts: in the room with obstacles, and in the open room (no obstacles: the same "
   "work per step at every size). Median of 3 rounds of 1 s.")
+p()
+p("Greedy searches here test every candidate for reachability (no clearance bound), unlike the learner's.")
 p()
 p("| neurons | build: lattice / KD-tree | V(x), random points | greedy search: per candidate / shared / cached | "
   "learning steps/s (obstacles) | learning steps/s (open) | shared bytes / neuron | run bytes / neuron | peak RSS |")

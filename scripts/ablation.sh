@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build}
 shift || true
 for revert in "" network.init=bump learner.reachable_candidates=false learner.update=nearest \
-  learner.eta=0.1 learner.gamma=0.9 learner.lambda=0 learner.traces=accumulating learner.bootstrap=position; do
+  learner.eta=0.1 learner.gamma=0.9 learner.lambda=0 learner.traces=accumulating learner.bootstrap=chosen; do
   echo "## default${revert:+ with $revert}"
   PRESETS=default RBFNAV_SETS="$revert" bash scripts/preset_report.sh "$build" "$@" | tail -n +3
 done

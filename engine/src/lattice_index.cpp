@@ -17,29 +17,14 @@ class LatticeIndex final : public SpatialIndex {
   explicit LatticeIndex(const NeuronLayout& layout) : layout_(layout), lat_(layout.lattice()) {}
 
   void radius_query(Vec2 p, double radius_sq, std::vector<Neighbour>& out) const override {
+    thread_local std::vector<IndexSpan> spans;
+    radius_spans(p, radius_sq, spans);
     out.clear();
-    const double h = lat_.spacing;
-    const double r = std::sqrt(radius_sq);
-    const long ny = lat_.ny, nx = lat_.nx;
-    const long j0 = std::max(0L, static_cast<long>(std::ceil((p.y - r - lat_.origin.y) / h)));
-    const long j1 = std::min(ny - 1, static_cast<long>(std::floor((p.y + r - lat_.origin.y) / h)));
-    for (long j = j0; j <= j1; ++j) {
-      const double dy = lat_.origin.y + j * h - p.y;
-      const double half = std::sqrt(std::max(0.0, radius_sq - dy * dy));
-      // One column of slack each side; the exact test below decides.
-      const long i0 = std::max(0L, static_cast<long>(std::floor((p.x - half - lat_.origin.x) / h)));
-      const long i1 = std::min(nx - 1, static_cast<long>(std::ceil((p.x + half - lat_.origin.x) / h)));
-      const std::uint32_t row = static_cast<std::uint32_t>(j * nx);
-      for (long i = i0; i <= i1; ++i) {
-        const std::uint32_t k = row + static_cast<std::uint32_t>(i);
-        const double dx = layout_.cx()[k] - p.x;
-        const double d2 = dx * dx + (layout_.cy()[k] - p.y) * (layout_.cy()[k] - p.y);
+    for (const IndexSpan& s : spans)  // the spans' slack removed by the exact test
+      for (std::uint32_t k = s.first; k < s.first + s.count; ++k) {
+        const double d2 = norm_sq(layout_.centre(k) - p);
         if (d2 <= radius_sq) out.push_back({k, d2});
       }
-    }
-    const std::uint32_t t = layout_.target_index();
-    const double dt = norm_sq(layout_.centre(t) - p);
-    if (dt <= radius_sq) out.push_back({t, dt});
   }
 
   void radius_spans(Vec2 p, double radius_sq, std::vector<IndexSpan>& out) const override {

@@ -20,7 +20,6 @@ ExperimentOptions preset_options(const std::string& name) {
   o.learner.gamma = 0.99;
   o.learner.lambda = 0.9;
   o.learner.traces = TraceRule::Replacing;
-  o.learner.bootstrap = BootstrapRule::Chosen;
   return o;
 }
 

@@ -12,6 +12,17 @@ inline double term(double qx, double qy, T cx, T cy, T w) {
   const double dy = qy - static_cast<double>(cy);
   return std::exp(-static_cast<double>(w) * (dx * dx + dy * dy));
 }
+
+// k queries, one single-query reference call each.
+template <class T, class Single>
+void batch(Single single, std::size_t k, const T* qx, const T* qy, std::size_t n, const T* cx,
+           const T* cy, const T* w, const T* y, double* num, double* den) {
+  for (std::size_t j = 0; j < k; ++j) {
+    const GaussianSums s = single(qx[j], qy[j], n, cx, cy, w, y);
+    num[j] = s.num;
+    den[j] = s.den;
+  }
+}
 }  // namespace
 
 GaussianSums gaussian_sums_scalar(double qx, double qy, std::size_t n,
@@ -31,11 +42,7 @@ void gaussian_sums_batch_scalar(std::size_t k, const double* qx,
                                 const double* cx, const double* cy,
                                 const double* w, const double* y, double* num,
                                 double* den) noexcept {
-  for (std::size_t j = 0; j < k; ++j) {
-    const GaussianSums s = gaussian_sums_scalar(qx[j], qy[j], n, cx, cy, w, y);
-    num[j] = s.num;
-    den[j] = s.den;
-  }
+  batch(gaussian_sums_scalar, k, qx, qy, n, cx, cy, w, y, num, den);
 }
 
 double gaussian_terms_scalar(double qx, double qy, std::size_t n, const double* cx,
@@ -63,11 +70,7 @@ void gaussian_sums_batch_f32_scalar(std::size_t k, const float* qx, const float*
                                     std::size_t n, const float* cx, const float* cy,
                                     const float* w, const float* y, double* num,
                                     double* den) noexcept {
-  for (std::size_t j = 0; j < k; ++j) {
-    const GaussianSums s = gaussian_sums_f32_scalar(qx[j], qy[j], n, cx, cy, w, y);
-    num[j] = s.num;
-    den[j] = s.den;
-  }
+  batch(gaussian_sums_f32_scalar, k, qx, qy, n, cx, cy, w, y, num, den);
 }
 
 double gaussian_terms_f32_scalar(float qx, float qy, std::size_t n, const float* cx,

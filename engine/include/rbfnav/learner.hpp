@@ -4,6 +4,11 @@
 // random free start to the target. Every random draw comes from the run's own
 // generator, so (map, options, seed) fixes the run.
 //
+// The step that reaches the target updates with r_p and the bootstrap term
+// V(target) (the paper's formula has no special case there), whatever
+// learner.bootstrap says: at the target the robot's position is the point
+// any search would have chosen.
+//
 // Thread safety: a Learner is one run's state; distinct Learners may run
 // concurrently and share their NetworkStructure.
 #pragma once
