@@ -86,6 +86,9 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
       {"network.lattice_spacing=0", "option 'network.lattice_spacing': must be > 0, got 0"},
       {"learner.nope=1", "option 'learner.nope': unknown parameter (`rbfnav params` lists them)"},
       {"learner.eta", "option 'learner.eta': --set needs KEY=VALUE"},
+      {"network.lattice_spacing=0.0001",
+       "option 'network.lattice_spacing': 0.000100 gives 40000400001 neurons on env1, more than the 4e9 a network "
+       "can index"},
   };
   for (const auto& c : cases) {
     const Result r = run(std::string("train --set ") + c.set + " --out " + path("out"));

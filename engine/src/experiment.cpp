@@ -55,14 +55,14 @@ std::string value_grid_csv(const PrbfNetwork& net, const MapSpec& map, const Exp
 TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
                          const std::string& out_dir, const EpochCallback& on_epoch) {
   namespace fs = std::filesystem;
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  // Everything that can refuse the input comes before the output folder.
+  Learner learner(map, make_network_structure(map, options), options);
   fs::create_directories(out_dir);
   auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
   // metrics.csv marks a finished run: an older run's must not vouch for this one.
   fs::remove(file("metrics.csv"));
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-
-  Learner learner(map, make_network_structure(map, options), options);
   write_file_atomic(file("value_before.csv"), value_grid_csv(learner.network(), map, options));
 
   const std::vector<int> keep = recorded_epochs(options.epochs);

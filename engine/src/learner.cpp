@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "rbfnav/error.hpp"
 #include "rbfnav/td_update.hpp"
 
 namespace rbfnav {
@@ -13,6 +14,12 @@ namespace rbfnav {
 std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
                                                                const ExperimentOptions& options) {
   const NetworkOptions& n = options.network;
+  const Box b = map.world->bounds();
+  const double neurons = (std::ceil(b.width() / n.lattice_spacing) + 1) * (std::ceil(b.height() / n.lattice_spacing) + 1);
+  if (neurons >= 4.0e9)
+    throw OptionError("network.lattice_spacing",
+                      std::to_string(n.lattice_spacing) + " gives " + std::to_string(static_cast<long long>(neurons)) +
+                          " neurons on " + map.name + ", more than the 4e9 a network can index");
   return std::make_shared<const NetworkStructure>(
       NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target),
       n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
