@@ -15,8 +15,9 @@ namespace rbfnav::app {
 namespace {
 struct EvalFlags {
   std::string model;
-  int starts = -1;
-  long long seed = 1000;
+  int starts = 0;
+  CLI::Option* starts_flag = nullptr;
+  std::uint64_t seed = 1000;
   bool initial = false;
   bool details = false;
   std::vector<std::string> sets;
@@ -28,8 +29,10 @@ Command add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "eval", "greedy rollouts of a learned network, without learning; JSON to stdout");
   cmd->add_option("--model", f->model, "a `rbfnav train` output folder")->required();
-  cmd->add_option("--starts", f->starts, "random free starts (default: eval.starts, 100)");
-  cmd->add_option("--seed", f->seed, "seed of the starts and the rollouts")->capture_default_str();
+  f->starts_flag = cmd->add_option("--starts", f->starts, "random free starts (default: eval.starts, 100)");
+  cmd->add_option("--seed", f->seed, "seed of the starts and the rollouts")
+      ->check(unsigned_integer())
+      ->capture_default_str();
   cmd->add_flag("--initial", f->initial,
                 "evaluate the network before learning (same map and parameters) instead");
   cmd->add_flag("--details", f->details, "add every rollout (start, reached, path, reflexes) to the JSON");
@@ -43,11 +46,11 @@ Command add_eval_command(CLI::App& app) {
         throw OptionError(key, "eval --set takes eval.KEY=VALUE");
       set_parameter(m.options, key, s.substr(eq + 1));
     }
-    if (f->starts >= 0) m.options.eval.starts = f->starts;
+    if (f->starts_flag->count() > 0) m.options.eval.starts = f->starts;
     validate(m.options);
     const PrbfNetwork net = f->initial ? make_initial_network(m.network.shared_structure(), m.map, m.options)
                                        : m.network;
-    const EvalSummary s = evaluate(net, m.map, m.options, static_cast<std::uint64_t>(f->seed));
+    const EvalSummary s = evaluate(net, m.map, m.options, f->seed);
     nlohmann::ordered_json j;
     j["map"] = m.map.path;
     j["network"] = f->initial ? "initial" : "learned";

@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,8 +13,10 @@ namespace rbfnav::app {
 namespace {
 struct TrainFlags {
   std::string map = "env1";
-  int epochs = -1;
-  long long seed = -1;
+  int epochs = 0;
+  std::uint64_t seed = 0;
+  CLI::Option* epochs_flag = nullptr;  // given on the command line?
+  CLI::Option* seed_flag = nullptr;
   std::string out;
   bool quiet = false;
   ExperimentFlags experiment;
@@ -25,15 +28,16 @@ Command add_train_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("train", "learn on a map and write the run's outputs");
   cmd->add_option("--map", f->map, "map file, or a shipped map's name (env1, env2, env3)")
       ->capture_default_str();
-  cmd->add_option("--epochs", f->epochs, "learning epochs (default: the preset's, 50)");
-  cmd->add_option("--seed", f->seed, "seed of the run (default: 1)");
+  f->epochs_flag = cmd->add_option("--epochs", f->epochs, "learning epochs (default: the preset's, 50)");
+  f->seed_flag = cmd->add_option("--seed", f->seed, "seed of the run, an unsigned integer (default: 1)")
+                    ->check(unsigned_integer());
   cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   f->experiment.add_to(*cmd);
   return [f] {
     ExperimentOptions o = f->experiment.options();
-    if (f->epochs >= 0) o.epochs = f->epochs;
-    if (f->seed >= 0) o.seed = static_cast<std::uint64_t>(f->seed);
+    if (f->epochs_flag->count() > 0) o.epochs = f->epochs;
+    if (f->seed_flag->count() > 0) o.seed = f->seed;
     validate(o);
     const MapSpec map = load_map(f->map);
     const std::string out =

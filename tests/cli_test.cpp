@@ -98,6 +98,10 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
   EXPECT_EQ(run("train --preset fast --out " + path("out")).out,
             "rbfnav: error: option 'preset': unknown preset 'fast' (default or paper)\n");
   EXPECT_NE(run("train --epochs abc").status, 0);
+  EXPECT_EQ(run("train --epochs -3 --out " + path("out")).out,
+            "rbfnav: error: option 'epochs': must be >= 1, got -3\n");
+  EXPECT_NE(run("train --seed -5 --out " + path("out")).status, 0);  // not silently seed 1
+  EXPECT_NE(run("eval --model " + path("out") + " --starts -1").status, 0);
   EXPECT_FALSE(fs::exists(path("out")));
 }
 
