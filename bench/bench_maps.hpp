@@ -6,6 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include <vector>
+
+#include "rbfnav/rng.hpp"
 #include "rbfnav/text_map.hpp"
 
 namespace rbfnav::bench {
@@ -23,6 +26,29 @@ inline MapSpec room_map(long neurons, bool obstacles = true) {
          << 0.3 * s << ' ' << 0.3 * s << ' ' << 0.08 * s << "\ncircle " << 0.3 * s << ' ' << 0.7 * s << ' '
          << 0.08 * s << "\n";
   return parse_text_map(text.str(), "room" + std::to_string(neurons));
+}
+
+/// Points drawn uniformly in the map's bounds.
+inline std::vector<Vec2> random_points(const MapSpec& map, int count, Rng& rng) {
+  const Box b = map.world->bounds();
+  std::vector<Vec2> points;
+  for (int i = 0; i < count; ++i) points.push_back({rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)});
+  return points;
+}
+
+/// A robot-like walk: steps of length `step`, heading within 0.5 rad of +x,
+/// from (0.1, 0.5) of the room, back there whenever a step would be blocked.
+inline std::vector<Vec2> robot_walk(const MapSpec& map, double step, int count, Rng& rng) {
+  const Box b = map.world->bounds();
+  const Vec2 home{0.1 * b.width(), 0.5 * b.height()};
+  std::vector<Vec2> walk;
+  Vec2 p = home;
+  for (int i = 0; i < count; ++i) {
+    const Vec2 q = p + step * direction(rng.uniform(-0.5, 0.5));
+    p = b.contains(q) && !map.world->blocked(q) ? q : home;
+    walk.push_back(p);
+  }
+  return walk;
 }
 
 }  // namespace rbfnav::bench

@@ -37,14 +37,8 @@ struct Fixture {
     net = std::make_unique<PrbfNetwork>(make_initial_network(lattice, map, options));
     net_kdtree = std::make_unique<PrbfNetwork>(make_initial_network(kdtree, map, options));
     Rng rng(1);
-    const Box b = map.world->bounds();
-    for (int i = 0; i < 4096; ++i) random_points.push_back({rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)});
-    Vec2 p{0.1 * b.width(), 0.5 * b.height()};
-    for (int i = 0; i < 4096; ++i) {
-      const Vec2 q = p + options.search_radius() * direction(rng.uniform(-0.5, 0.5));
-      p = b.contains(q) && !map.world->blocked(q) ? q : Vec2{0.1 * b.width(), 0.5 * b.height()};
-      walk.push_back(p);
-    }
+    random_points = bench::random_points(map, 4096, rng);
+    walk = bench::robot_walk(map, options.search_radius(), 4096, rng);
   }
 };
 

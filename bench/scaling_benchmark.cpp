@@ -126,9 +126,7 @@ int main(int argc, char** argv) {
   j["run_state_bytes"] = net.memory_bytes();
   EvalWorkspace ws;
   Rng rng(1);
-  const Box b = map.world->bounds();
-  std::vector<Vec2> points(4096);
-  for (Vec2& p : points) p = {rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
+  const std::vector<Vec2> points = bench::random_points(map, 4096, rng);
   std::size_t next = 0;
   double sink = 0;
   if (!learn_only) {
@@ -137,13 +135,7 @@ int main(int argc, char** argv) {
   j["neighbours_per_value"] = ws.near.size();
 
   // Greedy searches along a walk of steps of R (the robot's own pattern).
-  std::vector<Vec2> walk(4096);
-  Vec2 p{0.1 * b.width(), 0.5 * b.height()};
-  for (Vec2& w : walk) {
-    const Vec2 q = p + o.search_radius() * direction(rng.uniform(-0.5, 0.5));
-    p = b.contains(q) && !map.world->blocked(q) ? q : Vec2{0.1 * b.width(), 0.5 * b.height()};
-    w = p;
-  }
+  const std::vector<Vec2> walk = bench::robot_walk(map, o.search_radius(), 4096, rng);
   const auto search_ns = [&](SearchOptions so) {
     const CandidateSearch cs(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, so);
     EvalWorkspace w2;

@@ -14,9 +14,8 @@ namespace rbfnav {
 std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
                                                                const ExperimentOptions& options) {
   const NetworkOptions& n = options.network;
-  const Box b = map.world->bounds();
-  const double neurons = (std::ceil(b.width() / n.lattice_spacing) + 1) * (std::ceil(b.height() / n.lattice_spacing) + 1);
-  if (neurons >= 4.0e9)
+  const double neurons = NeuronLayout::lattice_size_for(map.world->bounds(), n.lattice_spacing);
+  if (neurons >= NeuronLayout::kMaxLatticeSize)
     throw OptionError("network.lattice_spacing",
                       std::to_string(n.lattice_spacing) + " gives " + std::to_string(static_cast<long long>(neurons)) +
                           " neurons on " + map.name + ", more than the 4e9 a network can index");
@@ -120,7 +119,7 @@ class Episode {
  private:
   struct Previous {
     Vec2 pos;
-    std::uint32_t nearest;
+    std::uint32_t nearest;  // only with UpdateRule::Nearest
     double chosen_value;  // V of the candidate chosen at pos
   };
 
@@ -164,7 +163,8 @@ class Episode {
     }
     reflex_since_learning_ = false;
     if (choice.found) set_heading(choice.heading);
-    previous_ = Previous{pos_, learn_ ? net_.nearest(pos_) : 0u, choice.value};
+    const bool need_nearest = learn_ && o_.learner.update == UpdateRule::Nearest;
+    previous_ = Previous{pos_, need_nearest ? net_.nearest(pos_) : 0u, choice.value};
     record();
     if (!first && stats_.learning_steps % o_.learner.stuck_check_interval == 0) {
       // Stuck detector: moved too little since the last check -> escape.

@@ -1,16 +1,23 @@
 #include "rbfnav/neuron_layout.hpp"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace rbfnav {
 
+namespace {
+double lattice_columns(double side, double spacing) { return std::ceil(side / spacing - 1e-9) + 1.0; }
+}  // namespace
+
+double NeuronLayout::lattice_size_for(const Box& bounds, double spacing) {
+  return lattice_columns(bounds.width(), spacing) * lattice_columns(bounds.height(), spacing);
+}
+
 NeuronLayout NeuronLayout::lattice_with_target(const Box& bounds, double spacing, Vec2 target) {
   if (!(spacing > 0.0)) throw std::invalid_argument("lattice spacing must be > 0");
-  const double nx = std::ceil(bounds.width() / spacing - 1e-9) + 1.0;
-  const double ny = std::ceil(bounds.height() / spacing - 1e-9) + 1.0;
-  if (nx * ny >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
+  const double nx = lattice_columns(bounds.width(), spacing);
+  const double ny = lattice_columns(bounds.height(), spacing);
+  if (nx * ny >= kMaxLatticeSize)
     throw std::invalid_argument("lattice too large: " + std::to_string(nx * ny) + " neurons");
   NeuronLayout l;
   l.lattice_ = {bounds.lo, spacing, static_cast<std::uint32_t>(nx), static_cast<std::uint32_t>(ny)};

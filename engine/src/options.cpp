@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rbfnav/error.hpp"
+#include "rbfnav/text_format.hpp"
 
 namespace rbfnav {
 
@@ -29,13 +30,6 @@ void check(bool ok, const char* key, const std::string& message) {
   if (!ok) throw OptionError(key, message);
 }
 
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
 }  // namespace
 
 long ExperimentOptions::max_epoch_simulation_steps(double diagonal) const {
@@ -48,43 +42,43 @@ void validate(const ExperimentOptions& o) {
   const auto& l = o.learner;
   const auto& e = o.eval;
   check(o.epochs >= 1, "epochs", "must be >= 1, got " + std::to_string(o.epochs));
-  check(n.lattice_spacing > 0, "network.lattice_spacing", "must be > 0, got " + num(n.lattice_spacing));
-  check(n.sigma_negative > 0, "network.sigma_negative", "must be > 0, got " + num(n.sigma_negative));
+  check(n.lattice_spacing > 0, "network.lattice_spacing", "must be > 0, got " + format_double(n.lattice_spacing));
+  check(n.sigma_negative > 0, "network.sigma_negative", "must be > 0, got " + format_double(n.sigma_negative));
   check(n.positive_width_ratio > 0, "network.positive_width_ratio",
-        "must be > 0, got " + num(n.positive_width_ratio));
+        "must be > 0, got " + format_double(n.positive_width_ratio));
   check(n.truncation_tolerance > 0 && n.truncation_tolerance < 1, "network.truncation_tolerance",
-        "must be in (0, 1), got " + num(n.truncation_tolerance));
-  check(n.init_sigma_scale > 0, "network.init_sigma_scale", "must be > 0, got " + num(n.init_sigma_scale));
-  check(r.speed > 0, "robot.speed", "must be > 0, got " + num(r.speed));
+        "must be in (0, 1), got " + format_double(n.truncation_tolerance));
+  check(n.init_sigma_scale > 0, "network.init_sigma_scale", "must be > 0, got " + format_double(n.init_sigma_scale));
+  check(r.speed > 0, "robot.speed", "must be > 0, got " + format_double(r.speed));
   check(r.steps_per_learning_step >= 1, "robot.steps_per_learning_step",
         "must be >= 1, got " + std::to_string(r.steps_per_learning_step));
   check(r.sensor_range >= r.speed, "robot.sensor_range",
-        "must be >= robot.speed (" + num(r.speed) + "), got " + num(r.sensor_range));
+        "must be >= robot.speed (" + format_double(r.speed) + "), got " + format_double(r.sensor_range));
   check(r.reflex_turn_degrees > 0 && r.reflex_turn_degrees <= 180, "robot.reflex_turn_degrees",
-        "must be in (0, 180], got " + num(r.reflex_turn_degrees));
+        "must be in (0, 180], got " + format_double(r.reflex_turn_degrees));
   check(r.reflex_straight_steps >= 1, "robot.reflex_straight_steps",
         "must be >= 1, got " + std::to_string(r.reflex_straight_steps));
-  check(r.reward_radius >= 0, "robot.reward_radius", "must be >= 0, got " + num(r.reward_radius));
-  check(r.target_radius > 0, "robot.target_radius", "must be > 0, got " + num(r.target_radius));
+  check(r.reward_radius >= 0, "robot.reward_radius", "must be >= 0, got " + format_double(r.reward_radius));
+  check(r.target_radius > 0, "robot.target_radius", "must be > 0, got " + format_double(r.target_radius));
   check(l.candidates >= 1, "learner.candidates", "must be >= 1, got " + std::to_string(l.candidates));
-  check(l.eta > 0 && l.eta <= 1, "learner.eta", "must be in (0, 1], got " + num(l.eta));
-  check(l.gamma >= 0 && l.gamma < 1, "learner.gamma", "must be in [0, 1), got " + num(l.gamma));
-  check(l.lambda >= 0 && l.lambda <= 1, "learner.lambda", "must be in [0, 1], got " + num(l.lambda));
+  check(l.eta > 0 && l.eta <= 1, "learner.eta", "must be in (0, 1], got " + format_double(l.eta));
+  check(l.gamma >= 0 && l.gamma < 1, "learner.gamma", "must be in [0, 1), got " + format_double(l.gamma));
+  check(l.lambda >= 0 && l.lambda <= 1, "learner.lambda", "must be in [0, 1], got " + format_double(l.lambda));
   check(l.trace_threshold >= 0 && l.trace_threshold < 1, "learner.trace_threshold",
-        "must be in [0, 1), got " + num(l.trace_threshold));
+        "must be in [0, 1), got " + format_double(l.trace_threshold));
   check(l.stuck_check_interval >= 1, "learner.stuck_check_interval",
         "must be >= 1, got " + std::to_string(l.stuck_check_interval));
-  check(l.stuck_threshold >= 0, "learner.stuck_threshold", "must be >= 0, got " + num(l.stuck_threshold));
+  check(l.stuck_threshold >= 0, "learner.stuck_threshold", "must be >= 0, got " + format_double(l.stuck_threshold));
   check(l.escape_steps >= 0, "learner.escape_steps", "must be >= 0, got " + std::to_string(l.escape_steps));
-  check(l.max_epoch_length > 0, "learner.max_epoch_length", "must be > 0, got " + num(l.max_epoch_length));
-  check(l.start_clearance >= 0, "learner.start_clearance", "must be >= 0, got " + num(l.start_clearance));
+  check(l.max_epoch_length > 0, "learner.max_epoch_length", "must be > 0, got " + format_double(l.max_epoch_length));
+  check(l.start_clearance >= 0, "learner.start_clearance", "must be >= 0, got " + format_double(l.start_clearance));
   check(l.start_min_distance >= 0, "learner.start_min_distance",
-        "must be >= 0, got " + num(l.start_min_distance));
+        "must be >= 0, got " + format_double(l.start_min_distance));
   check(e.starts >= 1, "eval.starts", "must be >= 1, got " + std::to_string(e.starts));
-  check(e.budget_factor >= 1, "eval.budget_factor", "must be >= 1, got " + num(e.budget_factor));
+  check(e.budget_factor >= 1, "eval.budget_factor", "must be >= 1, got " + format_double(e.budget_factor));
   check(e.budget_extra_steps >= 0, "eval.budget_extra_steps",
-        "must be >= 0, got " + num(e.budget_extra_steps));
-  check(o.search.cache_margin >= 0, "search.cache_margin", "must be >= 0, got " + num(o.search.cache_margin));
+        "must be >= 0, got " + format_double(e.budget_extra_steps));
+  check(o.search.cache_margin >= 0, "search.cache_margin", "must be >= 0, got " + format_double(o.search.cache_margin));
   check(o.search.parallel_threshold >= 0, "search.parallel_threshold",
         "must be >= 0, got " + std::to_string(o.search.parallel_threshold));
   check(o.output.value_grid_points >= 2, "output.value_grid_points",

@@ -22,6 +22,13 @@ struct Lattice {
 
 class NeuronLayout {
  public:
+  /// The most lattice centres a layout holds (indices are 32-bit).
+  static constexpr double kMaxLatticeSize = 4.0e9;
+
+  /// How many centres lattice_with_target(bounds, spacing, ...) would put on
+  /// the lattice (as a double: it may exceed any integer type).
+  static double lattice_size_for(const Box& bounds, double spacing);
+
   /// A lattice of the given spacing (map units, > 0) whose first centre is
   /// at bounds.lo and whose last row and column reach or pass bounds.hi, so
   /// every point of the bounds is within spacing / sqrt(2) of a centre; then
