@@ -16,6 +16,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+
+# The team's benchmark maps (MovingAI, ROS); tests that need them skip when
+# the folder is missing.
+set(RBFNAV_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
+    "folder of the MovingAI (movingai/) and ROS (ros/) benchmark maps")
 
 # Warnings and sanitizers are applied per target through this interface
 # library, never at directory scope, so a parent project is not affected.

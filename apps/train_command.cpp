@@ -39,7 +39,7 @@ Command add_train_command(CLI::App& app) {
     if (f->epochs_flag->count() > 0) o.epochs = f->epochs;
     if (f->seed_flag->count() > 0) o.seed = f->seed;
     validate(o);
-    const MapSpec map = load_map(f->map);
+    const MapSpec map = load_map(f->map, o.map);
     const std::string out =
         f->out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f->out;
     int reached = 0;

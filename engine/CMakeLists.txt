@@ -4,16 +4,21 @@ add_library(rbfnav_engine STATIC
   src/evaluation.cpp
   src/experiment.cpp
   src/geometry.cpp
+  src/grid_world.cpp
   src/kdtree_index.cpp
   src/lattice_index.cpp
   src/learner.cpp
   src/map_loader.cpp
   src/model_io.cpp
+  src/movingai_map.cpp
+  src/occupancy_image.cpp
   src/neuron_layout.cpp
   src/options.cpp
   src/parameters.cpp
   src/prbf_network.cpp
   src/rng.cpp
+  src/ros_map.cpp
+  src/shortest_path.cpp
   src/td_update.cpp
   src/text_format.cpp
   src/text_map.cpp
@@ -25,7 +30,8 @@ target_include_directories(rbfnav_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(rbfnav_engine
   PUBLIC rbfnav::kernels
-  PRIVATE rbfnav_warnings nanoflann::nanoflann nlohmann_json::nlohmann_json TBB::tbb)
+  PRIVATE rbfnav_warnings nanoflann::nanoflann nlohmann_json::nlohmann_json TBB::tbb yaml-cpp PNG::PNG)
 target_compile_definitions(rbfnav_engine PRIVATE
-  RBFNAV_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+  RBFNAV_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+  RBFNAV_DEFAULT_SHARED_MAPS_DIR="${RBFNAV_SHARED_MAPS_DIR}")
 set_target_properties(rbfnav_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

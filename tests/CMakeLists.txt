@@ -7,7 +7,11 @@ function(rbfnav_add_test name)
   target_link_libraries(${name}_test PRIVATE rbfnav::engine GTest::gtest_main rbfnav_warnings ${ARGN})
   target_compile_definitions(${name}_test PRIVATE
     RBFNAV_TEST_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
-    RBFNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    RBFNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    RBFNAV_SHARED_MAPS_DIR="${RBFNAV_SHARED_MAPS_DIR}")
+  if(RBFNAV_SANITIZE)
+    target_compile_definitions(${name}_test PRIVATE RBFNAV_TEST_SANITIZED=1)
+  endif()
   gtest_discover_tests(${name}_test DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -25,3 +29,6 @@ if(RBFNAV_BUILD_APPS)
   target_compile_definitions(cli_test PRIVATE RBFNAV_BINARY="$<TARGET_FILE:rbfnav>")
   add_dependencies(cli_test rbfnav)
 endif()
+rbfnav_add_test(grid_world)
+rbfnav_add_test(map_files PNG::PNG)
+rbfnav_add_test(shortest_path TBB::tbb)

@@ -73,7 +73,7 @@ LoadedModel load_model(const std::string& dir) {
     throw InputError(json_path, 0, e.what());
   }
   validate(options);
-  MapSpec map = load_map(j.at("map").get<std::string>());
+  MapSpec map = load_map(j.at("map").get<std::string>(), options.map);
   const std::string bin = read_file(bin_path);
   const std::size_t n = j.at("neurons").get<std::size_t>();
   if (bin.size() != n * sizeof(double))

@@ -9,8 +9,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "rbfnav/geometry.hpp"
 #include "rbfnav/spatial_index.hpp"
 
 namespace rbfnav {
@@ -34,6 +36,17 @@ enum class TraceRule { Accumulating, Replacing };
 enum class BootstrapRule {
   Position,  ///< V at the robot's actual position at the learning step
   Chosen,    ///< V of the point the previous greedy search chose
+};
+
+/// How a map file is read (map_loader.hpp).
+struct MapOptions {
+  /// The fixed target: "auto" (a text map's `target` line; a grid map's free
+  /// cell nearest its centre within its largest free region) or "X,Y" in
+  /// map units.
+  std::string target = "auto";
+  /// Side of one MovingAI cell in map units (ROS maps take their YAML's
+  /// resolution).
+  double movingai_cell_size = 1.0;
 };
 
 struct NetworkOptions {
@@ -147,6 +160,7 @@ struct ExperimentOptions {
   std::string preset = "paper";
   int epochs = 50;
   std::uint64_t seed = 1;
+  MapOptions map;
   NetworkOptions network;
   RobotOptions robot;
   LearnerOptions learner;
@@ -162,6 +176,10 @@ struct ExperimentOptions {
 
 /// The named preset ("default" or "paper"); throws OptionError otherwise.
 ExperimentOptions preset_options(const std::string& name);
+
+/// The point of a map.target of the form "X,Y"; nullopt for "auto". Throws
+/// OptionError (key map.target) for anything else.
+std::optional<Vec2> parse_target_option(const std::string& text);
 
 /// Throws OptionError naming the first parameter with an impossible value.
 void validate(const ExperimentOptions& options);

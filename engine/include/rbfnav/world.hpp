@@ -27,9 +27,13 @@ class World {
   virtual bool segment_free(Vec2 a, Vec2 b) const = 0;
   /// Distance from p to the nearest obstacle or bound; 0 if p is blocked.
   virtual double clearance(Vec2 p) const = 0;
+  /// True if a and b are free and a path through free space joins them. The
+  /// default (vector worlds) assumes the free space is connected.
+  virtual bool same_component(Vec2 a, Vec2 b) const { return !blocked(a) && !blocked(b); }
 
-  /// A uniformly drawn free point with clearance >= min_clearance and at
-  /// least min_distance from `avoid`. Throws std::runtime_error after
+  /// A uniformly drawn free point with clearance >= min_clearance, joined
+  /// to `avoid` by free space (same_component) and at least min_distance
+  /// from it. Throws std::runtime_error after
   /// max_tries failed draws (a map with no such point).
   Vec2 sample_free(Rng& rng, double min_clearance, Vec2 avoid, double min_distance,
                    int max_tries = 100000) const;

@@ -1,0 +1,104 @@
+// A world made of square cells, each free or blocked: MovingAI grid maps and
+// ROS occupancy maps load into it. Sized for large maps: a point query is
+// O(1), a segment test O(its length in cells), and the clearance comes from
+// an exact Euclidean distance transform computed once at construction.
+//
+// Geometry: cell (i, j), 0 <= i < width, 0 <= j < height, is the closed
+// square [origin.x + i s, origin.x + (i + 1) s] x [origin.y + j s,
+// origin.y + (j + 1) s], s the cell size. Blocked cells are closed: a point
+// or segment that touches one (an edge or a corner) is blocked, so a
+// diagonal step between two blocked cells is refused, as in the octile
+// benchmarks. Outside the grid is blocked (the bounds are walls).
+//
+// Thread safety: immutable after construction; all queries are const and
+// safe to call concurrently.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "rbfnav/world.hpp"
+
+namespace rbfnav {
+
+/// A cell index (column i, row j).
+struct Cell {
+  int i = 0;
+  int j = 0;
+  friend bool operator==(Cell, Cell) = default;
+};
+
+class GridWorld final : public World {
+ public:
+  /// blocked: width * height flags, cell (i, j) at j * width + i, nonzero =
+  /// blocked. cell_size > 0 in map units. Throws std::invalid_argument on a
+  /// size mismatch or an empty grid.
+  GridWorld(int width, int height, double cell_size, Vec2 origin, std::vector<std::uint8_t> blocked);
+
+  Box bounds() const override;
+  bool blocked(Vec2 p) const override;
+  bool segment_free(Vec2 a, Vec2 b) const override;
+  /// Exact distance from p to the nearest blocked cell or bound (up to
+  /// rounding); 0 if p is blocked. Cost: O(1) near obstacles, O(d) cells at
+  /// distance d cells from the nearest one.
+  double clearance(Vec2 p) const override;
+  /// Like segment_free, but the segment may run along blocked cells' edges
+  /// and through their corners: it may not enter a blocked cell's inside,
+  /// run along an edge between two blocked cells, or pass through a corner
+  /// between two blocked cells that touch only there. The line of sight of
+  /// the any-angle shortest paths, whose bends are cell corners.
+  bool segment_clear(Vec2 a, Vec2 b) const;
+  /// Both points free and joined by free space (4-connected free cells).
+  bool same_component(Vec2 a, Vec2 b) const override;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double cell_size() const { return cell_; }
+  Vec2 origin() const { return origin_; }
+  /// True for a blocked cell and for any (i, j) outside the grid.
+  bool cell_blocked(int i, int j) const {
+    return i < 0 || j < 0 || i >= width_ || j >= height_ ||
+           blocked_[static_cast<std::size_t>(j) * width_ + i] != 0;
+  }
+  std::size_t free_cells() const { return free_cells_; }
+  Vec2 cell_centre(Cell c) const {
+    return {origin_.x + (c.i + 0.5) * cell_, origin_.y + (c.j + 0.5) * cell_};
+  }
+  /// The cell whose half-open square [i, i + 1) x [j, j + 1) holds p, if
+  /// inside the grid.
+  std::optional<Cell> cell_of(Vec2 p) const;
+  /// Label of the 4-connected free region of a cell (-1 for blocked cells).
+  std::int32_t component(Cell c) const;
+  /// Distance in cells from the centre of a cell to the nearest blocked
+  /// cell's centre (or the ring of cells just outside the grid).
+  double centre_distance_cells(Cell c) const;
+  /// Distance from p to blocked cells, in map units, over the cells strictly
+  /// inside a blocked region: 0 for free points, else the distance to the
+  /// nearest free cell. Used to prune neurons deep inside obstacles.
+  double depth_inside_obstacles(Vec2 p) const;
+
+  /// Bytes held: occupancy, distance transforms and component labels.
+  std::size_t memory_bytes() const;
+
+ private:
+  // Padded grid: one ring of blocked cells around the map, index
+  // (j + 1) * (width + 2) + (i + 1).
+  std::size_t padded(int i, int j) const {
+    return static_cast<std::size_t>(j + 1) * (width_ + 2) + static_cast<std::size_t>(i + 1);
+  }
+  double square_distance_cells(double u, double v, int i, int j) const;
+
+  int width_;
+  int height_;
+  double cell_;
+  Vec2 origin_;
+  std::size_t free_cells_ = 0;
+  std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint32_t> free_edt_sq_;     // padded; squared centre distance to blocked
+  std::vector<std::uint32_t> blocked_edt_sq_;  // per cell; squared centre distance to free
+  std::vector<std::int32_t> component_;        // per cell
+};
+
+}  // namespace rbfnav
