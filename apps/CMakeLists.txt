@@ -3,5 +3,6 @@ add_executable(rbfnav
   experiment_flags.cpp
   train_command.cpp
   eval_command.cpp
-  params_command.cpp)
+  params_command.cpp
+  bench_map_command.cpp)
 target_link_libraries(rbfnav PRIVATE rbfnav::engine CLI11::CLI11 nlohmann_json::nlohmann_json rbfnav_warnings)

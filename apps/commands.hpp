@@ -24,5 +24,6 @@ inline CLI::Validator unsigned_integer() {
 Command add_train_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_params_command(CLI::App& app);
+Command add_bench_map_command(CLI::App& app);
 
 }  // namespace rbfnav::app

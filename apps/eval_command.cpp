@@ -4,7 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "commands.hpp"
+#include "eval_summary_json.hpp"
+#include "rbfnav/map_loader.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/evaluation.hpp"
 #include "rbfnav/model_io.hpp"
@@ -19,6 +23,8 @@ struct EvalFlags {
   CLI::Option* starts_flag = nullptr;
   std::uint64_t seed = 1000;
   bool initial = false;
+  std::string policy = "learned";
+  std::string map;
   bool details = false;
   std::vector<std::string> sets;
 };
@@ -28,7 +34,12 @@ Command add_eval_command(CLI::App& app) {
   auto f = std::make_shared<EvalFlags>();
   CLI::App* cmd = app.add_subcommand(
       "eval", "greedy rollouts of a learned network, without learning; JSON to stdout");
-  cmd->add_option("--model", f->model, "a `rbfnav train` output folder")->required();
+  cmd->add_option("--model", f->model, "a `rbfnav train` output folder (its map and parameters)");
+  cmd->add_option("--policy", f->policy, "learned (greedy on the model's V) or potential_field (the baseline)")
+      ->check(CLI::IsMember({"learned", "potential_field"}))
+      ->capture_default_str();
+  cmd->add_option("--map", f->map,
+                  "with --policy potential_field and no --model: the map (default parameters, --set any key)");
   f->starts_flag = cmd->add_option("--starts", f->starts, "random free starts (default: eval.starts, 100)");
   cmd->add_option("--seed", f->seed, "seed of the starts and the rollouts")
       ->check(unsigned_integer())
@@ -36,36 +47,49 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_flag("--initial", f->initial,
                 "evaluate the network before learning (same map and parameters) instead");
   cmd->add_flag("--details", f->details, "add every rollout (start, reached, path, reflexes) to the JSON");
-  cmd->add_option("--set", f->sets, "override an eval.* parameter, KEY=VALUE (repeatable)");
+  cmd->add_option("--set", f->sets,
+                  "override a parameter, KEY=VALUE (repeatable): eval.* and potential.* with a model, any without");
   return [f] {
-    LoadedModel m = load_model(f->model);
+    const bool learned = f->policy == "learned";
+    if (f->model.empty() && (learned || f->map.empty()))
+      throw OptionError("--model", learned ? "the learned policy needs --model DIR"
+                                           : "give --model DIR or --map FILE");
+    if (!f->model.empty() && !f->map.empty())
+      throw OptionError("--map", "the model names its map: give --model or --map, not both");
+    std::optional<LoadedModel> m;
+    ExperimentOptions options = preset_options("default");
+    if (!f->model.empty()) {
+      m.emplace(load_model(f->model));
+      options = m->options;
+    }
     for (const std::string& s : f->sets) {
       const auto eq = s.find('=');
       const std::string key = eq == std::string::npos ? s : s.substr(0, eq);
-      if (eq == std::string::npos || key.rfind("eval.", 0) != 0)
-        throw OptionError(key, "eval --set takes eval.KEY=VALUE");
-      set_parameter(m.options, key, s.substr(eq + 1));
+      if (eq == std::string::npos) throw OptionError(key, "--set takes KEY=VALUE");
+      if (m && key.rfind("eval.", 0) != 0 && key.rfind("potential.", 0) != 0)
+        throw OptionError(key, "with --model, --set takes eval.* or potential.* (the rest is the model's)");
+      set_parameter(options, key, s.substr(eq + 1));
     }
-    if (f->starts_flag->count() > 0) m.options.eval.starts = f->starts;
-    validate(m.options);
-    const PrbfNetwork net = f->initial ? make_initial_network(m.network.shared_structure(), m.map, m.options)
-                                       : m.network;
-    const EvalSummary s = evaluate(net, m.map, m.options, f->seed);
+    if (f->starts_flag->count() > 0) options.eval.starts = f->starts;
+    validate(options);
+    const MapSpec map = m ? m->map : load_map(f->map, options.map);
+    EvalSummary s;
+    if (learned) {
+      const PrbfNetwork net = f->initial ? make_initial_network(m->network.shared_structure(), map, options)
+                                         : m->network;
+      s = evaluate(net, map, options, f->seed);
+    } else {
+      s = evaluate_potential_field(map, options, f->seed);
+    }
     nlohmann::ordered_json j;
-    j["map"] = m.map.path;
-    j["network"] = f->initial ? "initial" : "learned";
+    j["map"] = map.path;
+    j["target"] = {map.target.x, map.target.y};
+    j["policy"] = f->policy;
+    if (learned) j["network"] = f->initial ? "initial" : "learned";
     j["seed"] = f->seed;
-    j["starts"] = s.starts;
-    j["success_rate"] = s.success_rate;
-    j["mean_path_length"] = s.mean_path_length;
-    j["mean_straight_line"] = s.mean_straight_line;
-    j["mean_path_ratio"] = s.mean_path_ratio;
-    j["mean_reflexes"] = s.mean_reflexes;
-    j["min_clearance"] = s.min_clearance;
-    j["mean_min_clearance"] = s.mean_min_clearance;
-    j["mean_learning_steps"] = s.mean_learning_steps;
-    j["budget"] = get_parameter(m.options, "eval.budget_factor") + " * straight line + " +
-                  get_parameter(m.options, "eval.budget_extra_steps") + " * R";
+    j.update(summary_json(s));
+    j["budget"] = get_parameter(options, "eval.budget_factor") + " * shortest path + " +
+                  get_parameter(options, "eval.budget_extra_steps") + " * R";
     if (f->details) {
       nlohmann::ordered_json rows = nlohmann::ordered_json::array();
       for (const Rollout& r : s.rollouts)
@@ -73,6 +97,8 @@ Command add_eval_command(CLI::App& app) {
                         {"success", r.success},
                         {"reached", r.stats.reached},
                         {"path_length", r.stats.path_length},
+                        {"shortest_path", r.shortest},
+                        {"path_ratio", r.path_ratio},
                         {"budget", r.budget},
                         {"reflexes", r.stats.reflexes},
                         {"escapes", r.stats.escapes},

@@ -15,6 +15,7 @@ add_library(rbfnav_engine STATIC
   src/neuron_layout.cpp
   src/options.cpp
   src/parameters.cpp
+  src/potential_field.cpp
   src/prbf_network.cpp
   src/rng.cpp
   src/ros_map.cpp

@@ -19,4 +19,4 @@ echo "\`rbfnav train --map maps/large1000.map --epochs 10 --seed 1\` (999 x 999 
 echo "default parameters, one core): $line. The epochs took $secs s for $steps learning steps"
 echo "($(awk -v s="$steps" -v t="$secs" 'BEGIN { printf "%.0f", s / t }') learning steps per second, map loading and outputs excluded)."
 echo "Then \`rbfnav eval --starts 20\`: success rate $(field success_rate), path / straight line"
-echo "$(field mean_path_ratio | awk '{printf "%.3f", $1}') (successful rollouts), $(field mean_reflexes) reflexes per rollout."
+echo "$(field mean_straight_ratio | awk '{printf "%.3f", $1}') (successful rollouts), $(field mean_reflexes) reflexes per rollout."

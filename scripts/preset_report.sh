@@ -35,7 +35,7 @@ for spec in env1:50 env2:100 env3:500; do
       secs=$(echo "$line" | sed -E 's/.* in ([0-9.]+) s;.*/\1/')
       "$bin" eval --model "$out" >"$out/eval.json"
       sr=$(field success_rate "$out/eval.json")
-      echo "$sr $(field mean_path_ratio "$out/eval.json") $(field mean_reflexes "$out/eval.json") $secs" >>"$rows"
+      echo "$sr $(field mean_straight_ratio "$out/eval.json") $(field mean_reflexes "$out/eval.json") $secs" >>"$rows"
       per_seed="$per_seed${per_seed:+, }$sr"
       rm -rf "$out"
     done

@@ -49,7 +49,7 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, HelpForEverySubcommand) {
-  for (const char* sub : {"", "train", "eval", "params"}) {
+  for (const char* sub : {"", "train", "eval", "params", "bench-map"}) {
     const Result r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("--"), std::string::npos) << sub;
@@ -154,3 +154,57 @@ TEST_F(Cli, ParamsListsEveryKey) {
 }
 
 }  // namespace
+
+namespace {
+fs::path shared_maps() { return fs::path(RBFNAV_SHARED_MAPS_DIR); }
+}  // namespace
+
+// The acceptance run of the benchmark maps: arena with its scenario file, 2
+// targets, 100 epochs, 20 starts, default parameters.
+TEST_F(Cli, BenchMapOnArenaLearnsNearShortestPaths) {
+  const fs::path arena = shared_maps() / "movingai" / "arena.map";
+  if (!fs::is_regular_file(arena)) GTEST_SKIP() << "benchmark maps not found at " << shared_maps();
+  const Result r = run_stdout("bench-map --map " + arena.string() + " --scen " + arena.string() +
+                              ".scen --goals 2 --epochs 100 --starts 20 --quiet --out " + path("bench.json"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j, nlohmann::json::parse(std::ifstream(path("bench.json"))));
+  EXPECT_EQ(j["targets"].size(), 2u);
+  EXPECT_EQ(j["neurons"], 50 * 50 + 1);  // lattice on the 49 x 49 cells' corners, plus the target
+  EXPECT_GE(j["success_rate"].get<double>(), 0.9);
+  EXPECT_LE(j["mean_path_ratio"].get<double>(), 1.3);
+  EXPECT_GE(j["mean_path_ratio"].get<double>(), 0.99);  // nothing beats the shortest path by more than rounding
+  EXPECT_GE(j["success_rate"].get<double>(), j["potential_field"]["success_rate"].get<double>());
+  EXPECT_GT(j["learning_steps_per_second"].get<double>(), 0.0);
+  for (const auto& t : j["targets"]) {
+    EXPECT_EQ(t["starts"], 20);
+    EXPECT_TRUE(t["potential_field"].contains("mean_path_ratio"));
+  }
+}
+
+// The potential field runs on the same starts as the learned policy, and
+// the U trap of env3 (opening away from the target) catches it.
+TEST_F(Cli, PotentialFieldBaselineIsCaughtByTheTrap) {
+  const Result r = run_stdout("eval --policy potential_field --map env3 --starts 60");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["policy"], "potential_field");
+  EXPECT_LT(j["success_rate"].get<double>(), 1.0);
+  EXPECT_GT(j["success_rate"].get<double>(), 0.3);
+  EXPECT_GE(j["mean_path_ratio"].get<double>(), 0.99);
+  const Result bad = run("eval --policy learned --map env3");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("the learned policy needs --model DIR"), std::string::npos) << bad.out;
+}
+
+TEST_F(Cli, MalformedGridMapsNameFileAndLine) {
+  write("bad.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.#.\n");
+  Result r = run("train --map " + path("bad.map") + " --epochs 1 --out " + path("out"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(path("bad.map") + ":6: unknown cell character '#'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(path("out")));
+  write("bad.yaml", "image: none.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  r = run("bench-map --map " + path("bad.yaml"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(path("bad.yaml") + ":1: image file"), std::string::npos) << r.out;
+}

@@ -3,14 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include "rbfnav/potential_field.hpp"
 
 namespace rbfnav {
 
-EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
-                     std::uint64_t seed) {
+namespace {
+
+// Scores `policy(start, limits, rng)` from the seeded starts.
+template <class Policy>
+EvalSummary score(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
+                  const AnyAngleField* field, Policy&& policy) {
+  std::optional<AnyAngleField> own;
+  if (!field) field = &own.emplace(AnyAngleField::for_map(map));
   const EvalOptions& e = options.eval;
   const std::vector<Vec2> starts = draw_starts(map, options, e.starts, seed);
-  PrbfNetwork copy = net;  // rollouts do not learn; the copy keeps `net` const
   EvalSummary s;
   s.starts = e.starts;
   s.min_clearance = std::numeric_limits<double>::infinity();
@@ -20,32 +28,58 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
   for (std::size_t i = 0; i < starts.size(); ++i) {
     Rng rng(seed, /*stream=*/100 + i);
     const double straight = distance(starts[i], map.target);
+    double shortest = field->distance(starts[i]);
+    if (!std::isfinite(shortest)) shortest = straight;  // not expected: starts are joined to the target
     const EpisodeLimits limits{options.max_epoch_simulation_steps(diagonal),
-                               e.budget_factor * straight + e.budget_extra_steps * options.search_radius()};
-    const EpisodeStats r = run_episode(copy, map, options, starts[i], /*learn=*/false, limits, rng, nullptr);
+                               e.budget_factor * shortest + e.budget_extra_steps * options.search_radius()};
+    Rollout out;
+    out.stats = policy(starts[i], limits, rng);
+    const EpisodeStats& r = out.stats;
+    out.shortest = shortest;
+    out.budget = limits.max_path_length;
+    out.success = r.reached && r.path_length <= limits.max_path_length;
+    out.path_ratio = r.path_length / std::max(shortest - options.robot.target_radius, 1e-9);
     s.mean_reflexes += r.reflexes;
     s.min_clearance = std::min(s.min_clearance, r.min_clearance);
     s.mean_min_clearance += r.min_clearance;
-    const bool success = r.reached && r.path_length <= limits.max_path_length;
-    s.rollouts.push_back({r, limits.max_path_length, success});
-    if (success) {
+    if (out.success) {
       ++successes;
       s.mean_path_length += r.path_length;
       s.mean_straight_line += straight;
-      s.mean_path_ratio += r.path_length / straight;
+      s.mean_shortest_path += shortest;
+      s.mean_straight_ratio += r.path_length / straight;
+      s.mean_path_ratio += out.path_ratio;
+      s.worst_path_ratio = std::max(s.worst_path_ratio, out.path_ratio);
       s.mean_learning_steps += static_cast<double>(r.learning_steps);
     }
+    s.rollouts.push_back(out);
   }
   s.success_rate = static_cast<double>(successes) / e.starts;
   s.mean_reflexes /= e.starts;
   s.mean_min_clearance /= e.starts;
   if (successes > 0) {
-    s.mean_path_length /= successes;
-    s.mean_straight_line /= successes;
-    s.mean_path_ratio /= successes;
-    s.mean_learning_steps /= successes;
+    for (double* v : {&s.mean_path_length, &s.mean_straight_line, &s.mean_shortest_path, &s.mean_straight_ratio,
+                      &s.mean_path_ratio, &s.mean_learning_steps})
+      *v /= successes;
   }
   return s;
+}
+
+}  // namespace
+
+EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
+                     std::uint64_t seed, const AnyAngleField* field) {
+  PrbfNetwork copy = net;  // rollouts do not learn; the copy keeps `net` const
+  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng) {
+    return run_episode(copy, map, options, start, /*learn=*/false, limits, rng, nullptr);
+  });
+}
+
+EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
+                                     const AnyAngleField* field) {
+  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng) {
+    return potential_field_rollout(map, options, start, limits, rng, nullptr);
+  });
 }
 
 }  // namespace rbfnav

@@ -96,6 +96,11 @@ void validate(const ExperimentOptions& o) {
   check(l.start_clearance >= 0, "learner.start_clearance", "must be >= 0, got " + format_double(l.start_clearance));
   check(l.start_min_distance >= 0, "learner.start_min_distance",
         "must be >= 0, got " + format_double(l.start_min_distance));
+  const PotentialFieldOptions& pf = o.potential;
+  check(pf.attractive_gain > 0, "potential.attractive_gain", "must be > 0, got " + format_double(pf.attractive_gain));
+  check(pf.repulsive_gain >= 0, "potential.repulsive_gain", "must be >= 0, got " + format_double(pf.repulsive_gain));
+  check(pf.influence_distance > 0, "potential.influence_distance",
+        "must be > 0, got " + format_double(pf.influence_distance));
   check(e.starts >= 1, "eval.starts", "must be >= 1, got " + std::to_string(e.starts));
   check(e.budget_factor >= 1, "eval.budget_factor", "must be >= 1, got " + format_double(e.budget_factor));
   check(e.budget_extra_steps >= 0, "eval.budget_extra_steps",

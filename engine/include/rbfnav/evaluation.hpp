@@ -1,39 +1,55 @@
-// Greedy evaluation of a network, without learning, from seeded random free
-// starts. A rollout succeeds only if it reaches the target within a path
-// budget: budget_factor * straight line + budget_extra_steps * R (options.eval),
-// so a robot that wanders and arrives late counts as a failure.
+// Evaluation of a policy, without learning, from seeded random free starts:
+// the learned greedy policy on V, or the potential field baseline, on the
+// same starts. Each start is scored against the any-angle shortest path to
+// the target (shortest_path.hpp). A rollout succeeds only if it reaches the
+// target within a path budget: budget_factor * shortest + budget_extra_steps
+// * R (options.eval), so a robot that wanders and arrives late counts as a
+// failure.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "rbfnav/learner.hpp"
+#include "rbfnav/shortest_path.hpp"
 
 namespace rbfnav {
 
 /// One rollout of an evaluation.
 struct Rollout {
   EpisodeStats stats;
-  double budget = 0.0;   ///< the path budget it had
-  bool success = false;  ///< reached the target within the budget
+  double shortest = 0.0;    ///< any-angle shortest path length from the start
+  double budget = 0.0;      ///< the path budget it had
+  double path_ratio = 0.0;  ///< path length / (shortest - target radius), if reached
+  bool success = false;     ///< reached the target within the budget
 };
 
 struct EvalSummary {
   int starts = 0;
   double success_rate = 0.0;
-  double mean_path_length = 0.0;    ///< over successful rollouts
-  double mean_straight_line = 0.0;  ///< over successful rollouts
-  double mean_path_ratio = 0.0;     ///< path / straight line, over successful rollouts
-  double mean_reflexes = 0.0;       ///< over all rollouts
-  double min_clearance = 0.0;       ///< smallest clearance along any rollout
-  double mean_min_clearance = 0.0;  ///< each rollout's smallest clearance, averaged over all
-  double mean_learning_steps = 0.0; ///< over successful rollouts
-  std::vector<Rollout> rollouts;    ///< each one, in start order
+  double mean_path_length = 0.0;     ///< over successful rollouts
+  double mean_straight_line = 0.0;   ///< over successful rollouts
+  double mean_shortest_path = 0.0;   ///< over successful rollouts
+  double mean_straight_ratio = 0.0;  ///< path / straight line, over successful rollouts
+  /// path / (shortest path - target radius), over successful rollouts: 1 is
+  /// a perfect path (the least any path travels to enter the target disc).
+  double mean_path_ratio = 0.0;
+  double worst_path_ratio = 0.0;     ///< the largest, over successful rollouts
+  double mean_reflexes = 0.0;        ///< over all rollouts
+  double min_clearance = 0.0;        ///< smallest clearance along any rollout
+  double mean_min_clearance = 0.0;   ///< each rollout's smallest clearance, averaged over all
+  double mean_learning_steps = 0.0;  ///< over successful rollouts
+  std::vector<Rollout> rollouts;     ///< each one, in start order
 };
 
 /// Evaluates `net` (left unchanged) from options.eval.starts starts drawn with
 /// `seed`; rollout i draws its reflex turns from its own stream of `seed`.
+/// field: the map's AnyAngleField (computed here if null).
 EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
-                     std::uint64_t seed);
+                     std::uint64_t seed, const AnyAngleField* field = nullptr);
+
+/// The same starts and scoring, under the potential field baseline.
+EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
+                                     const AnyAngleField* field = nullptr);
 
 }  // namespace rbfnav

@@ -123,9 +123,18 @@ struct EvalOptions {
   /// Greedy rollouts from this many seeded random free starts.
   int starts = 100;
   /// A rollout succeeds only with a path no longer than
-  /// budget_factor * straight line + budget_extra_steps * R.
+  /// budget_factor * shortest path + budget_extra_steps * R.
   double budget_factor = 4.0;
   double budget_extra_steps = 10.0;
+};
+
+/// The potential field baseline (potential_field.hpp): the robot heads
+/// along F = k_a u_T + k_r (1/d - 1/d0) / d^2 grad d (d < d0), u_T the unit
+/// vector to the target, d the clearance.
+struct PotentialFieldOptions {
+  double attractive_gain = 1.0;     ///< k_a
+  double repulsive_gain = 0.5;      ///< k_r (map units^2)
+  double influence_distance = 1.0;  ///< d0: obstacles farther than this do not push (map units)
 };
 
 /// How the greedy search evaluates its candidates (candidate_search.hpp).
@@ -165,6 +174,7 @@ struct ExperimentOptions {
   RobotOptions robot;
   LearnerOptions learner;
   EvalOptions eval;
+  PotentialFieldOptions potential;
   SearchOptions search;
   OutputOptions output;
 

@@ -1,0 +1,194 @@
+// rbfnav bench-map: learn and score on a benchmark map. For each of G
+// targets (goals of the scenario file, or sampled), learn N epochs from a
+// fresh network, then evaluate M seeded starts joined to the target, with
+// the learned policy and with the potential field baseline, both scored
+// against the any-angle shortest path.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "eval_summary_json.hpp"
+#include "experiment_flags.hpp"
+#include "rbfnav/atomic_file.hpp"
+#include "rbfnav/error.hpp"
+#include "rbfnav/evaluation.hpp"
+#include "rbfnav/map_loader.hpp"
+#include "rbfnav/movingai_map.hpp"
+#include "rbfnav/rng.hpp"
+
+namespace rbfnav::app {
+
+namespace {
+
+struct BenchMapFlags {
+  std::string map;
+  std::string scen;
+  int goals = 2;
+  int epochs = 100;
+  int starts = 20;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool quiet = false;
+  ExperimentFlags experiment;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Pools per-target summaries (equal starts each) into one.
+struct Pool {
+  double starts = 0, successes = 0, path_ratio_sum = 0, worst = 0, reflexes = 0, min_clearance = 1e300;
+  double train_seconds = 0, learning_steps = 0;
+  void add(const EvalSummary& s) {
+    const double ok = s.success_rate * s.starts;
+    starts += s.starts;
+    successes += ok;
+    path_ratio_sum += s.mean_path_ratio * ok;
+    worst = std::max(worst, s.worst_path_ratio);
+    reflexes += s.mean_reflexes * s.starts;
+    min_clearance = std::min(min_clearance, s.min_clearance);
+  }
+  nlohmann::ordered_json json(bool learned) const {
+    nlohmann::ordered_json j;
+    j["success_rate"] = starts > 0 ? successes / starts : 0.0;
+    j["mean_path_ratio"] = successes > 0 ? path_ratio_sum / successes : 0.0;
+    j["worst_path_ratio"] = worst;
+    j["mean_reflexes"] = starts > 0 ? reflexes / starts : 0.0;
+    j["min_clearance"] = min_clearance;
+    if (learned) {
+      j["train_seconds"] = train_seconds;
+      j["learning_steps_per_second"] = train_seconds > 0 ? learning_steps / train_seconds : 0.0;
+    }
+    return j;
+  }
+};
+
+// G goals spread evenly over the scenario file (its buckets grow with the
+// path length, so the goals span near and far problems), distinct cells.
+std::vector<Vec2> scenario_targets(const std::string& scen, const GridWorld& grid, int goals) {
+  const auto problems = load_movingai_scenario(scen);
+  check_scenario_against(problems, grid, scen);
+  if (problems.empty()) throw InputError(scen, 0, "no problems");
+  std::vector<Vec2> out;
+  for (int g = 0; g < goals; ++g) {
+    const std::size_t k = (problems.size() - 1) * (2 * g + 1) / (2 * goals);
+    const Vec2 t = grid.cell_centre(problems[k].goal);
+    if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+Command add_bench_map_command(CLI::App& app) {
+  auto f = std::make_shared<BenchMapFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-map", "learn on a benchmark map for G targets, score RL and the potential field; JSON to stdout");
+  cmd->add_option("--map", f->map, "map file (MovingAI .map, ROS .yaml, text .map) or name")->required();
+  cmd->add_option("--scen", f->scen, "MovingAI scenario file: targets are its goals (default: sampled)");
+  cmd->add_option("--goals", f->goals, "targets G")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--epochs", f->epochs, "learning epochs per target")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--starts", f->starts, "evaluation starts per target")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", f->seed, "seed of learning, sampled targets and starts")
+      ->check(unsigned_integer())
+      ->capture_default_str();
+  cmd->add_option("--out", f->out, "also write the JSON to this file");
+  cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  f->experiment.add_to(*cmd);
+  return [f] {
+    ExperimentOptions o = f->experiment.options();
+    o.epochs = f->epochs;
+    o.seed = f->seed;
+    o.eval.starts = f->starts;
+    validate(o);
+    const auto t_load = std::chrono::steady_clock::now();
+    const MapSpec base = load_map(f->map, o.map);
+    const double load_seconds = seconds_since(t_load);
+    const auto* grid = dynamic_cast<const GridWorld*>(base.world.get());
+    std::vector<Vec2> targets;
+    if (!f->scen.empty()) {
+      if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
+      targets = scenario_targets(f->scen, *grid, f->goals);
+    } else {
+      Rng rng(f->seed, /*stream=*/7);
+      for (int g = 0; g < f->goals; ++g)
+        targets.push_back(g == 0 ? base.target : base.world->sample_free(rng, o.learner.start_clearance, base.target, 0.0));
+    }
+    Pool rl, pf;
+    nlohmann::ordered_json per_target = nlohmann::ordered_json::array();
+    std::size_t neurons = 0, network_bytes = 0;
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      MapSpec map = base;
+      map.target = targets[t];
+      const auto t_field = std::chrono::steady_clock::now();
+      const AnyAngleField field = AnyAngleField::for_map(map);
+      const double field_seconds = seconds_since(t_field);
+      auto structure = make_network_structure(map, o);
+      neurons = structure->layout().size();
+      network_bytes = structure->memory_bytes() + neurons * sizeof(double);
+      Learner learner(map, structure, o);
+      long steps = 0;
+      const auto t_train = std::chrono::steady_clock::now();
+      int reached = 0;
+      for (int e = 0; e < o.epochs; ++e) {
+        const EpisodeStats s = learner.run_epoch();
+        steps += s.learning_steps;
+        reached += s.reached;
+      }
+      const double train_seconds = seconds_since(t_train);
+      const std::uint64_t eval_seed = f->seed * 1000 + t;
+      const EvalSummary r = evaluate(learner.network(), map, o, eval_seed, &field);
+      const EvalSummary p = evaluate_potential_field(map, o, eval_seed, &field);
+      rl.add(r);
+      rl.train_seconds += train_seconds;
+      rl.learning_steps += static_cast<double>(steps);
+      pf.add(p);
+      nlohmann::ordered_json j;
+      j["target"] = {map.target.x, map.target.y};
+      j["epochs_reached"] = reached;
+      j.update(summary_json(r));
+      j["train_seconds"] = train_seconds;
+      j["learning_steps_per_second"] = train_seconds > 0 ? steps / train_seconds : 0.0;
+      j["shortest_path_seconds"] = field_seconds;
+      j["potential_field"] = summary_json(p);
+      per_target.push_back(j);
+      if (!f->quiet)
+        std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, "
+                     "potential field success %.2f path ratio %.3f, %.1f s\n",
+                     t + 1, targets.size(), map.target.x, map.target.y, reached, o.epochs, r.success_rate,
+                     r.mean_path_ratio, p.success_rate, p.mean_path_ratio, train_seconds);
+    }
+    nlohmann::ordered_json j;
+    j["map"] = base.path;
+    if (!f->scen.empty()) j["scenario"] = std::filesystem::absolute(f->scen).lexically_normal().string();
+    if (grid) {
+      j["width"] = grid->width();
+      j["height"] = grid->height();
+      j["cell_size"] = grid->cell_size();
+      j["free_cells"] = grid->free_cells();
+      j["world_bytes"] = grid->memory_bytes();
+    }
+    j["load_seconds"] = load_seconds;
+    j["neurons"] = neurons;
+    j["network_bytes"] = network_bytes;
+    j["preset"] = o.preset;
+    j["epochs"] = o.epochs;
+    j["starts_per_target"] = o.eval.starts;
+    j["seed"] = f->seed;
+    j.update(rl.json(true));
+    j["targets"] = per_target;
+    j["potential_field"] = pf.json(false);
+    const std::string text = j.dump(2) + "\n";
+    if (!f->out.empty()) write_file_atomic(f->out, text);
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  };
+}
+
+}  // namespace rbfnav::app
