@@ -29,10 +29,10 @@ TEST(PotentialField, PullsTowardTheTargetInOpenSpace) {
 TEST(PotentialField, PushesAwayFromANearObstacle) {
   const MapSpec m = wall_map();
   PotentialFieldOptions o;
-  // 0.5 below the wall: clearance 0.5 < d0 = 1; the wall pushes toward -y.
-  const Vec2 p{3, 3.5};
+  // 0.25 below the wall: clearance 0.25 < d0 = 0.5; the wall pushes toward -y.
+  const Vec2 p{3, 3.75};
   const Vec2 f = potential_field_force(m, o, p);
-  const double d = 0.5;
+  const double d = 0.25;
   const double push = o.repulsive_gain * (1 / d - 1 / o.influence_distance) / (d * d);
   const Vec2 pull = (1.0 / distance(p, m.target)) * (m.target - p);
   EXPECT_NEAR(f.x, pull.x, 1e-6);

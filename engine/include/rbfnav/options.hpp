@@ -133,8 +133,8 @@ struct EvalOptions {
 /// vector to the target, d the clearance.
 struct PotentialFieldOptions {
   double attractive_gain = 1.0;     ///< k_a
-  double repulsive_gain = 0.5;      ///< k_r (map units^2)
-  double influence_distance = 1.0;  ///< d0: obstacles farther than this do not push (map units)
+  double repulsive_gain = 0.05;     ///< k_r (map units^2)
+  double influence_distance = 0.5;  ///< d0: obstacles farther than this do not push (map units)
 };
 
 /// How the greedy search evaluates its candidates (candidate_search.hpp).
