@@ -184,3 +184,20 @@ p()
 p("## A large map that learns")
 p()
 p(large)
+
+maps_dir = os.path.join(out, "maps")
+if os.path.isdir(maps_dir):
+    table = subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts",
+                                                         "bench_maps_table.py"), maps_dir],
+                           check=True, capture_output=True, text=True).stdout
+    p()
+    p("## Benchmark maps (`scripts/bench_maps.sh`)")
+    p()
+    p("`rbfnav bench-map` on every shipped map: 2 targets (MovingAI: goals spread over the scenario file; ROS: "
+      "the default target and one sampled), 100 epochs each from a fresh network, then 20 seeded starts per "
+      "target for the learned policy (RL) and the potential field (PF); default parameters, one core. Path ratio: "
+      "path / (any-angle shortest - target radius), over successful rollouts. Load s: reading the file and "
+      "building the grid world (distance transforms, components). World / network MiB: the grid world, and "
+      "the network's shared structure plus one run's y values. Peak RSS: the whole bench-map process.")
+    p()
+    p(table.rstrip())

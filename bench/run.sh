@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark and rewrites bench/RESULTS.md (one command):
 #   bash bench/run.sh [BUILD_DIR]        (default: build, configured Release)
-# Raw outputs go to BUILD_DIR/bench-results/. Takes about 10 minutes.
+# Raw outputs go to BUILD_DIR/bench-results/. Takes about 15 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -20,6 +20,9 @@ done
 "$build/bench/scaling_benchmark" 10000000 1 runs=16 >>"$out/memory.jsonl"
 "$build/bench/scaling_benchmark" 1000000 1 runs=64 >>"$out/memory.jsonl"
 bash scripts/large_map_run.sh "$build" >"$out/large_map.txt"
+if [ -d "${RBFNAV_SHARED_MAPS_DIR:-../shared/maps}" ]; then
+  bash scripts/bench_maps.sh "$build" "$out/maps" >/dev/null
+fi
 python3 bench/make_results.py "$out" >bench/RESULTS.md.tmp
 mv bench/RESULTS.md.tmp bench/RESULTS.md
 echo "bench/RESULTS.md rewritten from $out"

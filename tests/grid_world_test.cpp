@@ -104,6 +104,9 @@ TEST(GridWorld, ClearanceIsExactAgainstBruteForce) {
       const Vec2 p{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
       const double expected = g.blocked(p) ? 0.0 : brute_clearance(g, p);
       worst = std::max(worst, std::abs(g.clearance(p) - expected));
+      const double lb = g.clearance_lower_bound(p);
+      EXPECT_LE(lb, expected + 1e-12);
+      EXPECT_GE(lb, expected - 1.7 * g.cell_size());
     }
     EXPECT_LT(worst, 1e-12) << "density " << density;
   }

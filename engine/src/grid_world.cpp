@@ -274,6 +274,17 @@ double GridWorld::clearance(Vec2 p) const {
   return best * cell_;
 }
 
+double GridWorld::clearance_lower_bound(Vec2 p) const {
+  if (blocked(p)) return 0.0;
+  const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
+  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1);
+  const int j = std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1);
+  // Every blocked square is >= D - |p - c| - sqrt(2)/2 from p.
+  const double d = std::sqrt(static_cast<double>(free_edt_sq_[padded(i, j)]));
+  const double off = std::hypot(u - (i + 0.5), v - (j + 0.5));
+  return std::max(0.0, d - off - 0.5 * std::sqrt(2.0)) * cell_;
+}
+
 bool GridWorld::same_component(Vec2 a, Vec2 b) const {
   if (blocked(a) || blocked(b)) return false;
   const auto ca = cell_of(a), cb = cell_of(b);

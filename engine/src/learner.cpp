@@ -96,7 +96,9 @@ class Episode {
       pos_ = pos_ + r.speed * dir_;
       free_lb_ -= r.speed;
       stats_.path_length += r.speed;
-      if (track_clearance_) stats_.min_clearance = std::min(stats_.min_clearance, world_.clearance(pos_));
+      // (free_lb_ >= the running minimum: this point cannot lower it.)
+      if (track_clearance_ && free_lb_ < stats_.min_clearance)
+        stats_.min_clearance = std::min(stats_.min_clearance, world_.clearance(pos_));
       if (distance(pos_, target_) <= r.target_radius) {
         stats_.reached = true;
         if (previous_) td_update(o_.learner.reward_target, net_.value(pos_, ws_));
@@ -135,11 +137,15 @@ class Episode {
     dir_ = direction(h);
   }
 
-  // free_lb_ is a lower bound on the clearance at pos_ (the exact clearance
-  // where it was last computed, minus the distance moved since). Returns it,
-  // recomputed exactly first if it is below `need`.
+  // free_lb_ is a lower bound on the clearance at pos_ (a bound or the exact
+  // clearance where it was last computed, minus the distance moved since).
+  // Returns it, recomputed first if it is below `need` (exactly, unless the
+  // world's cheap lower bound already reaches `need`).
   double clearance_at_least(double need) {
-    if (free_lb_ < need + kMargin) free_lb_ = world_.clearance(pos_);
+    if (free_lb_ < need + kMargin) {
+      free_lb_ = world_.clearance_lower_bound(pos_);
+      if (free_lb_ < need + kMargin) free_lb_ = world_.clearance(pos_);
+    }
     return free_lb_;
   }
 

@@ -13,6 +13,7 @@ Vec2 potential_field_force(const MapSpec& map, const PotentialFieldOptions& o, V
   const double dist = norm(to_target);
   Vec2 f = dist > 0 ? (o.attractive_gain / dist) * to_target : Vec2{};
   const World& w = *map.world;
+  if (o.repulsive_gain <= 0 || w.clearance_lower_bound(p) >= o.influence_distance) return f;
   const double d = w.clearance(p);
   if (d > 0 && d < o.influence_distance && o.repulsive_gain > 0) {
     const double h = std::min(0.01, 0.25 * d);
@@ -60,7 +61,7 @@ EpisodeStats potential_field_rollout(const MapSpec& map, const ExperimentOptions
     }
     pos = pos + r.speed * dir;
     s.path_length += r.speed;
-    s.min_clearance = std::min(s.min_clearance, w.clearance(pos));
+    if (w.clearance_lower_bound(pos) < s.min_clearance) s.min_clearance = std::min(s.min_clearance, w.clearance(pos));
     if (s.simulation_steps % r.steps_per_learning_step == 0) record();
     s.reached = distance(pos, map.target) <= r.target_radius;
   }

@@ -44,6 +44,9 @@ class GridWorld final : public World {
   /// rounding); 0 if p is blocked. Cost: O(1) near obstacles, O(d) cells at
   /// distance d cells from the nearest one.
   double clearance(Vec2 p) const override;
+  /// O(1): max(0, D - |p - c| - sqrt(2) / 2) cells, D the distance from p's
+  /// cell centre c to the nearest blocked centre.
+  double clearance_lower_bound(Vec2 p) const override;
   /// Like segment_free, but the segment may run along blocked cells' edges
   /// and through their corners: it may not enter a blocked cell's inside,
   /// run along an edge between two blocked cells, or pass through a corner

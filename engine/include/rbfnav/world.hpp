@@ -27,6 +27,10 @@ class World {
   virtual bool segment_free(Vec2 a, Vec2 b) const = 0;
   /// Distance from p to the nearest obstacle or bound; 0 if p is blocked.
   virtual double clearance(Vec2 p) const = 0;
+  /// A lower bound on clearance(p), cheaper where the world can give one
+  /// (grid worlds: O(1) from the distance transform, within 1.7 cells of
+  /// the exact value); the default is clearance(p) itself.
+  virtual double clearance_lower_bound(Vec2 p) const { return clearance(p); }
   /// True if a and b are free and a path through free space joins them. The
   /// default (vector worlds) assumes the free space is connected.
   virtual bool same_component(Vec2 a, Vec2 b) const { return !blocked(a) && !blocked(b); }
