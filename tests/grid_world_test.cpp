@@ -128,8 +128,8 @@ TEST(GridWorld, DepthInsideObstaclesIsALowerBound) {
   std::vector<std::string> rows(21, std::string(21, '@'));
   rows[10][10] = '.';
   const GridWorld g = grid_from(rows);
-  EXPECT_EQ(g.depth_inside_obstacles({10.5, 10.5}), 0.0);
-  const double d = g.depth_inside_obstacles({0.5, 10.5});  // 9 cells of wall to the free cell
+  EXPECT_EQ(g.obstacle_depth_lower_bound({10.5, 10.5}), 0.0);
+  const double d = g.obstacle_depth_lower_bound({0.5, 10.5});  // 9 cells of wall to the free cell
   EXPECT_LE(d, 9.0);
   EXPECT_GE(d, 9.0 - 1.5);
 }

@@ -300,7 +300,7 @@ double GridWorld::centre_distance_cells(Cell c) const {
   return std::sqrt(static_cast<double>(free_edt_sq_[padded(c.i, c.j)]));
 }
 
-double GridWorld::depth_inside_obstacles(Vec2 p) const {
+double GridWorld::obstacle_depth_lower_bound(Vec2 p) const {
   const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
   const int i = std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1);
   const int j = std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1);

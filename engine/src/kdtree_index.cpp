@@ -4,6 +4,8 @@
 // sorting costs more than the search.
 #include <nanoflann.hpp>
 
+#include <algorithm>
+
 #include "rbfnav/neuron_layout.hpp"
 #include "rbfnav/spatial_index.hpp"
 
@@ -30,7 +32,9 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<do
 class KdTreeIndex final : public SpatialIndex {
  public:
   explicit KdTreeIndex(const NeuronLayout& layout)
-      : adaptor_{layout}, tree_(2, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+      : adaptor_{layout},
+        tree_(2, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)),
+        index_order_(!layout.complete()) {
     memory_ = sizeof(*this) + tree_.usedMemory(tree_);
   }
 
@@ -46,8 +50,27 @@ class KdTreeIndex final : public SpatialIndex {
   void radius_spans(Vec2 p, double radius_sq, std::vector<IndexSpan>& out) const override {
     thread_local std::vector<Neighbour> hits;
     radius_query(p, radius_sq, hits);
-    out.resize(hits.size());
-    for (std::size_t i = 0; i < hits.size(); ++i) out[i] = {hits[i].index, 1};
+    if (!index_order_) {
+      out.resize(hits.size());
+      for (std::size_t i = 0; i < hits.size(); ++i) out[i] = {hits[i].index, 1};
+      return;
+    }
+    // A pruned lattice: in index order, runs merged, as the lattice index
+    // gives them on the full lattice, so every sum comes out bit-identical
+    // to the unpruned network's. (Costs about 1 us a query: not done for
+    // complete layouts, whose sums agree up to float rounding.)
+    thread_local std::vector<std::uint32_t> ids;
+    ids.resize(hits.size());
+    for (std::size_t i = 0; i < hits.size(); ++i) ids[i] = hits[i].index;
+    std::sort(ids.begin(), ids.end());
+    out.clear();
+    for (const std::uint32_t id : ids) {
+      if (!out.empty() && out.back().first + out.back().count == id) {
+        ++out.back().count;
+      } else {
+        out.push_back({id, 1});
+      }
+    }
   }
 
   std::uint32_t nearest(Vec2 p) const override {
@@ -63,6 +86,7 @@ class KdTreeIndex final : public SpatialIndex {
  private:
   LayoutAdaptor adaptor_;
   Tree tree_;
+  bool index_order_;
   std::size_t memory_ = 0;
 };
 

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
 
 #include "rbfnav/error.hpp"
 #include "rbfnav/td_update.hpp"
+#include "rbfnav/truncation.hpp"
 
 namespace rbfnav {
 
@@ -19,8 +21,19 @@ std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& ma
     throw OptionError("network.lattice_spacing",
                       std::to_string(n.lattice_spacing) + " gives " + std::to_string(static_cast<long long>(neurons)) +
                           " neurons on " + map.name + ", more than the 4e9 a network can index");
+  std::function<bool(Vec2)> keep;
+  if (n.prune_deep_obstacles) {
+    // Every query point is within R of free space: a neuron deeper than R +
+    // cutoff is outside every truncated sum (and every shared gather).
+    const double sigma_p = n.sigma_negative * n.positive_width_ratio;
+    const double depth = options.search_radius() + options.search.cache_margin +
+                         cutoff_for_tolerance(n.truncation_tolerance, n.lattice_spacing,
+                                              std::min(n.sigma_negative, sigma_p), std::max(n.sigma_negative, sigma_p));
+    const World* world = map.world.get();
+    keep = [world, depth](Vec2 c) { return world->obstacle_depth_lower_bound(c) <= depth; };
+  }
   return std::make_shared<const NetworkStructure>(
-      NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target),
+      NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target, keep),
       n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
 }
 

@@ -77,10 +77,10 @@ class GridWorld final : public World {
   /// Distance in cells from the centre of a cell to the nearest blocked
   /// cell's centre (or the ring of cells just outside the grid).
   double centre_distance_cells(Cell c) const;
-  /// Distance from p to blocked cells, in map units, over the cells strictly
-  /// inside a blocked region: 0 for free points, else the distance to the
-  /// nearest free cell. Used to prune neurons deep inside obstacles.
-  double depth_inside_obstacles(Vec2 p) const;
+  /// A lower bound (within 1.5 cells) on the distance from p to the nearest
+  /// free cell; 0 for a point in a free cell. Prunes neurons deep inside
+  /// obstacles.
+  double obstacle_depth_lower_bound(Vec2 p) const override;
 
   /// Bytes held: occupancy, distance transforms and component labels.
   std::size_t memory_bytes() const;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "rbfnav/geometry.hpp"
@@ -32,24 +33,37 @@ class NeuronLayout {
   /// A lattice of the given spacing (map units, > 0) whose first centre is
   /// at bounds.lo and whose last row and column reach or pass bounds.hi, so
   /// every point of the bounds is within spacing / sqrt(2) of a centre; then
-  /// one neuron at `target` (index lattice_size()).
-  static NeuronLayout lattice_with_target(const Box& bounds, double spacing, Vec2 target);
+  /// one neuron at `target` (index size() - 1). keep: if given, only the
+  /// lattice centres it accepts are kept (in lattice order), and the layout
+  /// is no longer complete (the lattice index needs a complete one).
+  static NeuronLayout lattice_with_target(const Box& bounds, double spacing, Vec2 target,
+                                          const std::function<bool(Vec2)>& keep = {});
 
   std::size_t size() const { return cx_.size(); }
+  /// Slots of the lattice, kept or not.
   std::size_t lattice_size() const { return std::size_t{lattice_.nx} * lattice_.ny; }
+  /// Every lattice slot holds its neuron: neuron j * nx + i is slot (i, j).
+  bool complete() const { return slot_rank_.empty(); }
+  /// For a pruned layout, lattice_size() + 1 prefix counts: slot s holds
+  /// neuron slot_rank()[s] if slot_rank()[s + 1] > slot_rank()[s], else none.
+  /// nullptr for a complete layout.
+  const std::uint32_t* slot_rank() const { return slot_rank_.empty() ? nullptr : slot_rank_.data(); }
   const Lattice& lattice() const { return lattice_; }
-  std::uint32_t target_index() const { return static_cast<std::uint32_t>(lattice_size()); }
+  std::uint32_t target_index() const { return static_cast<std::uint32_t>(size() - 1); }
   Vec2 centre(std::size_t i) const { return {cx_[i], cy_[i]}; }
   /// Structure-of-arrays centre coordinates, size() each.
   const double* cx() const { return cx_.data(); }
   const double* cy() const { return cy_.data(); }
   /// Bytes held by the centres.
-  std::size_t memory_bytes() const { return (cx_.capacity() + cy_.capacity()) * sizeof(double); }
+  std::size_t memory_bytes() const {
+    return (cx_.capacity() + cy_.capacity()) * sizeof(double) + slot_rank_.capacity() * sizeof(std::uint32_t);
+  }
 
  private:
   Lattice lattice_;
   std::vector<double> cx_;
   std::vector<double> cy_;
+  std::vector<std::uint32_t> slot_rank_;  // empty: complete
 };
 
 }  // namespace rbfnav

@@ -67,6 +67,13 @@ struct NetworkOptions {
   double init_sigma_scale = 0.5;
   /// The spatial index: lattice (index arithmetic) or kdtree (nanoflann).
   IndexKind index = IndexKind::Lattice;
+  /// Leave out the lattice neurons deeper inside obstacles than R + the
+  /// truncation cutoff (grid maps). No sum the robot evaluates reaches them
+  /// (its queries are within R of free space), so learning is unchanged, bit
+  /// for bit; the network's memory drops with the deep-blocked area, less 4
+  /// bytes per lattice slot (the slot ranks). Only V deep inside obstacles
+  /// (value_*.csv) changes.
+  bool prune_deep_obstacles = false;
 };
 
 struct RobotOptions {

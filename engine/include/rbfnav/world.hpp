@@ -31,6 +31,9 @@ class World {
   /// (grid worlds: O(1) from the distance transform, within 1.7 cells of
   /// the exact value); the default is clearance(p) itself.
   virtual double clearance_lower_bound(Vec2 p) const { return clearance(p); }
+  /// A lower bound on the distance from p to free space (0 if p is free).
+  /// The default, 0, never claims depth (vector worlds).
+  virtual double obstacle_depth_lower_bound(Vec2 /*p*/) const { return 0.0; }
   /// True if a and b are free and a path through free space joins them. The
   /// default (vector worlds) assumes the free space is connected.
   virtual bool same_component(Vec2 a, Vec2 b) const { return !blocked(a) && !blocked(b); }
