@@ -23,3 +23,18 @@ for name in order:
           f"| {rss_mib:.0f} | {j['success_rate']:.2f} | {j['mean_path_ratio']:.3f} ({j['worst_path_ratio']:.2f}) "
           f"| {j['train_seconds']:.1f} | {j['learning_steps_per_second']:.0f} | {pf['success_rate']:.2f} "
           f"| {pf['mean_path_ratio']:.3f} |")
+
+pruned = [n for n in order if (folder / f"{n}-pruned.json").exists() and (folder / f"{n}.json").exists()]
+if pruned:
+    print()
+    print("With `--set network.prune_deep_obstacles=true` (neurons deeper than R + cutoff inside obstacles left out):")
+    print()
+    print("| map | neurons | network MiB | learning steps/s | same success and path ratio |")
+    print("|---|---|---|---|---|")
+    for name in pruned:
+        a = json.loads((folder / f"{name}.json").read_text())
+        b = json.loads((folder / f"{name}-pruned.json").read_text())
+        same = all(a[k] == b[k] for k in ("success_rate", "mean_path_ratio", "worst_path_ratio", "mean_reflexes"))
+        print(f"| {name} | {a['neurons']} -> {b['neurons']} | {a['network_bytes'] / 2**20:.2f} -> "
+              f"{b['network_bytes'] / 2**20:.2f} | {a['learning_steps_per_second']:.0f} -> "
+              f"{b['learning_steps_per_second']:.0f} | {'yes, bit for bit' if same else 'NO'} |")
