@@ -25,5 +25,6 @@ Command add_train_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_params_command(CLI::App& app);
 Command add_bench_map_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 
 }  // namespace rbfnav::app

@@ -20,6 +20,8 @@ add_library(rbfnav_engine STATIC
   src/rng.cpp
   src/ros_map.cpp
   src/shortest_path.cpp
+  src/summary_statistics.cpp
+  src/sweep.cpp
   src/td_update.cpp
   src/text_format.cpp
   src/text_map.cpp

@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "rbfnav/potential_field.hpp"
 
 namespace rbfnav {
@@ -80,6 +82,23 @@ EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions
   return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng) {
     return potential_field_rollout(map, options, start, limits, rng, nullptr);
   });
+}
+
+std::string eval_summary_json(const EvalSummary& s) {
+  nlohmann::ordered_json j;
+  j["starts"] = s.starts;
+  j["success_rate"] = s.success_rate;
+  j["mean_path_ratio"] = s.mean_path_ratio;
+  j["worst_path_ratio"] = s.worst_path_ratio;
+  j["mean_straight_ratio"] = s.mean_straight_ratio;
+  j["mean_path_length"] = s.mean_path_length;
+  j["mean_shortest_path"] = s.mean_shortest_path;
+  j["mean_straight_line"] = s.mean_straight_line;
+  j["mean_reflexes"] = s.mean_reflexes;
+  j["min_clearance"] = s.min_clearance;
+  j["mean_min_clearance"] = s.mean_min_clearance;
+  j["mean_learning_steps"] = s.mean_learning_steps;
+  return j.dump(2);
 }
 
 }  // namespace rbfnav

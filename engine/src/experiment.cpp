@@ -54,11 +54,17 @@ std::string value_grid_csv(const PrbfNetwork& net, const MapSpec& map, const Exp
 
 TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
                          const std::string& out_dir, const EpochCallback& on_epoch) {
+  // Everything that can refuse the input comes before the output folder.
+  return run_training(map, make_network_structure(map, options), options, out_dir, on_epoch);
+}
+
+TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
+                         const ExperimentOptions& options, const std::string& out_dir,
+                         const EpochCallback& on_epoch) {
   namespace fs = std::filesystem;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  // Everything that can refuse the input comes before the output folder.
-  Learner learner(map, make_network_structure(map, options), options);
+  Learner learner(map, std::move(structure), options);
   fs::create_directories(out_dir);
   auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
   // metrics.csv marks a finished run: an older run's must not vouch for this one.
@@ -89,6 +95,7 @@ TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
   // metrics.csv last: its presence means the run finished.
   write_file_atomic(file("metrics.csv"), metrics_csv(result.epochs));
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.network = std::make_shared<const PrbfNetwork>(learner.network());
   return result;
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "rbfnav/learner.hpp"
@@ -51,5 +52,11 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
 /// The same starts and scoring, under the potential field baseline.
 EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
                                      const AnyAngleField* field = nullptr);
+
+/// The summary's figures as a JSON object (no rollouts): starts,
+/// success_rate, mean_path_ratio, worst_path_ratio, mean_straight_ratio,
+/// mean_path_length, mean_shortest_path, mean_straight_line, mean_reflexes,
+/// min_clearance, mean_min_clearance, mean_learning_steps.
+std::string eval_summary_json(const EvalSummary& s);
 
 }  // namespace rbfnav

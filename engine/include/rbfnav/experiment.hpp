@@ -8,6 +8,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,20 @@ using EpochCallback = std::function<void(int epoch, const EpisodeStats&, double 
 struct TrainResult {
   std::vector<EpisodeStats> epochs;
   double seconds = 0.0;
+  std::shared_ptr<const PrbfNetwork> network;  ///< the learned network
 };
 
 /// Trains options.epochs epochs and writes the outputs into out_dir (created
-/// if needed). options must have passed validate().
+/// if needed). options must have passed validate(). An exception from
+/// on_epoch stops the run (its folder is then incomplete: no metrics.csv).
 TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
                          const std::string& out_dir, const EpochCallback& on_epoch = {});
+
+/// The same on a structure already built for this map and these options
+/// (make_network_structure), shared with other runs.
+TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
+                         const ExperimentOptions& options, const std::string& out_dir,
+                         const EpochCallback& on_epoch = {});
 
 /// metrics.csv's text for these epochs.
 std::string metrics_csv(const std::vector<EpisodeStats>& epochs);

@@ -1,0 +1,110 @@
+// rbfnav sweep: independent learning runs, one per (seed, parameter
+// combination), in parallel; aggregates across seeds (sweep.hpp).
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "experiment_flags.hpp"
+#include "rbfnav/atomic_file.hpp"
+#include "rbfnav/error.hpp"
+#include "rbfnav/sweep.hpp"
+
+namespace rbfnav::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int) { g_stop.store(true); }
+
+struct SweepFlags {
+  std::string map = "env1";
+  int epochs = 0;
+  CLI::Option* epochs_flag = nullptr;
+  std::string seeds = "1";
+  int threads = 0;
+  std::vector<std::string> grid;
+  std::string out;
+  std::string resume;
+  bool quiet = false;
+  ExperimentFlags experiment;
+};
+
+std::uint64_t parse_seed(const std::string& s) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19)
+    throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + s + "'");
+  return std::stoull(s);
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+  auto f = std::make_shared<SweepFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "learning runs for every seed and parameter combination, in parallel; summary across seeds");
+  cmd->add_option("--map", f->map, "map file or name")->capture_default_str();
+  f->epochs_flag = cmd->add_option("--epochs", f->epochs, "epochs per run (default: the preset's, 50)");
+  cmd->add_option("--seeds", f->seeds, "seeds A-B (inclusive) or one seed A")->capture_default_str();
+  cmd->add_option("--threads", f->threads, "threads (default: all cores; 1 runs inline)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--grid", f->grid, "KEY=V1,V2,... : one axis of the parameter grid (repeatable)");
+  cmd->add_option("--out", f->out, "output folder");
+  cmd->add_option("--resume", f->resume, "finish the sweep in this folder (its sweep.json): only missing runs");
+  cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  f->experiment.add_to(*cmd);
+  return [f] {
+    SweepSpec spec;
+    std::string dir;
+    if (!f->resume.empty()) {
+      dir = f->resume;
+      const std::string path = (std::filesystem::path(dir) / "sweep.json").string();
+      spec = parse_sweep_spec(read_file(path), path);
+    } else {
+      if (f->out.empty()) throw OptionError("--out", "a sweep needs an output folder (--out DIR)");
+      dir = f->out;
+      spec.map = f->map;
+      spec.preset = f->experiment.preset;
+      spec.sets = f->experiment.sets;
+      spec.epochs = f->epochs_flag->count() > 0 ? f->epochs : preset_options(spec.preset).epochs;
+      const auto dash = f->seeds.find('-');
+      spec.first_seed = parse_seed(f->seeds.substr(0, dash));
+      spec.last_seed = dash == std::string::npos ? spec.first_seed : parse_seed(f->seeds.substr(dash + 1));
+      for (const std::string& g : f->grid) {
+        const auto eq = g.find('=');
+        if (eq == std::string::npos || eq + 1 >= g.size())
+          throw OptionError("--grid", "expected KEY=V1,V2,..., got '" + g + "'");
+        SweepAxis axis{g.substr(0, eq), {}};
+        std::string rest = g.substr(eq + 1);
+        for (std::size_t start = 0;;) {
+          const std::size_t comma = rest.find(',', start);
+          axis.values.push_back(rest.substr(start, comma - start));
+          if (comma == std::string::npos) break;
+          start = comma + 1;
+        }
+        spec.grid.push_back(axis);
+      }
+    }
+    const std::size_t total = plan_sweep(spec).size();  // refuses bad keys and values before any output
+    const int threads = f->threads > 0 ? f->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    const bool complete = run_sweep(spec, dir, threads, &g_stop, [&](const SweepRun& r, std::size_t n, std::size_t all) {
+      if (!f->quiet) std::fprintf(stderr, "run %s finished (%zu/%zu)\n", r.id.c_str(), n, all);
+    });
+    if (!complete) {
+      std::fprintf(stderr, "rbfnav: interrupted: finished runs are kept in %s/runs/; "
+                           "`rbfnav sweep --resume %s` runs the rest\n", dir.c_str(), dir.c_str());
+      return 130;
+    }
+    write_sweep_summary(spec, dir);
+    std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, runs/\n", total,
+                sweep_combinations(spec), static_cast<unsigned long long>(spec.last_seed - spec.first_seed + 1),
+                dir.c_str());
+    return 0;
+  };
+}
+
+}  // namespace rbfnav::app

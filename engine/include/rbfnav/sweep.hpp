@@ -1,0 +1,81 @@
+// Many learning runs at once: every (parameter combination, seed) of a
+// sweep, run in parallel with TBB, each exactly what `rbfnav train` with
+// that seed and those parameters gives (the same metrics.csv, byte for
+// byte), whatever the number of threads.
+//
+// DIR/sweep.json       the sweep's definition (what --resume reads)
+// DIR/runs/<id>/       one finished run: train's outputs plus eval.json
+//                      (greedy evaluation); <id> is cCCC-sSEED. Written in a
+//                      temporary folder and renamed into place when done.
+// DIR/summary.csv      per combination and epoch, across seeds: mean, sd and
+//                      95% CI of learning steps, success, path length and
+//                      path ratio (against the any-angle shortest path)
+// DIR/final.json       per combination, the final greedy evaluation across seeds
+//
+// The runs of one map share its world and, per combination of the
+// parameters that shape it, the network's immutable structure.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rbfnav/options.hpp"
+
+namespace rbfnav {
+
+/// One axis of the parameter grid: a key and the values it takes.
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+struct SweepSpec {
+  std::string map = "env1";       ///< as load_map takes it
+  std::string preset = "default";
+  std::vector<std::string> sets;  ///< KEY=VALUE, applied after the preset
+  int epochs = 50;
+  std::uint64_t first_seed = 1;
+  std::uint64_t last_seed = 1;
+  std::vector<SweepAxis> grid;    ///< combinations: every tuple, the last axis fastest
+  std::uint64_t eval_seed = 1000; ///< seed of each run's greedy evaluation (as `rbfnav eval`)
+};
+
+/// sweep.json's text, and back (InputError naming `source` on bad JSON).
+std::string sweep_spec_json(const SweepSpec& spec);
+SweepSpec parse_sweep_spec(const std::string& text, const std::string& source);
+
+struct SweepRun {
+  std::string id;            ///< "c000-s1"
+  std::size_t combination;   ///< index into the grid's tuples
+  std::uint64_t seed;
+  ExperimentOptions options; ///< validated
+};
+
+/// The number of parameter combinations (1 without a grid).
+std::size_t sweep_combinations(const SweepSpec& spec);
+/// The values of combination c, one per axis.
+std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::size_t c);
+
+/// Every run, by combination then seed. Throws OptionError for an unknown
+/// key, a bad value, or an impossible combination (naming it).
+std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
+
+/// Called as each run finishes (from the worker thread; keep it short).
+using SweepCallback = std::function<void(const SweepRun& run, std::size_t finished, std::size_t total)>;
+
+/// Runs every run of `spec` not yet finished under dir/runs/ with `threads`
+/// threads (1: inline, in order). Writes dir/sweep.json first. When *stop
+/// becomes true, running runs stop at their next epoch and leave nothing;
+/// returns false then (true when every run is finished).
+bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
+               const SweepCallback& on_run = {});
+
+/// Writes dir/summary.csv and dir/final.json from the finished runs, in a
+/// fixed order: the same bytes however and in whatever order they ran.
+/// Throws std::runtime_error if a run is missing.
+void write_sweep_summary(const SweepSpec& spec, const std::string& dir);
+
+}  // namespace rbfnav

@@ -1,0 +1,317 @@
+#include "rbfnav/sweep.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <unistd.h>
+
+#include "rbfnav/atomic_file.hpp"
+#include "rbfnav/error.hpp"
+#include "rbfnav/evaluation.hpp"
+#include "rbfnav/experiment.hpp"
+#include "rbfnav/map_loader.hpp"
+#include "rbfnav/parameters.hpp"
+#include "rbfnav/shortest_path.hpp"
+#include "rbfnav/summary_statistics.hpp"
+#include "rbfnav/text_format.hpp"
+
+namespace rbfnav {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Cancelled {};
+
+std::string run_id(std::size_t combination, std::uint64_t seed) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "c%03zu-s%llu", combination, static_cast<unsigned long long>(seed));
+  return buf;
+}
+
+// The parameters under these prefixes shape a map (map.*) or the network's
+// shared structure (the rest: the lattice, widths, index, and R through the
+// robot's speed, which sets the pruning depth).
+std::string key_of(const ExperimentOptions& o, std::initializer_list<const char*> prefixes) {
+  std::string key;
+  for (const ParameterInfo& p : parameter_table())
+    for (const char* prefix : prefixes)
+      if (p.key.rfind(prefix, 0) == 0) key += p.key + "=" + get_parameter(o, p.key) + ";";
+  return key;
+}
+std::string map_key(const ExperimentOptions& o) { return key_of(o, {"map."}); }
+std::string structure_key(const ExperimentOptions& o) {
+  return key_of(o, {"map.", "network.", "robot.", "search."});
+}
+
+fs::path runs_dir(const std::string& dir) { return fs::path(dir) / "runs"; }
+bool finished(const std::string& dir, const SweepRun& r) {
+  return fs::is_regular_file(runs_dir(dir) / r.id / "eval.json");
+}
+
+}  // namespace
+
+std::string sweep_spec_json(const SweepSpec& s) {
+  nlohmann::ordered_json j;
+  j["format"] = "rbfnav-sweep";
+  j["version"] = 1;
+  j["map"] = s.map;
+  j["preset"] = s.preset;
+  j["sets"] = s.sets;
+  j["epochs"] = s.epochs;
+  j["seeds"] = {s.first_seed, s.last_seed};
+  nlohmann::ordered_json grid = nlohmann::ordered_json::array();
+  for (const SweepAxis& a : s.grid) grid.push_back({{"key", a.key}, {"values", a.values}});
+  j["grid"] = grid;
+  j["eval_seed"] = s.eval_seed;
+  return j.dump(2) + "\n";
+}
+
+SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
+  SweepSpec s;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.value("format", "") != "rbfnav-sweep" || j.value("version", 0) != 1)
+      throw InputError(source, 0, "not an rbfnav sweep (format rbfnav-sweep, version 1)");
+    s.map = j.at("map").get<std::string>();
+    s.preset = j.at("preset").get<std::string>();
+    s.sets = j.at("sets").get<std::vector<std::string>>();
+    s.epochs = j.at("epochs").get<int>();
+    s.first_seed = j.at("seeds").at(0).get<std::uint64_t>();
+    s.last_seed = j.at("seeds").at(1).get<std::uint64_t>();
+    for (const auto& a : j.at("grid")) s.grid.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
+    s.eval_seed = j.at("eval_seed").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, 0, std::string("bad sweep definition: ") + e.what());
+  }
+  return s;
+}
+
+std::size_t sweep_combinations(const SweepSpec& spec) {
+  std::size_t n = 1;
+  for (const SweepAxis& a : spec.grid) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::size_t c) {
+  std::vector<std::string> v(spec.grid.size());
+  for (std::size_t k = spec.grid.size(); k-- > 0;) {
+    const std::size_t m = spec.grid[k].values.size();
+    v[k] = spec.grid[k].values[c % m];
+    c /= m;
+  }
+  return v;
+}
+
+std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
+  if (spec.last_seed < spec.first_seed) throw OptionError("--seeds", "the last seed is below the first");
+  if (spec.epochs < 1) throw OptionError("--epochs", "must be >= 1");
+  for (const SweepAxis& a : spec.grid) {
+    if (a.values.empty()) throw OptionError(a.key, "a grid axis needs at least one value");
+    if (a.key == "seed" || a.key == "epochs") throw OptionError(a.key, "set by the sweep itself (--seeds, --epochs)");
+  }
+  ExperimentOptions base = preset_options(spec.preset);
+  for (const std::string& s : spec.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) throw OptionError(s, "--set takes KEY=VALUE");
+    set_parameter(base, s.substr(0, eq), s.substr(eq + 1));
+  }
+  base.epochs = spec.epochs;
+  std::vector<SweepRun> runs;
+  for (std::size_t c = 0; c < sweep_combinations(spec); ++c) {
+    ExperimentOptions o = base;
+    const auto values = sweep_combination_values(spec, c);
+    for (std::size_t k = 0; k < values.size(); ++k) set_parameter(o, spec.grid[k].key, values[k]);
+    for (std::uint64_t seed = spec.first_seed;; ++seed) {
+      o.seed = seed;
+      validate(o);
+      runs.push_back({run_id(c, seed), c, seed, o});
+      if (seed == spec.last_seed) break;
+    }
+  }
+  return runs;
+}
+
+bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop,
+               const SweepCallback& on_run) {
+  const std::vector<SweepRun> runs = plan_sweep(spec);
+  fs::create_directories(runs_dir(dir));
+  write_file_atomic((fs::path(dir) / "sweep.json").string(), sweep_spec_json(spec));
+  // Leftovers of runs that were stopped or killed: never complete.
+  for (const auto& e : fs::directory_iterator(runs_dir(dir)))
+    if (e.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(e.path());
+
+  std::vector<const SweepRun*> todo;
+  for (const SweepRun& r : runs)
+    if (!finished(dir, r)) todo.push_back(&r);
+  // Maps, shortest-path fields and structures, built once and shared.
+  std::map<std::string, MapSpec> maps;
+  std::map<std::string, std::shared_ptr<const AnyAngleField>> fields;
+  std::map<std::string, std::shared_ptr<const NetworkStructure>> structures;
+  for (const SweepRun* r : todo) {
+    const std::string mk = map_key(r->options);
+    if (!maps.count(mk)) {
+      maps.emplace(mk, load_map(spec.map, r->options.map));
+      fields.emplace(mk, std::make_shared<const AnyAngleField>(AnyAngleField::for_map(maps.at(mk))));
+    }
+    const std::string sk = structure_key(r->options);
+    if (!structures.count(sk)) structures.emplace(sk, make_network_structure(maps.at(mk), r->options));
+  }
+
+  std::atomic<std::size_t> done{runs.size() - todo.size()};
+  auto run_one = [&](const SweepRun& r) {
+    if (stop && stop->load()) return;
+    const MapSpec& map = maps.at(map_key(r.options));
+    const fs::path tmp = runs_dir(dir) / (".tmp-" + r.id + "-" + std::to_string(::getpid()));
+    fs::remove_all(tmp);
+    try {
+      const TrainResult t = run_training(map, structures.at(structure_key(r.options)), r.options, tmp.string(),
+                                         [&](int, const EpisodeStats&, double) {
+                                           if (stop && stop->load()) throw Cancelled{};
+                                         });
+      const EvalSummary e = evaluate(*t.network, map, r.options, spec.eval_seed, fields.at(map_key(r.options)).get());
+      write_file_atomic((tmp / "eval.json").string(), eval_summary_json(e) + "\n");
+      fs::rename(tmp, runs_dir(dir) / r.id);
+    } catch (const Cancelled&) {
+      fs::remove_all(tmp);
+      return;
+    } catch (...) {
+      fs::remove_all(tmp);
+      throw;
+    }
+    const std::size_t n = ++done;
+    if (on_run) on_run(r, n, runs.size());
+  };
+  if (threads <= 1) {
+    for (const SweepRun* r : todo) run_one(*r);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1), [&](const auto& range) {
+        for (std::size_t k = range.begin(); k != range.end(); ++k) run_one(*todo[k]);
+      });
+    });
+  }
+  return done.load() == runs.size();
+}
+
+namespace {
+
+// One metrics.csv row's figures that the summary aggregates.
+struct EpochRow {
+  double learning_steps, path_length, reached, start_x, start_y;
+};
+
+std::vector<EpochRow> read_metrics(const fs::path& path) {
+  std::istringstream in(read_file(path.string()));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<EpochRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> f;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(std::stod(c));
+    if (f.size() != 10) throw InputError(path.string(), static_cast<int>(rows.size()) + 2, "expected 10 columns");
+    rows.push_back({f[1], f[3], f[6], f[7], f[8]});
+  }
+  return rows;
+}
+
+void put(std::ostringstream& out, const SampleSummary& s) {
+  out << ',' << format_double(s.mean) << ',' << format_double(s.sd) << ',' << format_double(s.ci95);
+}
+
+nlohmann::ordered_json stats_json(const SampleSummary& s) {
+  return {{"n", s.n}, {"mean", s.mean}, {"sd", s.sd}, {"ci95", s.ci95}};
+}
+
+}  // namespace
+
+void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
+  const std::vector<SweepRun> runs = plan_sweep(spec);
+  for (const SweepRun& r : runs)
+    if (!finished(dir, r)) throw std::runtime_error("sweep " + dir + ": run " + r.id + " has not finished");
+  std::map<std::string, MapSpec> maps;
+  std::map<std::string, std::shared_ptr<const AnyAngleField>> fields;
+  std::ostringstream csv;
+  csv << "combination";
+  for (const SweepAxis& a : spec.grid) csv << ',' << a.key;
+  csv << ",epoch,seeds";
+  for (const char* m : {"learning_steps", "success", "path_length", "path_ratio"})
+    csv << ',' << m << "_mean," << m << "_sd," << m << "_ci95";
+  csv << ",path_ratio_seeds\n";
+  nlohmann::ordered_json final_json;
+  final_json["format"] = "rbfnav-sweep-final";
+  final_json["eval_seed"] = spec.eval_seed;
+  nlohmann::ordered_json combos = nlohmann::ordered_json::array();
+  const std::size_t seeds = static_cast<std::size_t>(spec.last_seed - spec.first_seed + 1);
+  for (std::size_t c = 0; c < sweep_combinations(spec); ++c) {
+    const auto values = sweep_combination_values(spec, c);
+    const SweepRun& first = runs[c * seeds];
+    const std::string mk = map_key(first.options);
+    if (!maps.count(mk)) {
+      maps.emplace(mk, load_map(spec.map, first.options.map));
+      fields.emplace(mk, std::make_shared<const AnyAngleField>(AnyAngleField::for_map(maps.at(mk))));
+    }
+    const AnyAngleField& field = *fields.at(mk);
+    const double target_radius = first.options.robot.target_radius;
+    std::vector<std::vector<EpochRow>> metrics;
+    std::vector<nlohmann::json> evals;
+    for (std::size_t s = 0; s < seeds; ++s) {
+      const fs::path run = runs_dir(dir) / runs[c * seeds + s].id;
+      metrics.push_back(read_metrics(run / "metrics.csv"));
+      evals.push_back(nlohmann::json::parse(read_file((run / "eval.json").string())));
+    }
+    for (int e = 0; e < spec.epochs; ++e) {
+      std::vector<double> steps, success, length, ratio;
+      for (const auto& m : metrics) {
+        const EpochRow& row = m.at(static_cast<std::size_t>(e));
+        steps.push_back(row.learning_steps);
+        success.push_back(row.reached);
+        length.push_back(row.path_length);
+        if (row.reached > 0) {
+          const double shortest = field.distance({row.start_x, row.start_y});
+          if (std::isfinite(shortest)) ratio.push_back(row.path_length / std::max(shortest - target_radius, 1e-9));
+        }
+      }
+      csv << c;
+      for (const std::string& v : values) csv << ',' << v;
+      csv << ',' << e << ',' << seeds;
+      put(csv, summarize(steps));
+      put(csv, summarize(success));
+      put(csv, summarize(length));
+      put(csv, summarize(ratio));
+      csv << ',' << ratio.size() << '\n';
+    }
+    nlohmann::ordered_json combo;
+    combo["combination"] = c;
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (std::size_t k = 0; k < values.size(); ++k) params[spec.grid[k].key] = values[k];
+    combo["parameters"] = params;
+    combo["seeds"] = {spec.first_seed, spec.last_seed};
+    // Path figures are over successful rollouts: seeds without one have none.
+    for (const char* key : {"success_rate", "mean_reflexes", "min_clearance", "mean_path_ratio", "worst_path_ratio",
+                            "mean_straight_ratio", "mean_path_length"}) {
+      const bool path_figure = std::string(key).rfind("mean_path", 0) == 0 || std::string(key) == "worst_path_ratio" ||
+                               std::string(key) == "mean_straight_ratio";
+      std::vector<double> xs;
+      for (const auto& j : evals)
+        if (!path_figure || j.at("success_rate").get<double>() > 0) xs.push_back(j.at(key).get<double>());
+      combo[key] = stats_json(summarize(xs));
+    }
+    combos.push_back(combo);
+  }
+  final_json["combinations"] = combos;
+  write_file_atomic((fs::path(dir) / "summary.csv").string(), csv.str());
+  write_file_atomic((fs::path(dir) / "final.json").string(), final_json.dump(2) + "\n");
+}
+
+}  // namespace rbfnav

@@ -1,0 +1,158 @@
+// rbfnav sweep as a user runs it: the same summary whatever the thread
+// count, each run byte-identical to `rbfnav train`, a SIGKILLed sweep
+// resumed to the same summary, and Ctrl-C leaving only finished runs.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "rbfnav/summary_statistics.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& args) {
+  const int status = std::system((std::string(RBFNAV_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Starts `rbfnav ARGS` in the background; returns its pid.
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(RBFNAV_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    freopen("/dev/null", "w", stderr);
+    freopen("/dev/null", "w", stdout);
+    execv(RBFNAV_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+std::size_t finished_runs(const fs::path& dir) {
+  std::size_t n = 0;
+  if (!fs::is_directory(dir / "runs")) return 0;
+  for (const auto& e : fs::directory_iterator(dir / "runs"))
+    if (e.path().filename().string()[0] == 'c') ++n;
+  return n;
+}
+
+// Waits (up to 2 minutes) until `n` runs of the sweep in dir have finished.
+void wait_for_runs(const fs::path& dir, std::size_t n) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (finished_runs(dir) < n && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+class Sweep : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rbfnav_sweep_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Sweep, SameSummaryWhateverTheThreadsAndEachRunIsATrainRun) {
+  const std::string common = "sweep --map env1 --epochs 15 --seeds 1-3 --grid learner.eta=0.3,0.5 --quiet";
+  ASSERT_EQ(run(common + " --threads 1 --out " + (dir_ / "t1").string()), 0);
+  ASSERT_EQ(run(common + " --threads 2 --out " + (dir_ / "t2").string()), 0);
+  const std::string summary = slurp(dir_ / "t1" / "summary.csv");
+  EXPECT_EQ(summary, slurp(dir_ / "t2" / "summary.csv"));
+  EXPECT_EQ(slurp(dir_ / "t1" / "final.json"), slurp(dir_ / "t2" / "final.json"));
+  // 2 combinations x 15 epochs + header.
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 31);
+  EXPECT_EQ(summary.rfind("combination,learner.eta,epoch,seeds,learning_steps_mean", 0), 0u);
+  ASSERT_EQ(run("train --map env1 --epochs 15 --seed 2 --set learner.eta=0.5 --quiet --out " + (dir_ / "train").string()), 0);
+  EXPECT_EQ(slurp(dir_ / "train" / "metrics.csv"), slurp(dir_ / "t1" / "runs" / "c001-s2" / "metrics.csv"));
+  EXPECT_EQ(slurp(dir_ / "train" / "model.bin"), slurp(dir_ / "t2" / "runs" / "c001-s2" / "model.bin"));
+}
+
+TEST_F(Sweep, KilledThenResumedGivesTheSameSummary) {
+  const std::vector<std::string> args = {"sweep", "--map", "env3", "--preset", "paper", "--epochs", "80",
+                                         "--seeds", "1-4", "--threads", "1", "--quiet", "--out",
+                                         (dir_ / "killed").string()};
+  const pid_t pid = spawn(args);
+  wait_for_runs(dir_ / "killed", 1);
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
+  const std::size_t before = finished_runs(dir_ / "killed");
+  EXPECT_GE(before, 1u);
+  EXPECT_LT(before, 4u);
+  EXPECT_FALSE(fs::exists(dir_ / "killed" / "summary.csv"));
+  ASSERT_EQ(run("sweep --quiet --threads 2 --resume " + (dir_ / "killed").string()), 0);
+  ASSERT_EQ(run("sweep --map env3 --preset paper --epochs 80 --seeds 1-4 --threads 2 --quiet --out " +
+                (dir_ / "whole").string()),
+            0);
+  EXPECT_EQ(slurp(dir_ / "killed" / "summary.csv"), slurp(dir_ / "whole" / "summary.csv"));
+  EXPECT_EQ(slurp(dir_ / "killed" / "final.json"), slurp(dir_ / "whole" / "final.json"));
+  for (const auto& e : fs::directory_iterator(dir_ / "killed" / "runs"))
+    EXPECT_EQ(e.path().filename().string()[0], 'c') << "left over: " << e.path();
+}
+
+TEST_F(Sweep, InterruptKeepsOnlyFinishedRuns) {
+  const pid_t pid = spawn({"sweep", "--map", "env3", "--preset", "paper", "--epochs", "80", "--seeds", "1-4",
+                           "--threads", "2", "--quiet", "--out", (dir_ / "s").string()});
+  wait_for_runs(dir_ / "s", 1);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the sweep finished before the interrupt";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(dir_ / "s" / "summary.csv"));
+  for (const auto& e : fs::directory_iterator(dir_ / "s" / "runs")) {
+    EXPECT_EQ(e.path().filename().string()[0], 'c') << "half-written: " << e.path();
+    EXPECT_TRUE(fs::exists(e.path() / "eval.json"));
+  }
+}
+
+TEST_F(Sweep, BadGridNamesTheKey) {
+  const std::string out = (dir_ / "bad").string();
+  EXPECT_EQ(run("sweep --epochs 2 --grid learner.etaa=0.1 --out " + out), 1);
+  EXPECT_EQ(run("sweep --epochs 2 --grid learner.eta=0.1,7 --out " + out), 1);
+  EXPECT_FALSE(fs::exists(out));
+  const std::string cmd = std::string(RBFNAV_BINARY) + " sweep --epochs 2 --grid learner.eta=0.1,7 --out " + out + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[512] = {};
+  const std::size_t n = fread(buf, 1, sizeof buf - 1, p);
+  pclose(p);
+  EXPECT_NE(std::string(buf, n).find("option 'learner.eta': must be in (0, 1], got 7"), std::string::npos) << buf;
+}
+
+TEST(SummaryStatistics, MeanSdAndConfidenceInterval) {
+  const rbfnav::SampleSummary s = rbfnav::summarize({2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0});
+  EXPECT_DOUBLE_EQ(s.mean, 5.0);
+  EXPECT_NEAR(s.sd, 2.138089935, 1e-9);                      // sample sd (n - 1)
+  EXPECT_NEAR(s.ci95, 2.365 * 2.138089935 / std::sqrt(8.0), 1e-9);  // t(0.975, 7) = 2.365
+  EXPECT_EQ(rbfnav::summarize({3.0}).ci95, 0.0);
+  EXPECT_NEAR(rbfnav::student_t_975(60), 2.000, 1e-3);
+  EXPECT_NEAR(rbfnav::student_t_975(120), 1.980, 1e-3);
+}
+
+}  // namespace
