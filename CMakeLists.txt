@@ -11,6 +11,7 @@ endif()
 option(RBFNAV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RBFNAV_BUILD_APPS "Build the rbfnav program" ON)
 option(RBFNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RBFNAV_WITH_MPI "rbfnav sweep across machines with MPI (OpenMPI: libopenmpi-dev, openmpi-bin)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
+#include "mpi_support.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/sweep.hpp"
@@ -91,15 +92,32 @@ Command add_sweep_command(CLI::App& app) {
     const int threads = f->threads > 0 ? f->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
-    const bool complete = run_sweep(spec, dir, threads, &g_stop, [&](const SweepRun& r, std::size_t n, std::size_t all) {
-      if (!f->quiet) std::fprintf(stderr, "run %s finished (%zu/%zu)\n", r.id.c_str(), n, all);
-    });
+    const MpiContext mpi = mpi_start();  // under mpirun: this rank's share of the runs
+    bool complete = run_sweep(
+        spec, dir, threads, &g_stop,
+        [&](const SweepRun& r, std::size_t n, std::size_t all) {
+          if (f->quiet) return;
+          if (mpi.size > 1)
+            std::fprintf(stderr, "rank %d: run %s finished (%zu/%zu)\n", mpi.rank, r.id.c_str(), n, all);
+          else
+            std::fprintf(stderr, "run %s finished (%zu/%zu)\n", r.id.c_str(), n, all);
+        },
+        {mpi.rank, mpi.size});
+    complete = mpi_all(mpi, complete);
     if (!complete) {
-      std::fprintf(stderr, "rbfnav: interrupted: finished runs are kept in %s/runs/; "
-                           "`rbfnav sweep --resume %s` runs the rest\n", dir.c_str(), dir.c_str());
+      if (mpi.rank == 0)
+        std::fprintf(stderr, "rbfnav: interrupted: finished runs are kept in %s/runs/; "
+                             "`rbfnav sweep --resume %s` runs the rest\n", dir.c_str(), dir.c_str());
+      mpi_finish(mpi);
       return 130;
     }
+    mpi_gather_runs(mpi, spec, dir);
+    if (mpi.rank != 0) {
+      mpi_finish(mpi);
+      return 0;
+    }
     write_sweep_summary(spec, dir);
+    mpi_finish(mpi);
     std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, runs/\n", total,
                 sweep_combinations(spec), static_cast<unsigned long long>(spec.last_seed - spec.first_seed + 1),
                 dir.c_str());

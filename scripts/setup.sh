@@ -6,7 +6,8 @@ packages=(
   cmake g++ make
   libeigen3-dev libnanoflann-dev libtbb-dev libhwy-dev
   libgtest-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev python3
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
+  libopenmpi-dev openmpi-bin python3
 )
 missing=()
 for p in "${packages[@]}"; do

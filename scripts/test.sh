@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Installs what the build needs, builds rbfnav and runs every test; then the
 # whole suite once more, built with AddressSanitizer and
-# UndefinedBehaviorSanitizer. Exits non-zero if anything fails.
+# UndefinedBehaviorSanitizer (without MPI, whose runtime the leak checker
+# does not know). Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 jobs=$(nproc)
 
-echo "== Release build and tests"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+echo "== Release build (with MPI) and tests"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRBFNAV_WITH_MPI=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 

@@ -156,3 +156,23 @@ TEST(SummaryStatistics, MeanSdAndConfidenceInterval) {
 }
 
 }  // namespace
+
+namespace {
+
+#ifdef RBFNAV_MPIEXEC
+// Two MPI ranks split the runs and rank 0 writes the same summary as one
+// process; mpirun runs as root in CI and has 2 cores for 2 ranks.
+TEST_F(Sweep, TwoMpiRanksGiveTheSameSummaryAsOneProcess) {
+  const std::string sweep = " sweep --map env1 --epochs 12 --seeds 1-3 --grid learner.lambda=0,0.9 --quiet --threads 1";
+  ASSERT_EQ(run(sweep.substr(1) + " --out " + (dir_ / "one").string()), 0);
+  const std::string mpirun = std::string(RBFNAV_MPIEXEC) + " -n 2 --oversubscribe" + (::geteuid() == 0 ? " --allow-run-as-root" : "");
+  const int status = std::system((mpirun + " " + RBFNAV_BINARY + sweep + " --out " + (dir_ / "mpi").string() +
+                                  " >/dev/null 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "mpirun failed";
+  EXPECT_EQ(slurp(dir_ / "mpi" / "summary.csv"), slurp(dir_ / "one" / "summary.csv"));
+  EXPECT_EQ(slurp(dir_ / "mpi" / "final.json"), slurp(dir_ / "one" / "final.json"));
+  EXPECT_EQ(finished_runs(dir_ / "mpi"), 6u);
+}
+#endif
+
+}  // namespace

@@ -140,18 +140,52 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
   return runs;
 }
 
+std::vector<std::string> sweep_share_ids(const SweepSpec& spec, SweepShare share) {
+  std::vector<std::string> ids;
+  const std::vector<SweepRun> runs = plan_sweep(spec);
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(share.parts)) == share.part) ids.push_back(runs[k].id);
+  return ids;
+}
+
+std::vector<std::pair<std::string, std::string>> finished_run_files(const std::string& dir, const std::string& id) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const char* name : {"metrics.csv", "eval.json"})
+    files.emplace_back(name, read_file((runs_dir(dir) / id / name).string()));
+  return files;
+}
+
+void store_finished_run(const std::string& dir, const std::string& id,
+                        const std::vector<std::pair<std::string, std::string>>& files) {
+  const fs::path final_dir = runs_dir(dir) / id;
+  if (fs::is_regular_file(final_dir / "eval.json")) return;
+  const fs::path tmp = runs_dir(dir) / (".tmp-" + id + "-" + std::to_string(::getpid()) + "-recv");
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  for (const auto& [name, content] : files) write_file_atomic((tmp / name).string(), content);
+  fs::remove_all(final_dir);
+  fs::rename(tmp, final_dir);
+}
+
 bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop,
-               const SweepCallback& on_run) {
+               const SweepCallback& on_run, SweepShare share) {
   const std::vector<SweepRun> runs = plan_sweep(spec);
   fs::create_directories(runs_dir(dir));
-  write_file_atomic((fs::path(dir) / "sweep.json").string(), sweep_spec_json(spec));
-  // Leftovers of runs that were stopped or killed: never complete.
-  for (const auto& e : fs::directory_iterator(runs_dir(dir)))
-    if (e.path().filename().string().rfind(".tmp-", 0) == 0) fs::remove_all(e.path());
+  if (share.part == 0) write_file_atomic((fs::path(dir) / "sweep.json").string(), sweep_spec_json(spec));
+  // Leftovers of this share's runs that were stopped or killed: never complete.
+  std::vector<const SweepRun*> mine;
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(share.parts)) == share.part) mine.push_back(&runs[k]);
+  for (const auto& e : fs::directory_iterator(runs_dir(dir))) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(".tmp-", 0) != 0) continue;
+    for (const SweepRun* r : mine)
+      if (name.rfind(".tmp-" + r->id + "-", 0) == 0) fs::remove_all(e.path());
+  }
 
   std::vector<const SweepRun*> todo;
-  for (const SweepRun& r : runs)
-    if (!finished(dir, r)) todo.push_back(&r);
+  for (const SweepRun* r : mine)
+    if (!finished(dir, *r)) todo.push_back(r);
   // Maps, shortest-path fields and structures, built once and shared.
   std::map<std::string, MapSpec> maps;
   std::map<std::string, std::shared_ptr<const AnyAngleField>> fields;
@@ -166,7 +200,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
     if (!structures.count(sk)) structures.emplace(sk, make_network_structure(maps.at(mk), r->options));
   }
 
-  std::atomic<std::size_t> done{runs.size() - todo.size()};
+  std::atomic<std::size_t> done{mine.size() - todo.size()};
   auto run_one = [&](const SweepRun& r) {
     if (stop && stop->load()) return;
     const MapSpec& map = maps.at(map_key(r.options));
@@ -188,7 +222,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
       throw;
     }
     const std::size_t n = ++done;
-    if (on_run) on_run(r, n, runs.size());
+    if (on_run) on_run(r, n, mine.size());
   };
   if (threads <= 1) {
     for (const SweepRun* r : todo) run_one(*r);
@@ -200,7 +234,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
       });
     });
   }
-  return done.load() == runs.size();
+  return done.load() == mine.size();
 }
 
 namespace {

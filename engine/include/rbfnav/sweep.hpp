@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -66,12 +67,30 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
 /// Called as each run finishes (from the worker thread; keep it short).
 using SweepCallback = std::function<void(const SweepRun& run, std::size_t finished, std::size_t total)>;
 
-/// Runs every run of `spec` not yet finished under dir/runs/ with `threads`
-/// threads (1: inline, in order). Writes dir/sweep.json first. When *stop
-/// becomes true, running runs stop at their next epoch and leave nothing;
-/// returns false then (true when every run is finished).
+/// Which runs a process takes: run k (in plan order) belongs to part
+/// k % parts. One process: {0, 1}; MPI rank r of R: {r, R}.
+struct SweepShare {
+  int part = 0;
+  int parts = 1;
+};
+
+/// Runs every run of `spec` in `share` not yet finished under dir/runs/
+/// with `threads` threads (1: inline, in order). Writes dir/sweep.json
+/// first (part 0). When *stop becomes true, running runs stop at their next
+/// epoch and leave nothing; returns false then (true when every run of the
+/// share is finished).
 bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
-               const SweepCallback& on_run = {});
+               const SweepCallback& on_run = {}, SweepShare share = {});
+
+/// The ids of the share's runs, in plan order.
+std::vector<std::string> sweep_share_ids(const SweepSpec& spec, SweepShare share);
+
+/// The files of a finished run that the summary reads (metrics.csv,
+/// eval.json), for shipping them between machines, and back.
+std::vector<std::pair<std::string, std::string>> finished_run_files(const std::string& dir, const std::string& id);
+/// Writes them as a finished run (atomically) unless the run is already there.
+void store_finished_run(const std::string& dir, const std::string& id,
+                        const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Writes dir/summary.csv and dir/final.json from the finished runs, in a
 /// fixed order: the same bytes however and in whatever order they ran.
