@@ -6,8 +6,8 @@
 namespace rbfnav::app {
 
 void ExperimentFlags::add_to(CLI::App& cmd) {
-  cmd.add_option("--preset", preset, "parameter preset: default (learns) or paper (the paper's rules)")
-      ->capture_default_str();
+  preset_flag = cmd.add_option("--preset", preset, "parameter preset: default (learns) or paper (the paper's rules)")
+                    ->capture_default_str();
   cmd.add_option("--set", sets, "override one parameter, KEY=VALUE (repeatable; `rbfnav params` lists keys)");
 }
 

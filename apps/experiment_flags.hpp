@@ -13,6 +13,10 @@ namespace rbfnav::app {
 struct ExperimentFlags {
   std::string preset = "default";
   std::vector<std::string> sets;
+  CLI::Option* preset_flag = nullptr;
+
+  /// --preset was given on the command line.
+  bool preset_given() const { return preset_flag && preset_flag->count() > 0; }
 
   void add_to(CLI::App& cmd);
   /// The preset with every --set applied (throws OptionError on a bad one).

@@ -14,6 +14,7 @@
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/sweep.hpp"
+#include "rbfnav/sweep_config.hpp"
 
 namespace rbfnav::app {
 
@@ -31,6 +32,9 @@ struct SweepFlags {
   std::vector<std::string> grid;
   std::string out;
   std::string resume;
+  std::string config;
+  CLI::Option* map_flag = nullptr;
+  CLI::Option* seeds_flag = nullptr;
   bool quiet = false;
   ExperimentFlags experiment;
 };
@@ -47,9 +51,11 @@ Command add_sweep_command(CLI::App& app) {
   auto f = std::make_shared<SweepFlags>();
   CLI::App* cmd = app.add_subcommand(
       "sweep", "learning runs for every seed and parameter combination, in parallel; summary across seeds");
-  cmd->add_option("--map", f->map, "map file or name")->capture_default_str();
+  cmd->add_option("--config", f->config, "the sweep in a YAML file (map, preset, epochs, seeds, parameters, grid); "
+                  "the other flags given add to it or override it");
+  f->map_flag = cmd->add_option("--map", f->map, "map file or name")->capture_default_str();
   f->epochs_flag = cmd->add_option("--epochs", f->epochs, "epochs per run (default: the preset's, 50)");
-  cmd->add_option("--seeds", f->seeds, "seeds A-B (inclusive) or one seed A")->capture_default_str();
+  f->seeds_flag = cmd->add_option("--seeds", f->seeds, "seeds A-B (inclusive) or one seed A")->capture_default_str();
   cmd->add_option("--threads", f->threads, "threads (default: all cores; 1 runs inline)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--grid", f->grid, "KEY=V1,V2,... : one axis of the parameter grid (repeatable)");
   cmd->add_option("--out", f->out, "output folder");
@@ -66,13 +72,23 @@ Command add_sweep_command(CLI::App& app) {
     } else {
       if (f->out.empty()) throw OptionError("--out", "a sweep needs an output folder (--out DIR)");
       dir = f->out;
-      spec.map = f->map;
-      spec.preset = f->experiment.preset;
-      spec.sets = f->experiment.sets;
-      spec.epochs = f->epochs_flag->count() > 0 ? f->epochs : preset_options(spec.preset).epochs;
-      const auto dash = f->seeds.find('-');
-      spec.first_seed = parse_seed(f->seeds.substr(0, dash));
-      spec.last_seed = dash == std::string::npos ? spec.first_seed : parse_seed(f->seeds.substr(dash + 1));
+      if (!f->config.empty()) {
+        spec = load_sweep_config(f->config);
+        if (f->map_flag->count() > 0) spec.map = f->map;
+        if (f->experiment.preset_given()) spec.preset = f->experiment.preset;
+        spec.sets.insert(spec.sets.end(), f->experiment.sets.begin(), f->experiment.sets.end());
+        if (f->epochs_flag->count() > 0) spec.epochs = f->epochs;
+      } else {
+        spec.map = f->map;
+        spec.preset = f->experiment.preset;
+        spec.sets = f->experiment.sets;
+        spec.epochs = f->epochs_flag->count() > 0 ? f->epochs : preset_options(spec.preset).epochs;
+      }
+      if (f->config.empty() || f->seeds_flag->count() > 0) {
+        const auto dash = f->seeds.find('-');
+        spec.first_seed = parse_seed(f->seeds.substr(0, dash));
+        spec.last_seed = dash == std::string::npos ? spec.first_seed : parse_seed(f->seeds.substr(dash + 1));
+      }
       for (const std::string& g : f->grid) {
         const auto eq = g.find('=');
         if (eq == std::string::npos || eq + 1 >= g.size())

@@ -22,6 +22,7 @@ add_library(rbfnav_engine STATIC
   src/shortest_path.cpp
   src/summary_statistics.cpp
   src/sweep.cpp
+  src/sweep_config.cpp
   src/td_update.cpp
   src/text_format.cpp
   src/text_map.cpp

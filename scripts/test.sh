@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what the build needs, builds rbfnav and runs every test; then the
-# whole suite once more, built with AddressSanitizer and
+# Installs what the build needs, builds rbfnav and runs every test, installs
+# the package and builds and runs a project that uses it; then the whole
+# suite once more, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (without MPI, whose runtime the leak checker
 # does not know). Exits non-zero if anything fails.
 set -euo pipefail
@@ -12,6 +13,14 @@ echo "== Release build (with MPI) and tests"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRBFNAV_WITH_MPI=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== The installed package: cmake --install, then a project using find_package(rbfnav)"
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+cmake --install build --prefix "$prefix/install" >/dev/null
+cmake -S tests/consumer -B "$prefix/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix/install"
+cmake --build "$prefix/consumer" -j"$jobs"
+"$prefix/consumer/consumer" env1
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBFNAV_SANITIZE=ON -DRBFNAV_BUILD_BENCH=OFF

@@ -176,3 +176,29 @@ TEST_F(Sweep, TwoMpiRanksGiveTheSameSummaryAsOneProcess) {
 #endif
 
 }  // namespace
+
+namespace {
+
+TEST_F(Sweep, ConfigFileGivesTheSameSweepAsFlags) {
+  const fs::path config = dir_ / "sweep.yaml";
+  std::ofstream(config) << "# a small grid\nmap: env1\npreset: default\nepochs: 10\nseeds: 1-2\n"
+                           "parameters:\n  learner.eta: 0.4\ngrid:\n  learner.lambda: [0, 0.9]\n";
+  ASSERT_EQ(run("sweep --quiet --threads 1 --config " + config.string() + " --out " + (dir_ / "c").string()), 0);
+  ASSERT_EQ(run("sweep --quiet --threads 1 --map env1 --epochs 10 --seeds 1-2 --set learner.eta=0.4 "
+                "--grid learner.lambda=0,0.9 --out " + (dir_ / "f").string()),
+            0);
+  EXPECT_EQ(slurp(dir_ / "c" / "summary.csv"), slurp(dir_ / "f" / "summary.csv"));
+  EXPECT_EQ(slurp(dir_ / "c" / "sweep.json"), slurp(dir_ / "f" / "sweep.json"));
+  // A bad key names the file and the line.
+  std::ofstream(config) << "map: env1\nparameters:\n  learner.etta: 0.4\n";
+  const std::string cmd = std::string(RBFNAV_BINARY) + " sweep --config " + config.string() + " --out " +
+                          (dir_ / "bad").string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[512] = {};
+  const std::size_t n = fread(buf, 1, sizeof buf - 1, p);
+  EXPECT_NE(pclose(p), 0);
+  EXPECT_NE(std::string(buf, n).find(config.string() + ":3: option 'learner.etta'"), std::string::npos) << buf;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+}  // namespace
