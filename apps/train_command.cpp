@@ -5,7 +5,10 @@
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
+#include "rbfnav/error.hpp"
 #include "rbfnav/experiment.hpp"
+#include "rbfnav/experiment_config.hpp"
+#include "rbfnav/parameters.hpp"
 #include "rbfnav/map_loader.hpp"
 
 namespace rbfnav::app {
@@ -18,6 +21,8 @@ struct TrainFlags {
   CLI::Option* epochs_flag = nullptr;  // given on the command line?
   CLI::Option* seed_flag = nullptr;
   std::string out;
+  std::string config;
+  CLI::Option* map_flag = nullptr;
   bool quiet = false;
   ExperimentFlags experiment;
 };
@@ -26,8 +31,11 @@ struct TrainFlags {
 Command add_train_command(CLI::App& app) {
   auto f = std::make_shared<TrainFlags>();
   CLI::App* cmd = app.add_subcommand("train", "learn on a map and write the run's outputs");
-  cmd->add_option("--map", f->map, "map file, or a shipped map's name (env1, env2, env3)")
-      ->capture_default_str();
+  f->map_flag = cmd->add_option("--map", f->map, "map file, or a map's name (env1, env2, env3, arena, ...)")
+                    ->capture_default_str();
+  cmd->add_option("--config", f->config,
+                  "experiment file (YAML: map, preset, epochs, seed, parameters), e.g. a run's config.yaml; "
+                  "--map, --epochs, --seed and --set override it");
   f->epochs_flag = cmd->add_option("--epochs", f->epochs, "learning epochs (default: the preset's, 50)");
   f->seed_flag = cmd->add_option("--seed", f->seed, "seed of the run, an unsigned integer (default: 1)")
                     ->check(unsigned_integer());
@@ -35,11 +43,24 @@ Command add_train_command(CLI::App& app) {
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   f->experiment.add_to(*cmd);
   return [f] {
-    ExperimentOptions o = f->experiment.options();
+    ExperimentOptions o;
+    std::string map_name = f->map;
+    if (!f->config.empty()) {
+      ExperimentConfig c = load_experiment_config(f->config);
+      o = c.options;
+      if (f->map_flag->count() == 0) map_name = c.map;
+      for (const std::string& s : f->experiment.sets) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0) throw OptionError(s, "--set needs KEY=VALUE");
+        set_parameter(o, s.substr(0, eq), s.substr(eq + 1));
+      }
+    } else {
+      o = f->experiment.options();
+    }
     if (f->epochs_flag->count() > 0) o.epochs = f->epochs;
     if (f->seed_flag->count() > 0) o.seed = f->seed;
     validate(o);
-    const MapSpec map = load_map(f->map, o.map);
+    const MapSpec map = load_map(map_name, o.map);
     const std::string out =
         f->out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f->out;
     int reached = 0;
@@ -53,7 +74,7 @@ Command add_train_command(CLI::App& app) {
     });
     std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
                 "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
-                "value_after.csv, model.json, model.bin)\n",
+                "value_after.csv, model.json, model.bin, config.yaml)\n",
                 o.epochs, map.name.c_str(), o.preset.c_str(), static_cast<unsigned long long>(o.seed),
                 r.seconds, reached, out.c_str());
     return 0;

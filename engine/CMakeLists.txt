@@ -3,6 +3,7 @@ add_library(rbfnav_engine STATIC
   src/candidate_search.cpp
   src/evaluation.cpp
   src/experiment.cpp
+  src/experiment_config.cpp
   src/geometry.cpp
   src/grid_world.cpp
   src/kdtree_index.cpp
@@ -28,7 +29,8 @@ add_library(rbfnav_engine STATIC
   src/text_map.cpp
   src/truncation.cpp
   src/vector_world.cpp
-  src/world.cpp)
+  src/world.cpp
+  src/yaml_input.cpp)
 add_library(rbfnav::engine ALIAS rbfnav_engine)
 target_include_directories(rbfnav_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

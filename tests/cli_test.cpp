@@ -208,3 +208,33 @@ TEST_F(Cli, MalformedGridMapsNameFileAndLine) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find(path("bad.yaml") + ":1: image file"), std::string::npos) << r.out;
 }
+
+// Every run writes its effective configuration; `train --config` of it
+// repeats the run exactly, and a bad experiment file names the line.
+TEST_F(Cli, ConfigYamlRepeatsARunExactly) {
+  ASSERT_EQ(run("train --map env2 --epochs 15 --seed 5 --set learner.eta=0.3 --set learner.lambda=0.5 --quiet --out " +
+                path("a")).status,
+            0);
+  ASSERT_EQ(run("train --config " + path("a/config.yaml") + " --quiet --out " + path("b")).status, 0);
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(path("a/metrics.csv")), slurp(path("b/metrics.csv")));
+  EXPECT_EQ(slurp(path("a/model.bin")), slurp(path("b/model.bin")));
+  EXPECT_EQ(slurp(path("a/config.yaml")), slurp(path("b/config.yaml")));
+  EXPECT_NE(slurp(path("a/config.yaml")).find("learner.eta: 0.3"), std::string::npos);
+  // --set on top of a config.
+  ASSERT_EQ(run("train --config " + path("a/config.yaml") + " --set learner.eta=0.6 --quiet --out " + path("c")).status, 0);
+  EXPECT_NE(slurp(path("c/config.yaml")).find("learner.eta: 0.6"), std::string::npos);
+  EXPECT_NE(slurp(path("a/metrics.csv")), slurp(path("c/metrics.csv")));
+
+  write("bad.yaml", "map: env1\nepochs: 5\nparameters:\n  learner.gama: 0.9\n");
+  Result r = run("train --config " + path("bad.yaml") + " --out " + path("d"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(path("bad.yaml") + ":4: option 'learner.gama'"), std::string::npos) << r.out;
+  write("bad2.yaml", "map: env1\nepoch: 5\n");
+  r = run("train --config " + path("bad2.yaml") + " --out " + path("d"));
+  EXPECT_NE(r.out.find(path("bad2.yaml") + ":2: unknown key 'epoch'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(path("d")));
+}

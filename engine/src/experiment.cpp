@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "rbfnav/atomic_file.hpp"
+#include "rbfnav/experiment_config.hpp"
 #include "rbfnav/model_io.hpp"
 #include "rbfnav/text_format.hpp"
 
@@ -92,6 +93,7 @@ TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStruct
   write_file_atomic(file("trajectories.csv"), trajectories.str());
   write_file_atomic(file("timing.csv"), timing.str());
   save_model(out_dir, map, options, learner.network());
+  write_file_atomic(file("config.yaml"), experiment_config_yaml(map.path, options));
   // metrics.csv last: its presence means the run finished.
   write_file_atomic(file("metrics.csv"), metrics_csv(result.epochs));
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

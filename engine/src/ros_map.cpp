@@ -1,18 +1,15 @@
 #include "rbfnav/ros_map.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <filesystem>
 
 #include "rbfnav/error.hpp"
 #include "rbfnav/occupancy_image.hpp"
+#include "yaml_input.hpp"
 
 namespace rbfnav {
 
 namespace {
-
-int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
 
 template <class T>
 T scalar(const std::string& path, const YAML::Node& root, const std::string& key, const char* what) {
@@ -21,7 +18,7 @@ T scalar(const std::string& path, const YAML::Node& root, const std::string& key
   try {
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    throw InputError(path, line_of(n), "key '" + key + "' must be " + what);
+    throw InputError(path, yaml_line(n), "key '" + key + "' must be " + what);
   }
 }
 
@@ -29,19 +26,12 @@ T scalar(const std::string& path, const YAML::Node& root, const std::string& key
 
 std::shared_ptr<const GridWorld> load_ros_map(const std::string& yaml_path) {
   namespace fs = std::filesystem;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(yaml_path, 0, "cannot read the file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(yaml_path, e.mark.line + 1, "not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_file(yaml_path);
   if (!root.IsMap()) throw InputError(yaml_path, 0, "expected a YAML mapping of map_server keys");
   const std::string image = scalar<std::string>(yaml_path, root, "image", "the image file name");
   const double resolution = scalar<double>(yaml_path, root, "resolution", "a number (metres per pixel)");
   if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw InputError(yaml_path, line_of(root["resolution"]), "key 'resolution' must be > 0");
+    throw InputError(yaml_path, yaml_line(root["resolution"]), "key 'resolution' must be > 0");
   const YAML::Node origin = root["origin"];
   if (!origin) throw InputError(yaml_path, 0, "missing key 'origin' ([x, y, yaw])");
   std::vector<double> o;
@@ -50,25 +40,25 @@ std::shared_ptr<const GridWorld> load_ros_map(const std::string& yaml_path) {
   } catch (const YAML::Exception&) {
   }
   if (o.size() != 3 || !std::isfinite(o[0]) || !std::isfinite(o[1]))
-    throw InputError(yaml_path, line_of(origin), "key 'origin' must be a list of 3 numbers [x, y, yaw]");
+    throw InputError(yaml_path, yaml_line(origin), "key 'origin' must be a list of 3 numbers [x, y, yaw]");
   if (o[2] != 0.0)
-    throw InputError(yaml_path, line_of(origin), "a rotated origin (yaw " + std::to_string(o[2]) + ") is not supported");
+    throw InputError(yaml_path, yaml_line(origin), "a rotated origin (yaw " + std::to_string(o[2]) + ") is not supported");
   const int negate = root["negate"] ? scalar<int>(yaml_path, root, "negate", "0 or 1") : 0;
-  if (negate != 0 && negate != 1) throw InputError(yaml_path, line_of(root["negate"]), "key 'negate' must be 0 or 1");
+  if (negate != 0 && negate != 1) throw InputError(yaml_path, yaml_line(root["negate"]), "key 'negate' must be 0 or 1");
   const double occupied = scalar<double>(yaml_path, root, "occupied_thresh", "a number in [0, 1]");
   const double free = scalar<double>(yaml_path, root, "free_thresh", "a number in [0, 1]");
   if (!(occupied >= 0 && occupied <= 1))
-    throw InputError(yaml_path, line_of(root["occupied_thresh"]), "key 'occupied_thresh' must be in [0, 1]");
+    throw InputError(yaml_path, yaml_line(root["occupied_thresh"]), "key 'occupied_thresh' must be in [0, 1]");
   if (!(free >= 0 && free <= 1 && free <= occupied))
-    throw InputError(yaml_path, line_of(root["free_thresh"]), "key 'free_thresh' must be in [0, occupied_thresh]");
+    throw InputError(yaml_path, yaml_line(root["free_thresh"]), "key 'free_thresh' must be in [0, occupied_thresh]");
   const std::string mode = root["mode"] ? scalar<std::string>(yaml_path, root, "mode", "trinary, scale or raw") : "trinary";
   if (mode != "trinary" && mode != "scale" && mode != "raw")
-    throw InputError(yaml_path, line_of(root["mode"]), "key 'mode' must be trinary, scale or raw, got '" + mode + "'");
+    throw InputError(yaml_path, yaml_line(root["mode"]), "key 'mode' must be trinary, scale or raw, got '" + mode + "'");
 
   fs::path image_path = image;
   if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
   if (!fs::is_regular_file(image_path))
-    throw InputError(yaml_path, line_of(root["image"]), "image file " + image_path.string() + " not found");
+    throw InputError(yaml_path, yaml_line(root["image"]), "image file " + image_path.string() + " not found");
   const OccupancyImage img = read_occupancy_image(image_path.string());
 
   std::vector<std::uint8_t> blocked(img.value.size());

@@ -4,6 +4,7 @@
 //   trajectories.csv  the paths of epochs 0, 10, 20, 50, 100, 200, 500, ... and the last
 //   value_before.csv, value_after.csv   V on a regular grid: x, y, v
 //   model.json, model.bin               the learned network (model_io.hpp)
+//   config.yaml       the map and every parameter (experiment_config.hpp)
 // Every file is written atomically.
 #pragma once
 
