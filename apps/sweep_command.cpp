@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "commands.hpp"
 #include "experiment_flags.hpp"
 #include "mpi_support.hpp"
+#include "progress.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/sweep.hpp"
@@ -109,14 +111,14 @@ Command add_sweep_command(CLI::App& app) {
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
     const MpiContext mpi = mpi_start();  // under mpirun: this rank's share of the runs
+    Progress progress(static_cast<long>(sweep_share_ids(spec, {mpi.rank, mpi.size}).size()), f->quiet);
+    std::mutex progress_mutex;
     bool complete = run_sweep(
         spec, dir, threads, &g_stop,
-        [&](const SweepRun& r, std::size_t n, std::size_t all) {
-          if (f->quiet) return;
-          if (mpi.size > 1)
-            std::fprintf(stderr, "rank %d: run %s finished (%zu/%zu)\n", mpi.rank, r.id.c_str(), n, all);
-          else
-            std::fprintf(stderr, "run %s finished (%zu/%zu)\n", r.id.c_str(), n, all);
+        [&](const SweepRun& r, std::size_t n, std::size_t) {
+          const std::lock_guard<std::mutex> lock(progress_mutex);  // called from the worker threads
+          progress.update(static_cast<long>(n), (mpi.size > 1 ? "runs of rank " + std::to_string(mpi.rank) : "runs") +
+                                                    ", last " + r.id);
         },
         {mpi.rank, mpi.size});
     complete = mpi_all(mpi, complete);

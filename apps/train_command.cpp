@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
+#include "progress.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/experiment_config.hpp"
@@ -64,13 +65,17 @@ Command add_train_command(CLI::App& app) {
     const std::string out =
         f->out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f->out;
     int reached = 0;
-    const int every = o.epochs >= 20 ? o.epochs / 10 : 1;
-    const TrainResult r = run_training(map, o, out, [&](int epoch, const EpisodeStats& s, double) {
+    long steps = 0;
+    double seconds = 0.0;
+    Progress progress(o.epochs, f->quiet);
+    const TrainResult r = run_training(map, o, out, [&](int epoch, const EpisodeStats& s, double epoch_seconds) {
       reached += s.reached ? 1 : 0;
-      if (!f->quiet && ((epoch + 1) % every == 0 || epoch + 1 == o.epochs))
-        std::fprintf(stderr, "epoch %d/%d: %ld learning steps, %d reflexes, %s; reached so far %d/%d\n",
-                     epoch + 1, o.epochs, s.learning_steps, s.reflexes,
-                     s.reached ? "reached" : "not reached", reached, epoch + 1);
+      steps += s.learning_steps;
+      seconds += epoch_seconds;
+      char what[160];
+      std::snprintf(what, sizeof what, "epochs, %.0f learning steps/s, reached %d/%d",
+                    seconds > 0 ? static_cast<double>(steps) / seconds : 0.0, reached, epoch + 1);
+      progress.update(epoch + 1, what);
     });
     std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
                 "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
