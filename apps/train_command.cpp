@@ -1,3 +1,5 @@
+#include <atomic>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -15,6 +17,9 @@
 namespace rbfnav::app {
 
 namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_train_interrupt(int) { g_stop.store(true); }
+
 struct TrainFlags {
   std::string map = "env1";
   int epochs = 0;
@@ -23,6 +28,8 @@ struct TrainFlags {
   CLI::Option* seed_flag = nullptr;
   std::string out;
   std::string config;
+  std::string resume;
+  int checkpoint_every = 0;
   CLI::Option* map_flag = nullptr;
   bool quiet = false;
   ExperimentFlags experiment;
@@ -42,8 +49,30 @@ Command add_train_command(CLI::App& app) {
                     ->check(unsigned_integer());
   cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  cmd->add_option("--checkpoint-every", f->checkpoint_every,
+                  "save a checkpoint every N epochs (Ctrl-C always saves one and stops)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--resume", f->resume, "continue the stopped run in this folder from its checkpoint");
   f->experiment.add_to(*cmd);
   return [f] {
+    std::signal(SIGINT, on_train_interrupt);
+    std::signal(SIGTERM, on_train_interrupt);
+    const TrainControl control{f->checkpoint_every, &g_stop};
+    auto interrupted = [](const std::string& dir, const TrainingInterrupted& e) {
+      std::fprintf(stderr, "rbfnav: %s; checkpoint saved: `rbfnav train --resume %s` continues\n", e.what(),
+                   dir.c_str());
+      return 130;
+    };
+    if (!f->resume.empty()) {
+      try {
+        const TrainResult r = resume_training(f->resume, {}, control);
+        std::printf("resumed and finished %zu more epochs in %.2f s; outputs in %s/\n", r.epochs.size(), r.seconds,
+                    f->resume.c_str());
+      } catch (const TrainingInterrupted& e) {
+        return interrupted(f->resume, e);
+      }
+      return 0;
+    }
     ExperimentOptions o;
     std::string map_name = f->map;
     if (!f->config.empty()) {
@@ -68,7 +97,9 @@ Command add_train_command(CLI::App& app) {
     long steps = 0;
     double seconds = 0.0;
     Progress progress(o.epochs, f->quiet);
-    const TrainResult r = run_training(map, o, out, [&](int epoch, const EpisodeStats& s, double epoch_seconds) {
+    TrainResult r;
+    try {
+      r = run_training(map, make_network_structure(map, o), o, out, [&](int epoch, const EpisodeStats& s, double epoch_seconds) {
       reached += s.reached ? 1 : 0;
       steps += s.learning_steps;
       seconds += epoch_seconds;
@@ -76,7 +107,10 @@ Command add_train_command(CLI::App& app) {
       std::snprintf(what, sizeof what, "epochs, %.0f learning steps/s, reached %d/%d",
                     seconds > 0 ? static_cast<double>(steps) / seconds : 0.0, reached, epoch + 1);
       progress.update(epoch + 1, what);
-    });
+    }, control);
+    } catch (const TrainingInterrupted& e) {
+      return interrupted(out, e);
+    }
     std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
                 "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
                 "value_after.csv, model.json, model.bin, config.yaml)\n",

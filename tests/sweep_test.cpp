@@ -15,38 +15,12 @@
 #include <string>
 #include <thread>
 
+#include "process_helpers.hpp"
 #include "rbfnav/summary_statistics.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int run(const std::string& args) {
-  const int status = std::system((std::string(RBFNAV_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// Starts `rbfnav ARGS` in the background; returns its pid.
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(RBFNAV_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    freopen("/dev/null", "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    execv(RBFNAV_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
 
 std::size_t finished_runs(const fs::path& dir) {
   std::size_t n = 0;

@@ -4,9 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "rbfnav/atomic_file.hpp"
+#include "rbfnav/error.hpp"
+#include "rbfnav/map_loader.hpp"
 #include "rbfnav/experiment_config.hpp"
 #include "rbfnav/model_io.hpp"
 #include "rbfnav/text_format.hpp"
@@ -22,18 +28,25 @@ std::vector<int> recorded_epochs(int epochs) {
   return e;
 }
 
-std::string metrics_csv(const std::vector<EpisodeStats>& epochs) {
+namespace {
+
+constexpr const char* kMetricsHeader =
+    "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,start_y,straight_line\n";
+
+std::string metrics_row(std::size_t i, const EpisodeStats& s) {
   std::ostringstream out;
-  out << "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,"
-         "start_y,straight_line\n";
-  for (std::size_t i = 0; i < epochs.size(); ++i) {
-    const EpisodeStats& s = epochs[i];
-    out << i << ',' << s.learning_steps << ',' << s.simulation_steps << ','
-        << format_double(s.path_length) << ',' << s.reflexes << ',' << s.escapes << ','
-        << (s.reached ? 1 : 0) << ',' << format_double(s.start.x) << ','
-        << format_double(s.start.y) << ',' << format_double(s.straight_line) << '\n';
-  }
+  out << i << ',' << s.learning_steps << ',' << s.simulation_steps << ',' << format_double(s.path_length) << ','
+      << s.reflexes << ',' << s.escapes << ',' << (s.reached ? 1 : 0) << ',' << format_double(s.start.x) << ','
+      << format_double(s.start.y) << ',' << format_double(s.straight_line) << '\n';
   return out.str();
+}
+
+}  // namespace
+
+std::string metrics_csv(const std::vector<EpisodeStats>& epochs) {
+  std::string out = kMetricsHeader;
+  for (std::size_t i = 0; i < epochs.size(); ++i) out += metrics_row(i, epochs[i]);
+  return out;
 }
 
 std::string value_grid_csv(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options) {
@@ -59,46 +72,151 @@ TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
   return run_training(map, make_network_structure(map, options), options, out_dir, on_epoch);
 }
 
-TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
-                         const ExperimentOptions& options, const std::string& out_dir,
-                         const EpochCallback& on_epoch) {
+namespace {
+
+// A run in progress: what its outputs hold so far, to continue from.
+struct RunState {
+  int epochs_done = 0;
+  std::string metrics_rows, timing_rows, trajectory_rows;
+};
+
+std::string hex64(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const Learner& learner) {
+  namespace fs = std::filesystem;
+  const auto y = learner.network().ys();
+  std::string bin(y.size() * sizeof(double), '\0');
+  std::memcpy(bin.data(), y.data(), bin.size());
+  const std::string bin_name = "checkpoint-" + std::to_string(st.epochs_done) + ".bin";
+  write_file_atomic((dir / bin_name).string(), bin);
+  nlohmann::ordered_json j;
+  j["format"] = "rbfnav-checkpoint";
+  j["version"] = 1;
+  j["epochs_done"] = st.epochs_done;
+  j["values_file"] = bin_name;
+  j["neurons"] = y.size();
+  nlohmann::ordered_json rng = nlohmann::ordered_json::array();
+  for (const std::uint64_t w : learner.rng().state()) rng.push_back(hex64(w));
+  j["rng"] = rng;
+  j["metrics_rows"] = st.metrics_rows;
+  j["timing_rows"] = st.timing_rows;
+  j["trajectory_rows"] = st.trajectory_rows;
+  write_file_atomic((dir / "checkpoint.json").string(), j.dump(1) + "\n");
+  for (const auto& e : fs::directory_iterator(dir)) {  // older values files: no longer referenced
+    const std::string name = e.path().filename().string();
+    if (name.rfind("checkpoint-", 0) == 0 && name != bin_name) fs::remove(e.path());
+  }
+}
+
+void remove_checkpoint(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  fs::remove(dir / "checkpoint.json");
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind("checkpoint-", 0) == 0) fs::remove(e.path());
+}
+
+// Epochs st.epochs_done .. options.epochs - 1, then every final output.
+TrainResult continue_training(const MapSpec& map, const ExperimentOptions& options, Learner& learner,
+                              RunState st, const std::string& out_dir, const EpochCallback& on_epoch,
+                              const TrainControl& control, std::chrono::steady_clock::time_point t0) {
   namespace fs = std::filesystem;
   using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  Learner learner(map, std::move(structure), options);
-  fs::create_directories(out_dir);
   auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
-  // metrics.csv marks a finished run: an older run's must not vouch for this one.
-  fs::remove(file("metrics.csv"));
-  write_file_atomic(file("value_before.csv"), value_grid_csv(learner.network(), map, options));
-
   const std::vector<int> keep = recorded_epochs(options.epochs);
   TrainResult result;
-  std::ostringstream timing, trajectories;
-  timing << "epoch,seconds\n";
-  trajectories << "epoch,point,x,y\n";
-  for (int epoch = 0; epoch < options.epochs; ++epoch) {
+  for (int epoch = st.epochs_done; epoch < options.epochs; ++epoch) {
     const bool record = std::binary_search(keep.begin(), keep.end(), epoch);
     Trajectory path;
     const auto e0 = Clock::now();
     result.epochs.push_back(learner.run_epoch(record ? &path : nullptr));
     const double seconds = std::chrono::duration<double>(Clock::now() - e0).count();
-    timing << epoch << ',' << format_double(seconds) << '\n';
+    std::ostringstream traj;
     for (std::size_t k = 0; k < path.size(); ++k)
-      trajectories << epoch << ',' << k << ',' << format_double(path[k].x) << ','
-                   << format_double(path[k].y) << '\n';
+      traj << epoch << ',' << k << ',' << format_double(path[k].x) << ',' << format_double(path[k].y) << '\n';
+    st.trajectory_rows += traj.str();
+    st.timing_rows += std::to_string(epoch) + ',' + format_double(seconds) + '\n';
+    st.metrics_rows += metrics_row(static_cast<std::size_t>(epoch), result.epochs.back());
+    st.epochs_done = epoch + 1;
     if (on_epoch) on_epoch(epoch, result.epochs.back(), seconds);
+    const bool stopping = control.stop && control.stop->load();
+    if (st.epochs_done < options.epochs &&
+        (stopping || (control.checkpoint_every > 0 && st.epochs_done % control.checkpoint_every == 0)))
+      save_checkpoint(out_dir, st, learner);
+    if (stopping && st.epochs_done < options.epochs) throw TrainingInterrupted(st.epochs_done);
   }
   write_file_atomic(file("value_after.csv"), value_grid_csv(learner.network(), map, options));
-  write_file_atomic(file("trajectories.csv"), trajectories.str());
-  write_file_atomic(file("timing.csv"), timing.str());
+  write_file_atomic(file("trajectories.csv"), "epoch,point,x,y\n" + st.trajectory_rows);
+  write_file_atomic(file("timing.csv"), "epoch,seconds\n" + st.timing_rows);
   save_model(out_dir, map, options, learner.network());
-  write_file_atomic(file("config.yaml"), experiment_config_yaml(map.path, options));
   // metrics.csv last: its presence means the run finished.
-  write_file_atomic(file("metrics.csv"), metrics_csv(result.epochs));
+  write_file_atomic(file("metrics.csv"), kMetricsHeader + st.metrics_rows);
+  remove_checkpoint(out_dir);
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   result.network = std::make_shared<const PrbfNetwork>(learner.network());
   return result;
+}
+
+}  // namespace
+
+TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
+                         const ExperimentOptions& options, const std::string& out_dir,
+                         const EpochCallback& on_epoch, const TrainControl& control) {
+  namespace fs = std::filesystem;
+  const auto t0 = std::chrono::steady_clock::now();
+  Learner learner(map, std::move(structure), options);
+  fs::create_directories(out_dir);
+  auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
+  // metrics.csv marks a finished run: an older run's must not vouch for this one.
+  fs::remove(file("metrics.csv"));
+  remove_checkpoint(out_dir);
+  write_file_atomic(file("config.yaml"), experiment_config_yaml(map.path, options));
+  write_file_atomic(file("value_before.csv"), value_grid_csv(learner.network(), map, options));
+  return continue_training(map, options, learner, RunState{}, out_dir, on_epoch, control, t0);
+}
+
+TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch, const TrainControl& control) {
+  namespace fs = std::filesystem;
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(out_dir);
+  const std::string json_path = (dir / "checkpoint.json").string();
+  if (!fs::is_regular_file(json_path)) {
+    throw InputError(out_dir, 0,
+                     fs::is_regular_file(dir / "metrics.csv") ? "the run has finished: nothing to resume"
+                                                              : "no checkpoint.json to resume from");
+  }
+  const ExperimentConfig config = load_experiment_config((dir / "config.yaml").string());
+  const MapSpec map = load_map(config.map, config.options.map);
+  Learner learner(map, make_network_structure(map, config.options), config.options);
+  RunState st;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_file(json_path));
+    if (j.value("format", "") != "rbfnav-checkpoint" || j.value("version", 0) != 1)
+      throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 1)");
+    st.epochs_done = j.at("epochs_done").get<int>();
+    st.metrics_rows = j.at("metrics_rows").get<std::string>();
+    st.timing_rows = j.at("timing_rows").get<std::string>();
+    st.trajectory_rows = j.at("trajectory_rows").get<std::string>();
+    std::array<std::uint64_t, 4> rng{};
+    for (int k = 0; k < 4; ++k) rng[k] = std::stoull(j.at("rng").at(k).get<std::string>(), nullptr, 16);
+    const std::string bin = read_file((dir / j.at("values_file").get<std::string>()).string());
+    const std::size_t n = j.at("neurons").get<std::size_t>();
+    if (n != learner.network().size() || bin.size() != n * sizeof(double))
+      throw InputError(json_path, 0, "the checkpoint's " + std::to_string(n) + " values do not fit the run's " +
+                                         std::to_string(learner.network().size()) + " neurons");
+    std::vector<double> y(n);
+    std::memcpy(y.data(), bin.data(), bin.size());
+    learner.restore(std::move(y), rng);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
+  }
+  if (st.epochs_done < 0 || st.epochs_done > config.options.epochs)
+    throw InputError(json_path, 0, "epochs_done " + std::to_string(st.epochs_done) + " outside the run's " +
+                                       std::to_string(config.options.epochs) + " epochs");
+  return continue_training(map, config.options, learner, std::move(st), out_dir, on_epoch, control, t0);
 }
 
 }  // namespace rbfnav

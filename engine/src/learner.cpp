@@ -244,6 +244,11 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
       net_(make_initial_network(std::move(structure), map_, options_)),
       rng_(options_.seed) {}
 
+void Learner::restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state) {
+  net_ = PrbfNetwork(net_.shared_structure(), std::move(y));
+  rng_.set_state(rng_state);
+}
+
 EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const LearnerOptions& l = options_.learner;
   const Vec2 start = map_.world->sample_free(rng_, l.start_clearance, map_.target, l.start_min_distance);

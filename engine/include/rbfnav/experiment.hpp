@@ -8,7 +8,9 @@
 // Every file is written atomically.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,11 +38,35 @@ struct TrainResult {
 TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
                          const std::string& out_dir, const EpochCallback& on_epoch = {});
 
+/// Checkpoints of a run (checkpoint.json + checkpoint-EPOCH.bin in its
+/// folder, each written atomically, the older ones removed): every
+/// `checkpoint_every` epochs, and when *stop turns true (checked after each
+/// epoch), which then ends the run with TrainingInterrupted. A finished run
+/// removes its checkpoint.
+struct TrainControl {
+  int checkpoint_every = 0;  ///< epochs; 0: only on stop
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// Thrown when TrainControl::stop ends a run; its checkpoint is saved.
+struct TrainingInterrupted : std::runtime_error {
+  int epochs_done;
+  explicit TrainingInterrupted(int done)
+      : std::runtime_error("interrupted after " + std::to_string(done) + " epochs"), epochs_done(done) {}
+};
+
 /// The same on a structure already built for this map and these options
 /// (make_network_structure), shared with other runs.
 TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
                          const ExperimentOptions& options, const std::string& out_dir,
-                         const EpochCallback& on_epoch = {});
+                         const EpochCallback& on_epoch = {}, const TrainControl& control = {});
+
+/// Continues the run in out_dir from its checkpoint (its config.yaml gives
+/// the map and the parameters): the outputs come out exactly as if it had
+/// run in one go. TrainResult::epochs holds the epochs run by this call.
+/// Throws InputError if there is no checkpoint or it does not match.
+TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch = {},
+                            const TrainControl& control = {});
 
 /// metrics.csv's text for these epochs.
 std::string metrics_csv(const std::vector<EpisodeStats>& epochs);

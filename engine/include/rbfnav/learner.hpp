@@ -80,6 +80,11 @@ class Learner {
   PrbfNetwork& network() { return net_; }
   const MapSpec& map() const { return map_; }
   const ExperimentOptions& options() const { return options_; }
+  /// The run's generator: with the y values, its whole state between epochs
+  /// (epochs start with fresh traces), which a checkpoint saves.
+  const Rng& rng() const { return rng_; }
+  /// Continues from a checkpoint: these y values and generator state.
+  void restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state);
 
  private:
   MapSpec map_;

@@ -7,6 +7,7 @@
 // instances may be used concurrently.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace rbfnav {
@@ -24,6 +25,12 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// true with probability 1/2.
   bool coin() { return (next() >> 63) != 0; }
+
+  /// The generator's whole state (checkpoints), and back.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<std::uint64_t, 4>& s) {
+    for (int i = 0; i < 4; ++i) s_[i] = s[i];
+  }
 
  private:
   std::uint64_t s_[4];

@@ -1,0 +1,72 @@
+// Checkpoints: a run killed (SIGKILL) or interrupted (SIGINT) and resumed
+// with `rbfnav train --resume` ends with the same outputs, byte for byte,
+// as the run in one go.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "process_helpers.hpp"
+
+namespace {
+
+class TrainResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rbfnav_resume_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // The reference: the same run in one go.
+    ASSERT_EQ(run("train " + args_ + " --out " + (dir_ / "whole").string()), 0);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Starts the run with checkpoints, waits for the first, then sends `sig`.
+  int start_and_signal(const fs::path& out, int sig) {
+    std::vector<std::string> argv{"train", "--map", "env3", "--preset", "paper", "--epochs", "200", "--seed", "3",
+                                  "--quiet", "--checkpoint-every", "10", "--out", out.string()};
+    const pid_t pid = spawn(argv);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!fs::exists(out / "checkpoint.json") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return status;
+  }
+
+  void expect_same_outputs(const fs::path& out) {
+    for (const char* f : {"metrics.csv", "model.bin", "model.json", "trajectories.csv", "value_after.csv",
+                          "value_before.csv", "config.yaml"})
+      EXPECT_EQ(slurp(dir_ / "whole" / f), slurp(out / f)) << f;
+    EXPECT_FALSE(fs::exists(out / "checkpoint.json"));  // a finished run drops its checkpoint
+  }
+
+  const std::string args_ = "--map env3 --preset paper --epochs 200 --seed 3 --quiet";
+  fs::path dir_;
+};
+
+TEST_F(TrainResume, KilledRunResumesToTheSameOutputs) {
+  const fs::path out = dir_ / "killed";
+  const int status = start_and_signal(out, SIGKILL);
+  if (!WIFSIGNALED(status)) GTEST_SKIP() << "the run finished before it could be killed";
+  EXPECT_FALSE(fs::exists(out / "metrics.csv"));  // not finished, and does not look it
+  ASSERT_EQ(run("train --resume " + out.string()), 0);
+  expect_same_outputs(out);
+}
+
+TEST_F(TrainResume, InterruptSavesACheckpointAndExits130) {
+  const fs::path out = dir_ / "interrupted";
+  const int status = start_and_signal(out, SIGINT);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the interrupt";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.json"));
+  EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+  ASSERT_EQ(run("train --resume " + out.string()), 0);
+  expect_same_outputs(out);
+  EXPECT_EQ(run("train --resume " + out.string()), 1);  // finished: nothing to resume
+}
+
+}  // namespace
