@@ -5,6 +5,9 @@
 // target within a path budget: budget_factor * shortest + budget_extra_steps
 // * R (options.eval), so a robot that wanders and arrives late counts as a
 // failure.
+//
+// Thread safety: evaluate() copies the network and only reads the map, so calls on
+// distinct threads (same network and map, any seeds) are safe.
 #pragma once
 
 #include <cstdint>

@@ -6,6 +6,9 @@
 //   model.json, model.bin               the learned network (model_io.hpp)
 //   config.yaml       the map and every parameter (experiment_config.hpp)
 // Every file is written atomically.
+//
+// Thread safety: concurrent runs into distinct folders are safe (rbfnav sweep runs
+// them so, sharing the map and the structure); one folder takes one run at a time.
 #pragma once
 
 #include <atomic>

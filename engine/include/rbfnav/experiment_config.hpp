@@ -12,6 +12,8 @@
 //
 // An unknown key, a bad value or a parameter that does not exist is an
 // InputError naming the file and line.
+//
+// Thread safety: the functions are reentrant (no shared state).
 #pragma once
 
 #include <string>

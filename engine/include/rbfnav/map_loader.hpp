@@ -2,6 +2,9 @@
 // rbfnav's text maps (text_map.hpp), MovingAI grids (movingai_map.hpp) and
 // ROS map_server YAML + image (ros_map.hpp). The learner never sees the
 // format: every loader returns a MapSpec.
+//
+// Thread safety: reentrant; a loaded MapSpec is immutable and may be shared by any
+// number of threads and runs.
 #pragma once
 
 #include <string>

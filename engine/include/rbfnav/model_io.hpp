@@ -4,6 +4,8 @@
 //   model.bin   the y values, little-endian IEEE doubles, neuron order
 // The structure (centres, index) is rebuilt from the map and parameters, so
 // the files hold only the run's own state.
+//
+// Thread safety: reentrant; concurrent saves need distinct folders.
 #pragma once
 
 #include <string>

@@ -12,6 +12,8 @@
 // ((x + 0.5) s, (y + 0.5) s) for cell size s (one map unit by default): map
 // y grows downward, as the file's rows do. Real files differ in ways all
 // accepted here: CRLF or LF, no final newline, tabs or spaces.
+//
+// Thread safety: reentrant; the loaded grid is immutable.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,8 @@
 // The fixed centres of a PRBF network: a uniform lattice over the map's
 // bounds plus one neuron at the target (paper, section 3). Immutable once
 // built, so every run on a map can share one layout.
+//
+// Thread safety: immutable once built; share it freely.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,7 @@
 // Greyscale images of occupancy maps: binary or ASCII PGM (P5, P2; 8 or 16
 // bits) and PNG (grey, grey + alpha, RGB, RGBA; via libpng).
+//
+// Thread safety: reentrant.
 #pragma once
 
 #include <cstdint>

@@ -2,6 +2,9 @@
 // ("learner.eta"), with its meaning and the paper's value. It drives
 // `--set key=value`, the model files and the README's table, so a key is
 // written in one place only.
+//
+// Thread safety: the table is built once, on first use (thread-safe static), then
+// read only.
 #pragma once
 
 #include <map>

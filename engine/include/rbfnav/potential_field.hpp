@@ -5,6 +5,8 @@
 // target radius; only the heading comes from the field instead of V.
 // Local minima (a U-shaped trap facing the target) hold it: that is the
 // point of the comparison.
+//
+// Thread safety: reentrant; each rollout draws from the Rng its caller passes.
 #pragma once
 
 #include "rbfnav/learner.hpp"

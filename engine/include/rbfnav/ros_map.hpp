@@ -14,6 +14,8 @@
 // free_thresh); occupied and unknown cells, and transparent pixels, are
 // blocked. Map coordinates are ROS's: metres, y up, so image row 0 is the
 // grid's top row j = height - 1.
+//
+// Thread safety: reentrant; the loaded grid is immutable.
 #pragma once
 
 #include <memory>

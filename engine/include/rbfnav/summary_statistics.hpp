@@ -1,5 +1,7 @@
 // Mean, standard deviation and 95% confidence interval of a sample, as the
 // sweeps report them across seeds.
+//
+// Thread safety: pure functions.
 #pragma once
 
 #include <cstddef>

@@ -11,6 +11,8 @@
 //
 // An unknown key, a bad value or a parameter that does not exist is an
 // InputError naming the file and line.
+//
+// Thread safety: reentrant.
 #pragma once
 
 #include <string>

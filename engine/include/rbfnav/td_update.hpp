@@ -14,6 +14,8 @@
 //
 // The traces are a vector sorted by neuron index, merged with the (sorted)
 // features each step: linear, no hashing, no allocation once warm.
+//
+// Thread safety: a TdUpdate holds one run's traces: one per run, not shared.
 #pragma once
 
 #include <cstdint>

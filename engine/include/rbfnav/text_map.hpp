@@ -9,6 +9,8 @@
 //   polygon X1 Y1 X2 Y2 X3 Y3 ...  simple polygon, >= 3 vertices, any shape
 //
 // One directive per line, numbers separated by spaces or tabs, CRLF accepted.
+//
+// Thread safety: reentrant; the MapSpec returned is immutable.
 #pragma once
 
 #include <memory>

@@ -32,6 +32,8 @@
 //   |V(x) - V'(x)| <= eps * max_p |y_p|    for every x in the lattice's hull,
 //
 // and for any sum over a superset of the cutoff ball (the shared gathers).
+//
+// Thread safety: pure functions.
 #pragma once
 
 namespace rbfnav {

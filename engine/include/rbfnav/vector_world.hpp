@@ -2,6 +2,8 @@
 // polygons (convex or not). Queries are linear in the number of obstacles,
 // which suits the hand-drawn maps (tens of obstacles); grid maps have their
 // own World.
+//
+// Thread safety: immutable after construction; const queries are safe concurrently.
 #pragma once
 
 #include <variant>
