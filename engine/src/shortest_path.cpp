@@ -35,6 +35,7 @@ OctileSearch::OctileSearch(const GridWorld& grid) : grid_(grid) {
   g_.resize(n);
   seen_.assign(n, 0);
   closed_.assign(n, 0);
+  dir_.resize(n);
 }
 
 bool OctileSearch::begin(Cell start, Cell goal) {
@@ -73,19 +74,33 @@ bool OctileSearch::jump(int& i, int& j, int di, int dj, Cell goal) const {
   }
 }
 
-double OctileSearch::distance(Cell start, Cell goal) {
+// Best-first search from start to goal with the octile heuristic (A*, its
+// heuristic consistent). successors(i, j, direction of arrival, relax) calls
+// relax(a, b, cost, di, dj) for each cell it reaches from (i, j) at that
+// cost, arriving along (di, dj).
+template <class Successors>
+double OctileSearch::best_first(Cell start, Cell goal, Successors&& successors) {
   if (!begin(start, goal)) return std::numeric_limits<double>::infinity();
   const int w = grid_.width();
   auto index = [w](int i, int j) { return static_cast<std::uint32_t>(j) * w + static_cast<std::uint32_t>(i); };
   const std::uint32_t s = index(start.i, start.j), t = index(goal.i, goal.j);
-  if (s == t) return 0.0;
-  if (dir_.size() != g_.size()) dir_.resize(g_.size());
   std::priority_queue<QueueEntry> open;
   g_[s] = 0.0;
   seen_[s] = generation_;
   dir_[s] = {0, 0};
   open.push({octile(start.i - goal.i, start.j - goal.j), 0.0, s});
-  std::pair<int, int> dirs[8];
+  double g = 0.0;
+  auto relax = [&](int a, int b, double cost, int di, int dj) {
+    const std::uint32_t m = index(a, b);
+    if (closed_[m] == generation_) return;
+    const double ng = g + cost;
+    if (seen_[m] != generation_ || ng < g_[m]) {
+      g_[m] = ng;
+      seen_[m] = generation_;
+      dir_[m] = {static_cast<std::int8_t>(di), static_cast<std::int8_t>(dj)};
+      open.push({ng + octile(a - goal.i, b - goal.j), ng, m});
+    }
+  };
   while (!open.empty()) {
     const QueueEntry e = open.top();
     open.pop();
@@ -93,8 +108,16 @@ double OctileSearch::distance(Cell start, Cell goal) {
     closed_[e.node] = generation_;
     ++expanded_;
     if (e.node == t) return e.g;
-    const int i = static_cast<int>(e.node % w), j = static_cast<int>(e.node / w);
-    const int di = dir_[e.node].first, dj = dir_[e.node].second;
+    g = e.g;
+    successors(static_cast<int>(e.node % w), static_cast<int>(e.node / w), dir_[e.node], relax);
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double OctileSearch::distance(Cell start, Cell goal) {
+  return best_first(start, goal, [&](int i, int j, std::pair<std::int8_t, std::int8_t> arrival, auto& relax) {
+    const int di = arrival.first, dj = arrival.second;
+    std::pair<int, int> dirs[8];
     int n = 0;
     if (di == 0 && dj == 0) {  // the start: every direction
       for (int d = 0; d < 8; ++d) dirs[n++] = {kDi[d], kDj[d]};
@@ -121,55 +144,21 @@ double OctileSearch::distance(Cell start, Cell goal) {
       const auto [ddi, ddj] = dirs[d];
       if (ddi != 0 && ddj != 0 && (!free(i + ddi, j) || !free(i, j + ddj))) continue;
       int a = i, b = j;
-      if (!jump(a, b, ddi, ddj, goal)) continue;
-      const std::uint32_t m = index(a, b);
-      if (closed_[m] == generation_) continue;
-      const double ng = e.g + octile(a - i, b - j);
-      if (seen_[m] != generation_ || ng < g_[m]) {
-        g_[m] = ng;
-        seen_[m] = generation_;
-        dir_[m] = {static_cast<std::int8_t>(ddi), static_cast<std::int8_t>(ddj)};
-        open.push({ng + octile(a - goal.i, b - goal.j), ng, m});
-      }
+      if (jump(a, b, ddi, ddj, goal)) relax(a, b, octile(a - i, b - j), ddi, ddj);
     }
-  }
-  return std::numeric_limits<double>::infinity();
+  });
 }
 
 double OctileSearch::distance_reference(Cell start, Cell goal) {
-  if (!begin(start, goal)) return std::numeric_limits<double>::infinity();
-  const int w = grid_.width();
-  auto index = [w](int i, int j) { return static_cast<std::uint32_t>(j) * w + static_cast<std::uint32_t>(i); };
-  auto heuristic = [&](int i, int j) { return octile(i - goal.i, j - goal.j); };
-  const std::uint32_t s = index(start.i, start.j), t = index(goal.i, goal.j);
-  std::priority_queue<QueueEntry> open;
-  g_[s] = 0.0;
-  seen_[s] = generation_;
-  open.push({heuristic(start.i, start.j), 0.0, s});
-  while (!open.empty()) {
-    const QueueEntry e = open.top();
-    open.pop();
-    if (closed_[e.node] == generation_ || e.g != g_[e.node]) continue;
-    closed_[e.node] = generation_;
-    ++expanded_;
-    if (e.node == t) return e.g;
-    const int i = static_cast<int>(e.node % w), j = static_cast<int>(e.node / w);
+  return best_first(start, goal, [&](int i, int j, std::pair<std::int8_t, std::int8_t>, auto& relax) {
     for (int d = 0; d < 8; ++d) {
       const int a = i + kDi[d], b = j + kDj[d];
-      if (grid_.cell_blocked(a, b)) continue;
+      if (!free(a, b)) continue;
       const bool diagonal = d >= 4;
-      if (diagonal && (grid_.cell_blocked(a, j) || grid_.cell_blocked(i, b))) continue;
-      const std::uint32_t m = index(a, b);
-      if (closed_[m] == generation_) continue;
-      const double ng = e.g + (diagonal ? kSqrt2 : 1.0);
-      if (seen_[m] != generation_ || ng < g_[m]) {
-        g_[m] = ng;
-        seen_[m] = generation_;
-        open.push({ng + heuristic(a, b), ng, m});
-      }
+      if (diagonal && (!free(a, j) || !free(i, b))) continue;
+      relax(a, b, diagonal ? kSqrt2 : 1.0, kDi[d], kDj[d]);
     }
-  }
-  return std::numeric_limits<double>::infinity();
+  });
 }
 
 template <class F>

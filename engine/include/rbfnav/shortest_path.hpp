@@ -51,12 +51,14 @@ class OctileSearch {
   bool begin(Cell start, Cell goal);
   bool free(int i, int j) const { return !grid_.cell_blocked(i, j); }
   bool jump(int& i, int& j, int di, int dj, Cell goal) const;
+  template <class Successors>
+  double best_first(Cell start, Cell goal, Successors&& successors);
 
   const GridWorld& grid_;
   std::vector<double> g_;
   std::vector<std::uint32_t> seen_;    // generation stamp: g_ valid
   std::vector<std::uint32_t> closed_;  // generation stamp: expanded
-  std::vector<std::pair<std::int8_t, std::int8_t>> dir_;  // direction of arrival (jump search)
+  std::vector<std::pair<std::int8_t, std::int8_t>> dir_;  // direction of arrival
   std::uint32_t generation_ = 0;
   std::size_t expanded_ = 0;
 };
