@@ -234,6 +234,12 @@ bool GridWorld::segment_clear(Vec2 a, Vec2 b) const {
   return true;
 }
 
+GridWorld::Located GridWorld::locate(Vec2 p) const {
+  const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
+  return {u, v, std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1),
+          std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1)};
+}
+
 double GridWorld::square_distance_cells(double u, double v, int i, int j) const {
   const double ex = std::max(std::abs(u - (i + 0.5)) - 0.5, 0.0);
   const double ey = std::max(std::abs(v - (j + 0.5)) - 0.5, 0.0);
@@ -242,9 +248,7 @@ double GridWorld::square_distance_cells(double u, double v, int i, int j) const 
 
 double GridWorld::clearance(Vec2 p) const {
   if (blocked(p)) return 0.0;
-  const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
-  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1);
-  const int j = std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1);
+  const auto [u, v, i, j] = locate(p);
   // Every blocked centre is >= D from this cell's centre, so every blocked
   // square is >= D - sqrt(2) from p, and the one at D is <= D + 0.21 from p:
   // the nearest square has its centre in the annulus D <= r <= D + 1.62.
@@ -276,9 +280,7 @@ double GridWorld::clearance(Vec2 p) const {
 
 double GridWorld::clearance_lower_bound(Vec2 p) const {
   if (blocked(p)) return 0.0;
-  const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
-  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1);
-  const int j = std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1);
+  const auto [u, v, i, j] = locate(p);
   // Every blocked square is >= D - |p - c| - sqrt(2)/2 from p.
   const double d = std::sqrt(static_cast<double>(free_edt_sq_[padded(i, j)]));
   const double off = std::hypot(u - (i + 0.5), v - (j + 0.5));
@@ -296,14 +298,8 @@ std::int32_t GridWorld::component(Cell c) const {
   return component_[static_cast<std::size_t>(c.j) * width_ + c.i];
 }
 
-double GridWorld::centre_distance_cells(Cell c) const {
-  return std::sqrt(static_cast<double>(free_edt_sq_[padded(c.i, c.j)]));
-}
-
 double GridWorld::obstacle_depth_lower_bound(Vec2 p) const {
-  const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
-  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1);
-  const int j = std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1);
+  const auto [u, v, i, j] = locate(p);
   if (!cell_blocked(i, j)) return 0.0;
   // A lower bound: the nearest free centre is D away from this centre, so
   // any free square is at least D - sqrt(2) from p.

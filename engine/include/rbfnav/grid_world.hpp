@@ -74,9 +74,6 @@ class GridWorld final : public World {
   std::optional<Cell> cell_of(Vec2 p) const;
   /// Label of the 4-connected free region of a cell (-1 for blocked cells).
   std::int32_t component(Cell c) const;
-  /// Distance in cells from the centre of a cell to the nearest blocked
-  /// cell's centre (or the ring of cells just outside the grid).
-  double centre_distance_cells(Cell c) const;
   /// A lower bound (within 1.5 cells) on the distance from p to the nearest
   /// free cell; 0 for a point in a free cell. Prunes neurons deep inside
   /// obstacles.
@@ -92,6 +89,12 @@ class GridWorld final : public World {
     return static_cast<std::size_t>(j + 1) * (width_ + 2) + static_cast<std::size_t>(i + 1);
   }
   double square_distance_cells(double u, double v, int i, int j) const;
+  // p in cell coordinates (u, v) and the cell (i, j) holding it, clamped to the grid.
+  struct Located {
+    double u, v;
+    int i, j;
+  };
+  Located locate(Vec2 p) const;
 
   int width_;
   int height_;
