@@ -1,6 +1,5 @@
 #include "experiment_flags.hpp"
 
-#include "rbfnav/error.hpp"
 #include "rbfnav/parameters.hpp"
 
 namespace rbfnav::app {
@@ -13,13 +12,12 @@ void ExperimentFlags::add_to(CLI::App& cmd) {
 
 ExperimentOptions ExperimentFlags::options() const {
   ExperimentOptions o = preset_options(preset);
-  for (const std::string& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw OptionError(s, "--set needs KEY=VALUE");
-    set_parameter(o, s.substr(0, eq), s.substr(eq + 1));
-  }
+  apply_sets(o);
   return o;
+}
+
+void ExperimentFlags::apply_sets(ExperimentOptions& o) const {
+  for (const std::string& s : sets) set_parameter_assignment(o, s);
 }
 
 }  // namespace rbfnav::app

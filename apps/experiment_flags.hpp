@@ -21,6 +21,8 @@ struct ExperimentFlags {
   void add_to(CLI::App& cmd);
   /// The preset with every --set applied (throws OptionError on a bad one).
   ExperimentOptions options() const;
+  /// Every --set applied to `o` (throws OptionError on a bad one).
+  void apply_sets(ExperimentOptions& o) const;
 };
 
 }  // namespace rbfnav::app

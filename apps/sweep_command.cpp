@@ -41,12 +41,6 @@ struct SweepFlags {
   ExperimentFlags experiment;
 };
 
-std::uint64_t parse_seed(const std::string& s) {
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19)
-    throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + s + "'");
-  return std::stoull(s);
-}
-
 }  // namespace
 
 Command add_sweep_command(CLI::App& app) {
@@ -87,9 +81,10 @@ Command add_sweep_command(CLI::App& app) {
         spec.epochs = f->epochs_flag->count() > 0 ? f->epochs : preset_options(spec.preset).epochs;
       }
       if (f->config.empty() || f->seeds_flag->count() > 0) {
-        const auto dash = f->seeds.find('-');
-        spec.first_seed = parse_seed(f->seeds.substr(0, dash));
-        spec.last_seed = dash == std::string::npos ? spec.first_seed : parse_seed(f->seeds.substr(dash + 1));
+        const auto range = parse_seed_range(f->seeds);
+        if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f->seeds + "'");
+        spec.first_seed = range->first;
+        spec.last_seed = range->second;
       }
       for (const std::string& g : f->grid) {
         const auto eq = g.find('=');

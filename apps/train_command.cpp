@@ -8,10 +8,8 @@
 #include "commands.hpp"
 #include "experiment_flags.hpp"
 #include "progress.hpp"
-#include "rbfnav/error.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/experiment_config.hpp"
-#include "rbfnav/parameters.hpp"
 #include "rbfnav/map_loader.hpp"
 
 namespace rbfnav::app {
@@ -79,11 +77,7 @@ Command add_train_command(CLI::App& app) {
       ExperimentConfig c = load_experiment_config(f->config);
       o = c.options;
       if (f->map_flag->count() == 0) map_name = c.map;
-      for (const std::string& s : f->experiment.sets) {
-        const auto eq = s.find('=');
-        if (eq == std::string::npos || eq == 0) throw OptionError(s, "--set needs KEY=VALUE");
-        set_parameter(o, s.substr(0, eq), s.substr(eq + 1));
-      }
+      f->experiment.apply_sets(o);
     } else {
       o = f->experiment.options();
     }

@@ -41,10 +41,7 @@ ExperimentConfig load_experiment_config(const std::string& path) {
   } catch (const OptionError& e) {
     throw InputError(path, 0, e.what());
   }
-  for (const std::string& s : sets) {
-    const auto eq = s.find('=');
-    set_parameter(c.options, s.substr(0, eq), s.substr(eq + 1));
-  }
+  for (const std::string& s : sets) set_parameter_assignment(c.options, s);
   try {
     if (epochs) set_parameter(c.options, "epochs", *epochs);
   } catch (const OptionError& e) {

@@ -9,7 +9,6 @@
 
 #include "rbfnav/error.hpp"
 #include "rbfnav/td_update.hpp"
-#include "rbfnav/truncation.hpp"
 
 namespace rbfnav {
 
@@ -25,10 +24,9 @@ std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& ma
   if (n.prune_deep_obstacles) {
     // Every query point is within R of free space: a neuron deeper than R +
     // cutoff is outside every truncated sum (and every shared gather).
-    const double sigma_p = n.sigma_negative * n.positive_width_ratio;
     const double depth = options.search_radius() + options.search.cache_margin +
-                         cutoff_for_tolerance(n.truncation_tolerance, n.lattice_spacing,
-                                              std::min(n.sigma_negative, sigma_p), std::max(n.sigma_negative, sigma_p));
+                         NetworkStructure::cutoff_for(n.truncation_tolerance, n.lattice_spacing, n.sigma_negative,
+                                                      n.sigma_negative * n.positive_width_ratio);
     const World* world = map.world.get();
     keep = [world, depth](Vec2 c) { return world->obstacle_depth_lower_bound(c) <= depth; };
   }

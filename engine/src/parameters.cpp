@@ -237,6 +237,12 @@ void set_parameter(ExperimentOptions& options, const std::string& key, const std
   find_entry(key).set(options, value);
 }
 
+void set_parameter_assignment(ExperimentOptions& options, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw OptionError(assignment, "--set needs KEY=VALUE");
+  set_parameter(options, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
 std::string get_parameter(const ExperimentOptions& options, const std::string& key) {
   return find_entry(key).get(options);
 }

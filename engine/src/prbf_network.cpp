@@ -18,9 +18,12 @@ NetworkStructure::NetworkStructure(NeuronLayout layout, double sigma_negative,
       w_negative_(1.0 / (2.0 * sigma_negative * sigma_negative)),
       w_positive_(1.0 / (2.0 * sigma_positive * sigma_positive)),
       tolerance_(tolerance),
-      cutoff_(cutoff_for_tolerance(tolerance, layout_.lattice().spacing,
-                                   std::min(sigma_negative, sigma_positive),
-                                   std::max(sigma_negative, sigma_positive))) {}
+      cutoff_(cutoff_for(tolerance, layout_.lattice().spacing, sigma_negative, sigma_positive)) {}
+
+double NetworkStructure::cutoff_for(double tolerance, double spacing, double sigma_negative, double sigma_positive) {
+  return cutoff_for_tolerance(tolerance, spacing, std::min(sigma_negative, sigma_positive),
+                              std::max(sigma_negative, sigma_positive));
+}
 
 std::size_t NetworkStructure::memory_bytes() const {
   return layout_.memory_bytes() + index_->memory_bytes();

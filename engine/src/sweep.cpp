@@ -53,11 +53,50 @@ std::string structure_key(const ExperimentOptions& o) {
 }
 
 fs::path runs_dir(const std::string& dir) { return fs::path(dir) / "runs"; }
+
+// The sweep's maps, one per distinct map.* values, each with the shortest-
+// path field its runs are scored with: loaded once, shared by the runs.
+class MapCache {
+ public:
+  explicit MapCache(const std::string& map) : map_(map) {}
+  struct Entry {
+    MapSpec map;
+    std::shared_ptr<const AnyAngleField> field;
+  };
+  const Entry& get(const ExperimentOptions& o) {
+    const std::string key = map_key(o);
+    auto it = entries_.find(key);
+    if (it == entries_.end()) {
+      MapSpec m = load_map(map_, o.map);
+      auto field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(m));
+      it = entries_.emplace(key, Entry{std::move(m), std::move(field)}).first;
+    }
+    return it->second;
+  }
+  /// One already loaded (read only: safe from the worker threads).
+  const Entry& at(const ExperimentOptions& o) const { return entries_.at(map_key(o)); }
+
+ private:
+  std::string map_;
+  std::map<std::string, Entry> entries_;
+};
 bool finished(const std::string& dir, const SweepRun& r) {
   return fs::is_regular_file(runs_dir(dir) / r.id / "eval.json");
 }
 
 }  // namespace
+
+std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_seed_range(const std::string& text) {
+  auto seed = [](const std::string& t) -> std::optional<std::uint64_t> {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 19) return std::nullopt;
+    return std::stoull(t);
+  };
+  const auto dash = text.find('-');
+  const auto first = seed(text.substr(0, dash));
+  const auto last = dash == std::string::npos ? first : seed(text.substr(dash + 1));
+  if (!first || !last) return std::nullopt;
+  return std::pair{*first, *last};
+}
 
 std::string sweep_spec_json(const SweepSpec& s) {
   nlohmann::ordered_json j;
@@ -119,11 +158,7 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
     if (a.key == "seed" || a.key == "epochs") throw OptionError(a.key, "set by the sweep itself (--seeds, --epochs)");
   }
   ExperimentOptions base = preset_options(spec.preset);
-  for (const std::string& s : spec.sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos) throw OptionError(s, "--set takes KEY=VALUE");
-    set_parameter(base, s.substr(0, eq), s.substr(eq + 1));
-  }
+  for (const std::string& s : spec.sets) set_parameter_assignment(base, s);
   base.epochs = spec.epochs;
   std::vector<SweepRun> runs;
   for (std::size_t c = 0; c < sweep_combinations(spec); ++c) {
@@ -186,24 +221,21 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
   std::vector<const SweepRun*> todo;
   for (const SweepRun* r : mine)
     if (!finished(dir, *r)) todo.push_back(r);
-  // Maps, shortest-path fields and structures, built once and shared.
-  std::map<std::string, MapSpec> maps;
-  std::map<std::string, std::shared_ptr<const AnyAngleField>> fields;
+  // Maps, shortest-path fields and structures, built once (before the
+  // threads start) and shared.
+  MapCache maps(spec.map);
   std::map<std::string, std::shared_ptr<const NetworkStructure>> structures;
   for (const SweepRun* r : todo) {
-    const std::string mk = map_key(r->options);
-    if (!maps.count(mk)) {
-      maps.emplace(mk, load_map(spec.map, r->options.map));
-      fields.emplace(mk, std::make_shared<const AnyAngleField>(AnyAngleField::for_map(maps.at(mk))));
-    }
+    const MapSpec& map = maps.get(r->options).map;
     const std::string sk = structure_key(r->options);
-    if (!structures.count(sk)) structures.emplace(sk, make_network_structure(maps.at(mk), r->options));
+    if (!structures.count(sk)) structures.emplace(sk, make_network_structure(map, r->options));
   }
 
   std::atomic<std::size_t> done{mine.size() - todo.size()};
   auto run_one = [&](const SweepRun& r) {
     if (stop && stop->load()) return;
-    const MapSpec& map = maps.at(map_key(r.options));
+    const MapCache::Entry& entry = maps.at(r.options);
+    const MapSpec& map = entry.map;
     const fs::path tmp = runs_dir(dir) / (".tmp-" + r.id + "-" + std::to_string(::getpid()));
     fs::remove_all(tmp);
     try {
@@ -211,7 +243,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
                                          [&](int, const EpisodeStats&, double) {
                                            if (stop && stop->load()) throw Cancelled{};
                                          });
-      const EvalSummary e = evaluate(*t.network, map, r.options, spec.eval_seed, fields.at(map_key(r.options)).get());
+      const EvalSummary e = evaluate(*t.network, map, r.options, spec.eval_seed, entry.field.get());
       write_file_atomic((tmp / "eval.json").string(), eval_summary_json(e) + "\n");
       fs::rename(tmp, runs_dir(dir) / r.id);
     } catch (const Cancelled&) {
@@ -273,8 +305,7 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
   const std::vector<SweepRun> runs = plan_sweep(spec);
   for (const SweepRun& r : runs)
     if (!finished(dir, r)) throw std::runtime_error("sweep " + dir + ": run " + r.id + " has not finished");
-  std::map<std::string, MapSpec> maps;
-  std::map<std::string, std::shared_ptr<const AnyAngleField>> fields;
+  MapCache maps(spec.map);
   std::ostringstream csv;
   csv << "combination";
   for (const SweepAxis& a : spec.grid) csv << ',' << a.key;
@@ -290,12 +321,7 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
   for (std::size_t c = 0; c < sweep_combinations(spec); ++c) {
     const auto values = sweep_combination_values(spec, c);
     const SweepRun& first = runs[c * seeds];
-    const std::string mk = map_key(first.options);
-    if (!maps.count(mk)) {
-      maps.emplace(mk, load_map(spec.map, first.options.map));
-      fields.emplace(mk, std::make_shared<const AnyAngleField>(AnyAngleField::for_map(maps.at(mk))));
-    }
-    const AnyAngleField& field = *fields.at(mk);
+    const AnyAngleField& field = *maps.get(first.options).field;
     const double target_radius = first.options.robot.target_radius;
     std::vector<std::vector<EpochRow>> metrics;
     std::vector<nlohmann::json> evals;
@@ -331,11 +357,12 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
     for (std::size_t k = 0; k < values.size(); ++k) params[spec.grid[k].key] = values[k];
     combo["parameters"] = params;
     combo["seeds"] = {spec.first_seed, spec.last_seed};
-    // Path figures are over successful rollouts: seeds without one have none.
-    for (const char* key : {"success_rate", "mean_reflexes", "min_clearance", "mean_path_ratio", "worst_path_ratio",
-                            "mean_straight_ratio", "mean_path_length"}) {
-      const bool path_figure = std::string(key).rfind("mean_path", 0) == 0 || std::string(key) == "worst_path_ratio" ||
-                               std::string(key) == "mean_straight_ratio";
+    // Path figures (true) are over successful rollouts: seeds without one have none.
+    const std::pair<const char*, bool> figures[] = {
+        {"success_rate", false},     {"mean_reflexes", false},       {"min_clearance", false},
+        {"mean_path_ratio", true},   {"worst_path_ratio", true},     {"mean_straight_ratio", true},
+        {"mean_path_length", true}};
+    for (const auto& [key, path_figure] : figures) {
       std::vector<double> xs;
       for (const auto& j : evals)
         if (!path_figure || j.at("success_rate").get<double>() > 0) xs.push_back(j.at(key).get<double>());

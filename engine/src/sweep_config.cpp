@@ -6,16 +6,6 @@
 
 namespace rbfnav {
 
-namespace {
-
-std::uint64_t seed_of(const std::string& path, const YAML::Node& n, const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19)
-    throw InputError(path, yaml_line(n), "seeds: expected unsigned integers, got '" + text + "'");
-  return std::stoull(text);
-}
-
-}  // namespace
-
 SweepSpec load_sweep_config(const std::string& path) {
   const YAML::Node root = load_yaml_file(path);
   if (!root.IsMap()) throw InputError(path, 0, "expected a YAML mapping (map, preset, epochs, seeds, parameters, grid)");
@@ -39,15 +29,15 @@ SweepSpec load_sweep_config(const std::string& path) {
       }
       epochs_given = true;
     } else if (key == "seeds") {
-      if (v.IsSequence() && v.size() == 2) {
-        spec.first_seed = seed_of(path, v, yaml_scalar(path, v[0], "a seed"));
-        spec.last_seed = seed_of(path, v, yaml_scalar(path, v[1], "a seed"));
-      } else {
-        const std::string t = yaml_scalar(path, v, "seeds");
-        const auto dash = t.find('-');
-        spec.first_seed = seed_of(path, v, t.substr(0, dash));
-        spec.last_seed = dash == std::string::npos ? spec.first_seed : seed_of(path, v, t.substr(dash + 1));
-      }
+      const bool pair = v.IsSequence() && v.size() == 2;  // [A, B]
+      const std::string a = yaml_scalar(path, pair ? v[0] : v, pair ? "a seed" : "seeds");
+      const std::string t = pair ? a + "-" + yaml_scalar(path, v[1], "a seed") : a;
+      const auto range = parse_seed_range(t);
+      if (!range)
+        throw InputError(path, yaml_line(v), "seeds: expected A-B, A or [A, B], unsigned integers, got '" +
+                                                 (pair ? "[" + a + ", " + v[1].Scalar() + "]" : t) + "'");
+      spec.first_seed = range->first;
+      spec.last_seed = range->second;
     } else if (key == "parameters") {
       const std::vector<std::string> sets = parameters_from_yaml(path, v);
       spec.sets.insert(spec.sets.end(), sets.begin(), sets.end());

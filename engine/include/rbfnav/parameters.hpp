@@ -28,6 +28,10 @@ const std::vector<ParameterInfo>& parameter_table();
 /// value that does not parse (range checks are validate()'s).
 void set_parameter(ExperimentOptions& options, const std::string& key, const std::string& value);
 
+/// Applies "KEY=VALUE" (as --set gives it): OptionError naming the text if
+/// it is not of that form, else as set_parameter.
+void set_parameter_assignment(ExperimentOptions& options, const std::string& assignment);
+
 /// The value of one parameter as text (round-trips through set_parameter).
 std::string get_parameter(const ExperimentOptions& options, const std::string& key);
 

@@ -49,6 +49,9 @@ class NetworkStructure {
   double tolerance() const { return tolerance_; }
   /// The radius (map units) beyond which neurons are left out of the sums.
   double cutoff() const { return cutoff_; }
+  /// The cutoff a structure with these widths, tolerance and lattice
+  /// spacing gets (truncation.hpp), before building one.
+  static double cutoff_for(double tolerance, double spacing, double sigma_negative, double sigma_positive);
   /// Bytes held: centres plus index (the part every run on the map shares).
   std::size_t memory_bytes() const;
 

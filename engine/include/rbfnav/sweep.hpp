@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct SweepSpec {
   std::vector<SweepAxis> grid;    ///< combinations: every tuple, the last axis fastest
   std::uint64_t eval_seed = 1000; ///< seed of each run's greedy evaluation (as `rbfnav eval`)
 };
+
+/// Seeds "A-B" (inclusive) or "A", unsigned integers: the first and last
+/// seed, or nullopt if the text is not of that form.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> parse_seed_range(const std::string& text);
 
 /// sweep.json's text, and back (InputError naming `source` on bad JSON).
 std::string sweep_spec_json(const SweepSpec& spec);
