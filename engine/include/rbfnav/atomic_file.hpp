@@ -8,10 +8,12 @@
 namespace rbfnav {
 
 /// Writes `content` to `path` atomically (same directory, then rename).
-/// Throws std::runtime_error naming the path on failure.
+/// The folder must exist (it is not created); the bytes are written as they
+/// are. Throws std::runtime_error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 
-/// Reads a whole file; throws InputError naming the path if it cannot.
+/// Reads a whole file, bytes as they are (binary); throws InputError naming
+/// the path if it cannot.
 std::string read_file(const std::string& path);
 
 }  // namespace rbfnav

@@ -25,6 +25,8 @@
 
 namespace rbfnav {
 
+/// The search's result: point in map units; candidate indexes directions();
+/// heading in radians, [0, 2 pi).
 struct CandidateChoice {
   bool found = false;    ///< false if no candidate was admissible
   int candidate = -1;    ///< index of the chosen one (angle 2 pi i / K)
@@ -35,19 +37,25 @@ struct CandidateChoice {
 
 class CandidateSearch {
  public:
-  /// k candidates at angles 2 pi i / k (i = 0 .. k-1) on a circle of radius r.
-  /// reachable_only: skip candidates the straight segment to which is not free.
+  /// k candidates at angles 2 pi i / k (i = 0 .. k-1) on a circle of radius r
+  /// (map units; the learner's R). reachable_only: skip candidates the
+  /// straight segment to which is not free. Keeps a copy of options.
   CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options = {});
 
   /// The admissible candidate of largest V; ties go to the lowest angle.
   /// Candidates outside the world's bounds are never admissible.
   /// clearance_hint: a known lower bound on world.clearance(pos); where it
   /// exceeds the radius every candidate is reachable and inside the bounds,
-  /// and the geometric tests are skipped (same result).
+  /// and the geometric tests are skipped (same result). pos and the hint are
+  /// in map units. net and world are only read during the call (nothing is
+  /// kept); ws is scratch, and its `search` gather stays there as the cache
+  /// (SearchOptions::cache_margin): one ws per thread.
   CandidateChoice choose(const PrbfNetwork& net, const World& world, Vec2 pos,
                          EvalWorkspace& ws, double clearance_hint = 0.0) const;
 
+  /// k unit vectors, candidate i's at angle 2 pi i / k; valid while the search lives.
   const std::vector<Vec2>& directions() const { return directions_; }
+  /// R, map units.
   double radius() const { return radius_; }
   const SearchOptions& options() const { return options_; }
 

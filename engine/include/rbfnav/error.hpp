@@ -18,7 +18,9 @@ class InputError : public std::runtime_error {
                                     : file + ": " + message),
         file_(file),
         line_(line) {}
+  /// The file as named by the thrower (a path, or a source name).
   const std::string& file() const { return file_; }
+  /// 1-based line; 0 when no line applies.
   int line() const { return line_; }
 
  private:

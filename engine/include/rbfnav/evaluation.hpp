@@ -19,7 +19,7 @@
 
 namespace rbfnav {
 
-/// One rollout of an evaluation.
+/// One rollout of an evaluation. Lengths in map units.
 struct Rollout {
   EpisodeStats stats;
   double shortest = 0.0;    ///< any-angle shortest path length from the start
@@ -28,8 +28,11 @@ struct Rollout {
   bool success = false;     ///< reached the target within the budget
 };
 
+/// Lengths and clearances in map units; reflexes and learning steps are counts.
 struct EvalSummary {
+  /// Rollouts: options.eval.starts.
   int starts = 0;
+  /// Successes / starts, in [0, 1].
   double success_rate = 0.0;
   double mean_path_length = 0.0;     ///< over successful rollouts
   double mean_straight_line = 0.0;   ///< over successful rollouts
@@ -43,12 +46,15 @@ struct EvalSummary {
   double min_clearance = 0.0;        ///< smallest clearance along any rollout
   double mean_min_clearance = 0.0;   ///< each rollout's smallest clearance, averaged over all
   double mean_learning_steps = 0.0;  ///< over successful rollouts
+  /// `starts` entries.
   std::vector<Rollout> rollouts;     ///< each one, in start order
 };
 
 /// Evaluates `net` (left unchanged) from options.eval.starts starts drawn with
 /// `seed`; rollout i draws its reflex turns from its own stream of `seed`.
-/// field: the map's AnyAngleField (computed here if null).
+/// field: the map's AnyAngleField (computed here if null), only read during
+/// the call. Throws std::runtime_error if the starts cannot be drawn
+/// (World::sample_free).
 EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                      std::uint64_t seed, const AnyAngleField* field = nullptr);
 

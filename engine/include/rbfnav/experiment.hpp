@@ -26,18 +26,25 @@ namespace rbfnav {
 /// 1000, ... below `epochs`, and epochs - 1.
 std::vector<int> recorded_epochs(int epochs);
 
-/// Called after each epoch with its index and stats (for progress output).
+/// Called after each epoch with its index and stats (for progress output),
+/// on the training thread; seconds: the epoch's wall-clock time.
 using EpochCallback = std::function<void(int epoch, const EpisodeStats&, double seconds)>;
 
 struct TrainResult {
+  /// One per epoch run by the call, in order.
   std::vector<EpisodeStats> epochs;
+  /// Wall-clock time of the whole call.
   double seconds = 0.0;
+  /// A copy owned by the result; it shares the structure.
   std::shared_ptr<const PrbfNetwork> network;  ///< the learned network
 };
 
 /// Trains options.epochs epochs and writes the outputs into out_dir (created
-/// if needed). options must have passed validate(). An exception from
-/// on_epoch stops the run (its folder is then incomplete: no metrics.csv).
+/// if needed). options must have passed validate(). The map is copied (its
+/// world shared). Throws OptionError (from make_network_structure) before
+/// out_dir is touched, std::runtime_error if an output cannot be written. An
+/// exception from on_epoch stops the run (its folder is then incomplete: no
+/// metrics.csv).
 TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
                          const std::string& out_dir, const EpochCallback& on_epoch = {});
 
@@ -48,18 +55,22 @@ TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
 /// removes its checkpoint.
 struct TrainControl {
   int checkpoint_every = 0;  ///< epochs; 0: only on stop
+  /// Read after each epoch; null: never stops. Not owned: it must stay valid
+  /// for the whole call.
   const std::atomic<bool>* stop = nullptr;
 };
 
 /// Thrown when TrainControl::stop ends a run; its checkpoint is saved.
 struct TrainingInterrupted : std::runtime_error {
+  /// Epochs finished, all in the saved checkpoint.
   int epochs_done;
   explicit TrainingInterrupted(int done)
       : std::runtime_error("interrupted after " + std::to_string(done) + " epochs"), epochs_done(done) {}
 };
 
 /// The same on a structure already built for this map and these options
-/// (make_network_structure), shared with other runs.
+/// (make_network_structure), shared with other runs: the run and its
+/// result's network hold a reference count on it.
 TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
                          const ExperimentOptions& options, const std::string& out_dir,
                          const EpochCallback& on_epoch = {}, const TrainControl& control = {});
@@ -71,10 +82,13 @@ TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStruct
 TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch = {},
                             const TrainControl& control = {});
 
-/// metrics.csv's text for these epochs.
+/// metrics.csv's text for these epochs: a header line, then one row per
+/// element, its index as the epoch.
 std::string metrics_csv(const std::vector<EpisodeStats>& epochs);
 
 /// V on a grid of options.output.value_grid_points along the larger side: "x,y,v" rows.
+/// The grid starts at bounds.lo with spacing larger side / (points - 1),
+/// map units; rows by y, then x.
 std::string value_grid_csv(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options);
 
 }  // namespace rbfnav

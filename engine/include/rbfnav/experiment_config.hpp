@@ -24,14 +24,17 @@
 namespace rbfnav {
 
 struct ExperimentConfig {
+  /// As written: a short name or a path, as load_map takes it.
   std::string map = "env1";
   ExperimentOptions options;  ///< validated
 };
 
-/// Reads an experiment file.
+/// Reads an experiment file. Throws InputError naming the file (and line,
+/// where one applies) for anything wrong, including a value validate() refuses.
 ExperimentConfig load_experiment_config(const std::string& path);
 
-/// config.yaml's text: the map and every parameter's effective value.
+/// config.yaml's text: the map and every parameter's effective value. map:
+/// as load_map takes it (a run writes MapSpec::path).
 std::string experiment_config_yaml(const std::string& map, const ExperimentOptions& options);
 
 }  // namespace rbfnav

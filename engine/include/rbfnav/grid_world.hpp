@@ -32,20 +32,23 @@ struct Cell {
 
 class GridWorld final : public World {
  public:
-  /// blocked: width * height flags, cell (i, j) at j * width + i, nonzero =
-  /// blocked. cell_size > 0 in map units. Throws std::invalid_argument on a
-  /// size mismatch or an empty grid.
+  /// width, height in cells; origin: the map point of the grid's lower-left
+  /// corner (cell (0, 0)). blocked: width * height flags, cell (i, j) at
+  /// j * width + i, nonzero = blocked; the world keeps it (moved in).
+  /// cell_size > 0 in map units. Throws std::invalid_argument on a size
+  /// mismatch, an empty grid or a cell_size <= 0.
   GridWorld(int width, int height, double cell_size, Vec2 origin, std::vector<std::uint8_t> blocked);
 
   Box bounds() const override;
   bool blocked(Vec2 p) const override;
   bool segment_free(Vec2 a, Vec2 b) const override;
-  /// Exact distance from p to the nearest blocked cell or bound (up to
-  /// rounding); 0 if p is blocked. Cost: O(1) near obstacles, O(d) cells at
-  /// distance d cells from the nearest one.
+  /// Exact distance (map units) from p to the nearest blocked cell or bound
+  /// (up to rounding); 0 if p is blocked. Cost: O(1) near obstacles, O(d)
+  /// cells at distance d cells from the nearest one.
   double clearance(Vec2 p) const override;
   /// O(1): max(0, D - |p - c| - sqrt(2) / 2) cells, D the distance from p's
-  /// cell centre c to the nearest blocked centre.
+  /// cell centre c to the nearest blocked centre; returned in map units
+  /// (times cell_size()), 0 if p is blocked.
   double clearance_lower_bound(Vec2 p) const override;
   /// Like segment_free, but the segment may run along blocked cells' edges
   /// and through their corners: it may not enter a blocked cell's inside,
@@ -56,27 +59,33 @@ class GridWorld final : public World {
   /// Both points free and joined by free space (4-connected free cells).
   bool same_component(Vec2 a, Vec2 b) const override;
 
+  /// Columns and rows, in cells.
   int width() const { return width_; }
   int height() const { return height_; }
+  /// Side of a cell, map units.
   double cell_size() const { return cell_; }
+  /// Lower-left corner of cell (0, 0), map units.
   Vec2 origin() const { return origin_; }
   /// True for a blocked cell and for any (i, j) outside the grid.
   bool cell_blocked(int i, int j) const {
     return i < 0 || j < 0 || i >= width_ || j >= height_ ||
            blocked_[static_cast<std::size_t>(j) * width_ + i] != 0;
   }
+  /// Number of free cells.
   std::size_t free_cells() const { return free_cells_; }
+  /// Map units.
   Vec2 cell_centre(Cell c) const {
     return {origin_.x + (c.i + 0.5) * cell_, origin_.y + (c.j + 0.5) * cell_};
   }
-  /// The cell whose half-open square [i, i + 1) x [j, j + 1) holds p, if
-  /// inside the grid.
+  /// The cell whose half-open square [i, i + 1) x [j, j + 1) (in cell
+  /// coordinates (p - origin) / cell size) holds p, if inside the grid.
   std::optional<Cell> cell_of(Vec2 p) const;
-  /// Label of the 4-connected free region of a cell (-1 for blocked cells).
+  /// Label (0, 1, ...) of the 4-connected free region of a cell (-1 for
+  /// blocked cells and cells outside the grid).
   std::int32_t component(Cell c) const;
-  /// A lower bound (within 1.5 cells) on the distance from p to the nearest
-  /// free cell; 0 for a point in a free cell. Prunes neurons deep inside
-  /// obstacles.
+  /// A lower bound (map units; within 1.5 cells) on the distance from p to
+  /// the nearest free cell; 0 for a point in a free cell. Prunes neurons
+  /// deep inside obstacles.
   double obstacle_depth_lower_bound(Vec2 p) const override;
 
   /// Bytes held: occupancy, distance transforms and component labels.

@@ -25,7 +25,8 @@
 
 namespace rbfnav {
 
-/// What one epoch (or one evaluation rollout) did.
+/// What one epoch (or one evaluation rollout) did. Positions and lengths in
+/// map units; steps, reflexes and escapes are counts.
 struct EpisodeStats {
   Vec2 start;
   double straight_line = 0.0;     ///< start-to-target distance
@@ -35,32 +36,36 @@ struct EpisodeStats {
   int reflexes = 0;
   int escapes = 0;                ///< stuck-detector escapes
   bool reached = false;
+  /// Tracked in greedy and potential field rollouts only: 0 in learning epochs.
   double min_clearance = 0.0;     ///< smallest clearance along the path
 };
 
-/// Positions of one episode: the start, every learning step, every reflex
-/// turn, and the end.
+/// Positions of one episode (map units): the start, every learning step,
+/// every reflex turn, and the end.
 using Trajectory = std::vector<Vec2>;
 
-/// Builds the shared structure of a map's network from the options.
+/// Builds the shared structure of a map's network from the options. Throws
+/// OptionError (network.lattice_spacing) if the lattice would hold
+/// NeuronLayout::kMaxLatticeSize centres or more.
 std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
                                                                const ExperimentOptions& options);
 
 /// The network before learning: the structure with the initial values of
-/// options.network.init.
+/// options.network.init, one per neuron. The network shares `structure`.
 PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
                                  const MapSpec& map, const ExperimentOptions& options);
 
 /// Limits of one episode.
 struct EpisodeLimits {
   long max_simulation_steps;
+  /// Map units.
   double max_path_length;  ///< infinity: none
 };
 
 /// Runs one episode from `start` in `map` with `net`. learn: TD updates as
 /// the paper's section 3 (net changes); otherwise a pure greedy rollout.
-/// rng draws the reflex turns and escape directions. trajectory: filled if
-/// not null.
+/// rng draws the reflex turns and escape directions. trajectory: appended to
+/// (not cleared) if not null. Nothing is kept after the call.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
                          Trajectory* trajectory);
@@ -68,14 +73,17 @@ EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentO
 class Learner {
  public:
   /// A fresh run on `map`, sharing `structure` (from make_network_structure on
-  /// the same map and options). options must have passed validate().
+  /// the same map and options). options must have passed validate(). Keeps
+  /// copies of map (sharing its world) and options.
   Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
           ExperimentOptions options);
 
   /// One learning epoch from a random free start drawn from the run's
-  /// generator.
+  /// generator. trajectory: appended to if not null. Throws
+  /// std::runtime_error if no start can be drawn (World::sample_free).
   EpisodeStats run_epoch(Trajectory* trajectory = nullptr);
 
+  /// The run's network, owned by the Learner: valid while it lives.
   const PrbfNetwork& network() const { return net_; }
   PrbfNetwork& network() { return net_; }
   const MapSpec& map() const { return map_; }
@@ -83,7 +91,9 @@ class Learner {
   /// The run's generator: with the y values, its whole state between epochs
   /// (epochs start with fresh traces), which a checkpoint saves.
   const Rng& rng() const { return rng_; }
-  /// Continues from a checkpoint: these y values and generator state.
+  /// Continues from a checkpoint: these y values (one per neuron, else
+  /// std::invalid_argument) and generator state. Replaces the network's values,
+  /// so spans from network().ys() are invalidated.
   void restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state);
 
  private:
@@ -93,7 +103,8 @@ class Learner {
   Rng rng_;
 };
 
-/// Seeded random free starts, as epochs draw them.
+/// `count` seeded random free starts, as epochs draw them. Throws
+/// std::runtime_error if one cannot be drawn (World::sample_free).
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,
                               std::uint64_t seed);
 

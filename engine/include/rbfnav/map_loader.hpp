@@ -26,7 +26,8 @@ std::string shared_maps_dir();
 
 /// A file path as given if it exists; else a short name as
 /// shipped_maps_dir()/NAME.map, shared_maps_dir()/movingai/NAME.map or
-/// shared_maps_dir()/ros/NAME.yaml, the first that exists. Throws
+/// shared_maps_dir()/ros/NAME.yaml, the first that exists (a short name has
+/// no '/' and no extension), as an absolute, normalized path. Throws
 /// InputError if none does.
 std::string resolve_map_path(const std::string& name_or_path);
 
@@ -34,10 +35,12 @@ std::string resolve_map_path(const std::string& name_or_path);
 /// a file starting with `type` as MovingAI, anything else as a text map.
 /// options.target replaces the map's own target (OptionError if blocked);
 /// a grid map's own target is the free cell nearest its centre within its
-/// largest free region.
+/// largest free region. Throws InputError for a missing or malformed file
+/// or a grid with no free cell.
 MapSpec load_map(const std::string& name_or_path, const MapOptions& options = {});
 
-/// The default target of a grid map (see load_map).
+/// The default target of a grid map (see load_map): a cell centre, map
+/// units. Throws std::invalid_argument if the grid has no free cell.
 Vec2 default_grid_target(const GridWorld& grid);
 
 }  // namespace rbfnav

@@ -16,10 +16,13 @@
 
 namespace rbfnav {
 
-/// Writes model.json and model.bin into dir (atomically, each).
+/// Writes model.json and model.bin into dir (atomically, each). dir must
+/// exist; throws std::runtime_error if a file cannot be written.
 void save_model(const std::string& dir, const MapSpec& map, const ExperimentOptions& options,
                 const PrbfNetwork& net);
 
+/// map: the map model.json names, loaded again; network: its own structure,
+/// rebuilt from map and options.
 struct LoadedModel {
   MapSpec map;
   ExperimentOptions options;
@@ -27,7 +30,8 @@ struct LoadedModel {
 };
 
 /// Reads a model saved by save_model. Throws InputError naming the file and
-/// what is wrong (missing, malformed, checksum or size mismatch).
+/// what is wrong (missing, malformed, checksum or size mismatch), or
+/// OptionError for a parameter validate() refuses.
 LoadedModel load_model(const std::string& dir);
 
 }  // namespace rbfnav

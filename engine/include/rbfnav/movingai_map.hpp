@@ -25,7 +25,9 @@
 namespace rbfnav {
 
 /// Loads a `.map`. Throws InputError ("FILE:LINE: what") on a bad header,
-/// a short or long row, an unknown character or a missing row.
+/// a short or long row, an unknown character or a missing row. cell_size:
+/// map units per cell (> 0, else std::invalid_argument); the grid's origin
+/// is (0, 0). The caller shares ownership of the returned grid.
 std::shared_ptr<const GridWorld> load_movingai_grid(const std::string& path, double cell_size = 1.0);
 
 /// True if the file starts like a MovingAI map (`type ...` on its first line).
@@ -35,8 +37,10 @@ bool looks_like_movingai_map(const std::string& path);
 struct ScenarioProblem {
   int bucket = 0;
   std::string map;        ///< as written: a bare name or a path
+  /// Cells.
   int map_width = 0;
   int map_height = 0;
+  /// Cells (column, row from the top), as GridWorld cells.
   Cell start;
   Cell goal;
   double optimal_length = 0.0;  ///< in cells

@@ -16,6 +16,7 @@ namespace rbfnav {
 
 /// Lattice geometry: centre (i, j) sits at origin + (i * spacing, j * spacing),
 /// 0 <= i < nx, 0 <= j < ny; its index is j * nx + i.
+/// origin and spacing in map units; nx columns, ny rows.
 struct Lattice {
   Vec2 origin;
   double spacing = 1.0;
@@ -37,10 +38,14 @@ class NeuronLayout {
   /// every point of the bounds is within spacing / sqrt(2) of a centre; then
   /// one neuron at `target` (index size() - 1). keep: if given, only the
   /// lattice centres it accepts are kept (in lattice order), and the layout
-  /// is no longer complete (the lattice index needs a complete one).
+  /// is no longer complete (the lattice index needs a complete one). keep is
+  /// called once per lattice centre, during the call only. Throws
+  /// std::invalid_argument if spacing <= 0 or the lattice would hold
+  /// kMaxLatticeSize centres or more.
   static NeuronLayout lattice_with_target(const Box& bounds, double spacing, Vec2 target,
                                           const std::function<bool(Vec2)>& keep = {});
 
+  /// Neurons: the kept lattice centres plus the target.
   std::size_t size() const { return cx_.size(); }
   /// Slots of the lattice, kept or not.
   std::size_t lattice_size() const { return std::size_t{lattice_.nx} * lattice_.ny; }
@@ -48,12 +53,14 @@ class NeuronLayout {
   bool complete() const { return slot_rank_.empty(); }
   /// For a pruned layout, lattice_size() + 1 prefix counts: slot s holds
   /// neuron slot_rank()[s] if slot_rank()[s + 1] > slot_rank()[s], else none.
-  /// nullptr for a complete layout.
+  /// nullptr for a complete layout. Valid while the layout lives.
   const std::uint32_t* slot_rank() const { return slot_rank_.empty() ? nullptr : slot_rank_.data(); }
   const Lattice& lattice() const { return lattice_; }
   std::uint32_t target_index() const { return static_cast<std::uint32_t>(size() - 1); }
+  /// Centre of neuron i < size(), map units.
   Vec2 centre(std::size_t i) const { return {cx_[i], cy_[i]}; }
-  /// Structure-of-arrays centre coordinates, size() each.
+  /// Structure-of-arrays centre coordinates, size() each, map units; valid
+  /// while the layout lives.
   const double* cx() const { return cx_.data(); }
   const double* cy() const { return cy_.data(); }
   /// Bytes held by the centres.

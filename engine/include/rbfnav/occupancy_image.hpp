@@ -12,7 +12,7 @@ namespace rbfnav {
 
 /// One image as ROS map_server sees it: per pixel the average of its colour
 /// channels scaled to 0..255, and its alpha (255 where the image has none).
-/// Row 0 is the top row of the image.
+/// Row 0 is the top row of the image. width and height in pixels.
 struct OccupancyImage {
   int width = 0;
   int height = 0;

@@ -130,7 +130,8 @@ struct EvalOptions {
   /// Greedy rollouts from this many seeded random free starts.
   int starts = 100;
   /// A rollout succeeds only with a path no longer than
-  /// budget_factor * shortest path + budget_extra_steps * R.
+  /// budget_factor * shortest path + budget_extra_steps * R (map units:
+  /// budget_factor is a multiple, budget_extra_steps a count of learning steps).
   double budget_factor = 4.0;
   double budget_extra_steps = 10.0;
 };
@@ -174,7 +175,9 @@ struct OutputOptions {
 /// preset_options("default") applies the departures of the default preset.
 struct ExperimentOptions {
   std::string preset = "paper";
+  /// Learning epochs of a run.
   int epochs = 50;
+  /// Seeds the run's generator (Rng).
   std::uint64_t seed = 1;
   MapOptions map;
   NetworkOptions network;
@@ -187,7 +190,8 @@ struct ExperimentOptions {
 
   /// R: the radius of the greedy search, the distance of one learning step.
   double search_radius() const { return robot.speed * robot.steps_per_learning_step; }
-  /// The epoch cap in simulation steps on a map of this diagonal.
+  /// The epoch cap in simulation steps on a map of this diagonal (map
+  /// units): max(1, round(learner.max_epoch_length * diagonal / robot.speed)).
   long max_epoch_simulation_steps(double diagonal) const;
 };
 

@@ -21,7 +21,8 @@ struct ParameterInfo {
   std::string paper;  ///< the paper's value, or "" where it gives none
 };
 
-/// Every parameter, in a fixed order.
+/// Every parameter, in a fixed order. A static: the reference stays valid
+/// for the life of the program.
 const std::vector<ParameterInfo>& parameter_table();
 
 /// Sets one parameter from text; throws OptionError for an unknown key or a
@@ -33,6 +34,7 @@ void set_parameter(ExperimentOptions& options, const std::string& key, const std
 void set_parameter_assignment(ExperimentOptions& options, const std::string& assignment);
 
 /// The value of one parameter as text (round-trips through set_parameter).
+/// Throws OptionError for an unknown key.
 std::string get_parameter(const ExperimentOptions& options, const std::string& key);
 
 /// All parameters as key -> text, in table order when iterated by the table.

@@ -14,12 +14,15 @@
 namespace rbfnav {
 
 /// The field's force at p: k_a u_T + k_r (1/d - 1/d0) / d^2 grad d for
-/// clearance d < d0 (grad d by central differences), else k_a u_T.
+/// clearance d < d0 (grad d by central differences), else k_a u_T. Only its
+/// direction steers the robot; 0 at the target.
 Vec2 potential_field_force(const MapSpec& map, const PotentialFieldOptions& options, Vec2 p);
 
 /// One rollout from `start` under the field, within `limits`; rng draws the
 /// reflex turns. Fills the same statistics as a learner's greedy rollout
-/// (learning_steps counts heading updates: every simulation step).
+/// (learning_steps counts heading updates: every simulation step outside the
+/// straight run after a reflex). trajectory: appended to if not null (the
+/// start, each reflex, every steps_per_learning_step steps, the end).
 EpisodeStats potential_field_rollout(const MapSpec& map, const ExperimentOptions& options, Vec2 start,
                                      const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory);
 

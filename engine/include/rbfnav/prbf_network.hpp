@@ -37,20 +37,29 @@ class NetworkStructure {
  public:
   /// sigma_negative, sigma_positive: widths (map units, > 0) of neurons with
   /// y <= 0 and y > 0; tolerance: the relative truncation error eps; index:
-  /// IndexKind::Lattice needs a lattice layout (it has one here).
+  /// IndexKind::Lattice needs a lattice layout (it has one here). Takes the
+  /// layout (moved in); the index refers to the structure's own copy, so a
+  /// structure is neither copied nor moved: it is used in place
+  /// (make_network_structure gives a shared_ptr).
+  /// Throws std::invalid_argument unless 0 < tolerance < 1 and the widths
+  /// and spacing are > 0 (cutoff_for_tolerance).
   NetworkStructure(NeuronLayout layout, double sigma_negative, double sigma_positive,
                    double tolerance, IndexKind index = IndexKind::Lattice);
+  NetworkStructure(const NetworkStructure&) = delete;
+  NetworkStructure& operator=(const NetworkStructure&) = delete;
 
+  /// layout() and index(): valid while the structure lives.
   const NeuronLayout& layout() const { return layout_; }
   const SpatialIndex& index() const { return *index_; }
   IndexKind index_kind() const { return index_kind_; }
+  /// w = 1 / (2 sigma^2), per map unit^2.
   double w_negative() const { return w_negative_; }
   double w_positive() const { return w_positive_; }
   double tolerance() const { return tolerance_; }
   /// The radius (map units) beyond which neurons are left out of the sums.
   double cutoff() const { return cutoff_; }
   /// The cutoff a structure with these widths, tolerance and lattice
-  /// spacing gets (truncation.hpp), before building one.
+  /// spacing gets (truncation.hpp), before building one. Map units.
   static double cutoff_for(double tolerance, double spacing, double sigma_negative, double sigma_positive);
   /// Bytes held: centres plus index (the part every run on the map shares).
   std::size_t memory_bytes() const;
@@ -70,15 +79,20 @@ class NetworkStructure {
 /// about 1e-6 map units), widths and values.
 struct Neighbourhood {
   std::uint64_t network_id = 0;       ///< the PrbfNetwork it was gathered from (0: none)
+  /// Map units.
   Vec2 origin;
+  /// Map units.
   double radius = 0.0;                ///< every neuron within it of origin
   std::uint64_t version = 0;          ///< the network's version when y and w were copied
   std::vector<std::uint32_t> index;   ///< neuron indices
+  /// Copies: cx, cy in map units relative to origin, w per map unit^2.
   std::vector<float> cx, cy, w, y;    ///< SoA, index.size() each
   std::size_t size() const { return index.size(); }
 };
 
 /// Scratch space for evaluations; reuse one per thread to avoid allocation.
+/// Each call that takes one overwrites the fields it uses; what a call leaves
+/// in it (support()'s index and phi) is valid until ws is used again.
 struct EvalWorkspace {
   std::vector<Neighbour> hits;
   std::vector<IndexSpan> spans;
@@ -94,10 +108,12 @@ struct EvalWorkspace {
 
 class PrbfNetwork {
  public:
-  /// y: one initial value per neuron of structure->layout().
+  /// y: one initial value per neuron of structure->layout() (else
+  /// std::invalid_argument). The network owns y and shares the structure.
   PrbfNetwork(std::shared_ptr<const NetworkStructure> structure, std::vector<double> y);
   /// A copy is a distinct network: it gets its own id, so gathers of the
-  /// original are never mistaken for its own.
+  /// original are never mistaken for its own. It copies y and shares the
+  /// structure.
   PrbfNetwork(const PrbfNetwork& other);
   PrbfNetwork& operator=(const PrbfNetwork& other);
   PrbfNetwork(PrbfNetwork&&) noexcept = default;
@@ -106,13 +122,16 @@ class PrbfNetwork {
   /// Unique among the networks of this process.
   std::uint64_t id() const { return id_; }
 
+  /// Valid while this network (or another owner of the structure) lives.
   const NetworkStructure& structure() const { return *structure_; }
   const std::shared_ptr<const NetworkStructure>& shared_structure() const { return structure_; }
   std::size_t size() const { return y_.size(); }
 
   double y(std::size_t i) const { return y_[i]; }
+  /// size() values; valid until the network is assigned to, moved from or
+  /// destroyed (set_y keeps it valid).
   std::span<const double> ys() const { return y_; }
-  /// The width w_p in use: it follows the sign of y_p.
+  /// The width w_p in use (per map unit^2): it follows the sign of y_p.
   double w(std::size_t i) const {
     return y_[i] > 0.0 ? structure_->w_positive() : structure_->w_negative();
   }
@@ -127,10 +146,11 @@ class PrbfNetwork {
   /// Bytes of this run's own state (the y values).
   std::size_t memory_bytes() const { return y_.size() * sizeof(double); }
 
-  /// V(x), truncated to the neurons within cutoff(), float SIMD kernel. If
-  /// no neuron is that close (x far outside the bounds), the y of the nearest.
+  /// V(x), x in map units, truncated to the neurons within cutoff(), float
+  /// SIMD kernel. If no neuron is that close (x far outside the bounds), the
+  /// y of the nearest.
   double value(Vec2 x, EvalWorkspace& ws) const;
-  /// V at many points: out[i] = value(xs[i]).
+  /// V at many points: out[i] = value(xs[i]); out must hold xs.size() values.
   void values(std::span<const Vec2> xs, std::span<double> out, EvalWorkspace& ws) const;
   /// V(x) truncated as value(), but summed in double (scalar): isolates the
   /// truncation error from the float rounding.
@@ -141,9 +161,12 @@ class PrbfNetwork {
   std::uint32_t nearest(Vec2 x) const { return structure_->index().nearest(x); }
   /// The truncated support of x into ws.index, with the normalized weights
   /// phi_p = g_p / sum g in ws.phi (the gradient of V in y); returns V(x).
+  /// ws.index and ws.phi have the same length, and hold until ws is used again.
   double support(Vec2 x, EvalWorkspace& ws) const;
 
-  /// Gathers every neuron within `radius` of `origin` into nb.
+  /// Gathers every neuron within `radius` (map units) of `origin` into nb,
+  /// replacing its contents. nb holds copies (no reference to the network);
+  /// they go stale with set_y (see version()).
   void gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const;
   /// Recopies nb's y and w from the current values (after set_y calls).
   void refresh(Neighbourhood& nb) const;
@@ -156,11 +179,13 @@ class PrbfNetwork {
 };
 
 /// Paper eq. 6: y_p = peak * exp(-|x_p - target|^2 / (2 sigma_target^2)).
+/// layout.size() values, in neuron order; sigma_target in map units.
 std::vector<double> bump_initial_values(const NeuronLayout& layout, Vec2 target, double peak,
                                         double sigma_target);
 
 /// Optimistic values: y_p = v_target * gamma^(|x_p - target| / step), the
 /// discounted value of a straight, unobstructed path to the target.
+/// layout.size() values, in neuron order; step (R) in map units.
 std::vector<double> optimistic_initial_values(const NeuronLayout& layout, Vec2 target,
                                               double v_target, double gamma, double step);
 

@@ -26,8 +26,9 @@
 namespace rbfnav {
 
 /// Loads a map_server YAML and its image. Throws InputError naming the YAML
-/// file and line (or the image file) for bad YAML, a missing or bad key, a
-/// missing image, or an unreadable one.
+/// file and line (or the image file) for bad YAML, a missing or bad key
+/// (including a nonzero yaw), a missing image, or an unreadable one. The
+/// caller shares ownership of the returned grid.
 std::shared_ptr<const GridWorld> load_ros_map(const std::string& yaml_path);
 
 }  // namespace rbfnav

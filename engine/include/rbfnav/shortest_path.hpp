@@ -37,10 +37,12 @@ namespace rbfnav {
 
 class OctileSearch {
  public:
-  /// The grid must outlive the search. Not thread safe: one per thread.
+  /// The grid must outlive the search (it keeps a reference). Not thread
+  /// safe: one per thread. Buffers: O(width * height) of the grid.
   explicit OctileSearch(const GridWorld& grid);
-  /// Octile shortest path length in cells (infinity if unreachable or either
-  /// cell blocked), by jump point search. Reuses its buffers.
+  /// Octile shortest path length in cells (times cell_size() for map units;
+  /// infinity if unreachable or either cell blocked), by jump point search.
+  /// Reuses its buffers.
   double distance(Cell start, Cell goal);
   /// The same by plain A* over all 8 neighbours: the reference.
   double distance_reference(Cell start, Cell goal);
@@ -64,7 +66,7 @@ class OctileSearch {
 };
 
 /// Nodes of an AnyAngleField: node (i, j), 0 <= i < nx, 0 <= j < ny, at
-/// origin + (i h, j h).
+/// origin + (i h, j h), h the spacing; origin and spacing in map units.
 struct Raster {
   Vec2 origin;
   double spacing = 1.0;
@@ -81,18 +83,23 @@ class AnyAngleField {
   using LineOfSight = std::function<bool(Vec2, Vec2)>;
 
   /// One-to-all Lazy Theta* from `target` over the usable nodes of
-  /// `raster`. world (for blocked queries) must outlive the field.
+  /// `raster`. world (for blocked queries) must outlive the field. usable is
+  /// called during construction only; line_of_sight is kept (a copy) and
+  /// called by distance(), so what it refers to must outlive the field too,
+  /// and be safe to query concurrently if distance() is.
   AnyAngleField(const World& world, Vec2 target, const Raster& raster, NodeTest usable, LineOfSight line_of_sight);
 
-  /// The field a map is scored with (see the top of this file).
+  /// The field a map is scored with (see the top of this file). It refers to
+  /// *map.world: keep the world alive as long as the field.
   static AnyAngleField for_map(const MapSpec& map);
 
-  /// Shortest any-angle distance from p to the target (kUnreachable if p is
-  /// blocked or sees no reached node nearby). Thread safe (const).
+  /// Shortest any-angle distance (map units) from p to the target
+  /// (kUnreachable if p is blocked or sees no reached node nearby). Thread
+  /// safe (const) when line_of_sight is.
   double distance(Vec2 p) const;
 
   const Raster& raster() const { return raster_; }
-  /// Distance of node (i, j), kUnreachable if not reached.
+  /// Distance (map units) of node (i, j), i < nx, j < ny; kUnreachable if not reached.
   double node_distance(int i, int j) const { return g_[static_cast<std::size_t>(j) * raster_.nx + i]; }
   /// Nodes reached from the target.
   std::size_t reached() const { return reached_; }

@@ -15,7 +15,7 @@ namespace rbfnav {
 
 class NeuronLayout;
 
-/// One neighbour: its index and its squared distance to the query.
+/// One neighbour: its index and its squared distance to the query (map units^2).
 struct Neighbour {
   std::uint32_t index;
   double dist_sq;
@@ -30,6 +30,7 @@ struct IndexSpan {
 class SpatialIndex {
  public:
   virtual ~SpatialIndex() = default;
+  /// Both queries: radius_sq in map units^2; `out` is the caller's, reused.
   /// Every centre within sqrt(radius_sq) of p as runs of consecutive
   /// indices, in no particular order; may include centres up to 1e-9
   /// spacing beyond the radius. Clears `out` first. The gathers use this:

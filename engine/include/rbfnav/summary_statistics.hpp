@@ -17,9 +17,10 @@ struct SampleSummary {
 };
 
 /// Student's t quantile t(0.975, dof) for dof >= 1 (exact table to 30,
-/// then the large-sample expansion; within 1e-3 of the exact value).
+/// then the large-sample expansion; within 1e-3 of the exact value). 0 for dof 0.
 double student_t_975(std::size_t dof);
 
+/// Summary of the sample xs (n = xs.size(); all zeros for an empty one).
 SampleSummary summarize(const std::vector<double>& xs);
 
 }  // namespace rbfnav

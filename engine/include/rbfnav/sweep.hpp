@@ -39,6 +39,7 @@ struct SweepSpec {
   std::string preset = "default";
   std::vector<std::string> sets;  ///< KEY=VALUE, applied after the preset
   int epochs = 50;
+  /// Seeds first_seed .. last_seed, inclusive.
   std::uint64_t first_seed = 1;
   std::uint64_t last_seed = 1;
   std::vector<SweepAxis> grid;    ///< combinations: every tuple, the last axis fastest
@@ -62,18 +63,23 @@ struct SweepRun {
 
 /// The number of parameter combinations (1 without a grid).
 std::size_t sweep_combinations(const SweepSpec& spec);
-/// The values of combination c, one per axis.
+/// The values of combination c < sweep_combinations(spec), one per axis.
 std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::size_t c);
 
 /// Every run, by combination then seed. Throws OptionError for an unknown
-/// key, a bad value, or an impossible combination (naming it).
+/// key, a bad value, or an impossible combination (naming it), and for a
+/// last seed below the first, epochs < 1, an empty axis or an axis on seed
+/// or epochs.
 std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
 
 /// Called as each run finishes (from the worker thread; keep it short).
+/// With threads > 1 it may run on several threads at once: it must be
+/// thread safe. finished: the share's finished runs so far (earlier ones
+/// included); total: the share's runs.
 using SweepCallback = std::function<void(const SweepRun& run, std::size_t finished, std::size_t total)>;
 
 /// Which runs a process takes: run k (in plan order) belongs to part
-/// k % parts. One process: {0, 1}; MPI rank r of R: {r, R}.
+/// k % parts. One process: {0, 1}; MPI rank r of R: {r, R}. 0 <= part < parts.
 struct SweepShare {
   int part = 0;
   int parts = 1;
@@ -83,7 +89,9 @@ struct SweepShare {
 /// with `threads` threads (1: inline, in order). Writes dir/sweep.json
 /// first (part 0). When *stop becomes true, running runs stop at their next
 /// epoch and leave nothing; returns false then (true when every run of the
-/// share is finished).
+/// share is finished). stop is not owned and must stay valid for the call.
+/// Throws OptionError from plan_sweep, InputError for a bad map, and
+/// whatever a run throws (its temporary folder removed first).
 bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
                const SweepCallback& on_run = {}, SweepShare share = {});
 
@@ -91,7 +99,8 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
 std::vector<std::string> sweep_share_ids(const SweepSpec& spec, SweepShare share);
 
 /// The files of a finished run that the summary reads (metrics.csv,
-/// eval.json), for shipping them between machines, and back.
+/// eval.json), for shipping them between machines, and back: (file name,
+/// content) pairs. Throws InputError if one cannot be read.
 std::vector<std::pair<std::string, std::string>> finished_run_files(const std::string& dir, const std::string& id);
 /// Writes them as a finished run (atomically) unless the run is already there.
 void store_finished_run(const std::string& dir, const std::string& id,

@@ -21,6 +21,7 @@
 
 namespace rbfnav {
 
+/// Reads a sweep file (see above); throws InputError naming the file and line.
 SweepSpec load_sweep_config(const std::string& path);
 
 }  // namespace rbfnav

@@ -29,6 +29,7 @@ namespace rbfnav {
 
 class TdUpdate {
  public:
+  /// Keeps a reference to options: they must outlive the TdUpdate.
   explicit TdUpdate(const LearnerOptions& options) : o_(options) {}
 
   /// Forgets the traces (the greedy chain broke: epoch start, stuck escape).
@@ -36,7 +37,9 @@ class TdUpdate {
 
   /// Applies one update for the transition from `prev` (whose nearest neuron
   /// is `prev_nearest`) with `reward` and bootstrap value `v_next`; returns
-  /// the TD error delta. ws is scratch space.
+  /// the TD error delta. prev is in map units; prev_nearest is used only
+  /// with UpdateRule::Nearest. ws is scratch space (its index and phi are
+  /// overwritten).
   double apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, double reward,
                double v_next, EvalWorkspace& ws);
 

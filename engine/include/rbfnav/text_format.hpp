@@ -7,6 +7,7 @@
 
 namespace rbfnav {
 
+/// The shortest text that reads back to exactly v.
 std::string format_double(double v);
 
 }  // namespace rbfnav

@@ -24,7 +24,9 @@ namespace rbfnav {
 struct MapSpec {
   std::string name;   ///< from the `name` line, else the file's stem
   std::string path;   ///< the file it was read from ("" if parsed from text)
+  /// Shared and immutable: copies of a MapSpec share one world.
   std::shared_ptr<const World> world;
+  /// Map units.
   Vec2 target;
 };
 

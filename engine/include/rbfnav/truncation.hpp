@@ -33,6 +33,8 @@
 //
 // and for any sum over a superset of the cutoff ball (the shared gathers).
 //
+// Lengths (r, h, s) in map units.
+//
 // Thread safety: pure functions.
 #pragma once
 
@@ -51,7 +53,9 @@ double lattice_tail_integral_bound(double r, double h, double s);
 double lattice_min_denominator(double h, double s_min, int ring = 1);
 
 /// The cutoff radius for a relative tolerance eps (0 < eps < 1), lattice
-/// spacing h and widths between s_min and s_max (map units).
+/// spacing h and widths between s_min and s_max (map units); returns map
+/// units. Throws std::invalid_argument unless 0 < eps < 1, h > 0 and
+/// 0 < s_min <= s_max.
 double cutoff_for_tolerance(double eps, double h, double s_min, double s_max);
 
 }  // namespace rbfnav

@@ -32,6 +32,8 @@ using Obstacle = std::variant<RectObstacle, CircleObstacle, PolygonObstacle>;
 
 class VectorWorld final : public World {
  public:
+  /// Bounds in map units. Keeps the obstacles (moved in); does not check
+  /// them (parse_text_map does).
   VectorWorld(Box bounds, std::vector<Obstacle> obstacles);
 
   Box bounds() const override { return bounds_; }

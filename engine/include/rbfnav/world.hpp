@@ -40,8 +40,9 @@ class World {
 
   /// A uniformly drawn free point with clearance >= min_clearance, joined
   /// to `avoid` by free space (same_component) and at least min_distance
-  /// from it. Throws std::runtime_error after
-  /// max_tries failed draws (a map with no such point).
+  /// from it (min_clearance, min_distance in map units). Throws
+  /// std::runtime_error after max_tries failed draws (a map with no such
+  /// point).
   Vec2 sample_free(Rng& rng, double min_clearance, Vec2 avoid, double min_distance,
                    int max_tries = 100000) const;
 };

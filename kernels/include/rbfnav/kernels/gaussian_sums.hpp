@@ -7,7 +7,9 @@
 // The arrays are structure-of-arrays, each of length n (n may be 0, which
 // gives {0, 0}). They are read only; the functions allocate nothing, throw
 // nothing and keep no state, so any number of threads may call them at once.
-// Widths w must be >= 0.
+// Widths w must be >= 0, in 1 / (the coordinates' unit)^2. The pointers need
+// no alignment and are not kept after the call; outputs must not overlap
+// the inputs.
 //
 // Two precisions:
 //  - double (the engine's dense reference): scalar, std::exp, index order.
@@ -69,7 +71,8 @@ GaussianSums gaussian_sums_f32(float qx, float qy, std::size_t n, const float* c
 GaussianSums gaussian_sums_f32_scalar(float qx, float qy, std::size_t n, const float* cx,
                                       const float* cy, const float* w, const float* y) noexcept;
 
-/// k queries against the same n neighbours; SIMD. num, den: k doubles each.
+/// k queries against the same n neighbours; SIMD. qx, qy: k floats each;
+/// num, den: k doubles each.
 void gaussian_sums_batch_f32(std::size_t k, const float* qx, const float* qy, std::size_t n,
                              const float* cx, const float* cy, const float* w, const float* y,
                              double* num, double* den) noexcept;
@@ -95,7 +98,8 @@ std::string simd_target_name();
 std::vector<std::int64_t> simd_targets();
 
 /// For tests and benchmarks: restrict dispatch to one target (from
-/// simd_targets()); 0 restores the default (the best supported). Not thread safe.
+/// simd_targets()); 0 restores the default (the best supported). Not thread
+/// safe: it changes the dispatch for every thread.
 void force_simd_target(std::int64_t target);
 
 /// The name of a target from simd_targets().
