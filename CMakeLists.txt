@@ -19,6 +19,9 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
+# cairo ships no CMake package: pkg-config finds it (libcairo2-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # The team's benchmark maps (MovingAI, ROS); tests that need them skip when
 # the folder is missing.

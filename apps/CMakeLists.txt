@@ -6,8 +6,9 @@ add_executable(rbfnav
   params_command.cpp
   bench_map_command.cpp
   sweep_command.cpp
+  render_command.cpp
   mpi_support.cpp)
-target_link_libraries(rbfnav PRIVATE rbfnav::engine CLI11::CLI11 nlohmann_json::nlohmann_json rbfnav_warnings)
+target_link_libraries(rbfnav PRIVATE rbfnav::engine rbfnav::figures CLI11::CLI11 nlohmann_json::nlohmann_json rbfnav_warnings)
 if(RBFNAV_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_link_libraries(rbfnav PRIVATE MPI::MPI_CXX)

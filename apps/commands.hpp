@@ -26,5 +26,6 @@ Command add_eval_command(CLI::App& app);
 Command add_params_command(CLI::App& app);
 Command add_bench_map_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
 
 }  // namespace rbfnav::app

@@ -1,5 +1,5 @@
 // rbfnav: reinforcement learning of robot navigation with a PRBF value
-// function. Subcommands: train, eval, params, bench-map, sweep.
+// function. Subcommands: train, eval, params, bench-map, sweep, render.
 #include <cstdio>
 #include <exception>
 
@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const rbfnav::app::Command params = rbfnav::app::add_params_command(app);
   const rbfnav::app::Command bench_map = rbfnav::app::add_bench_map_command(app);
   const rbfnav::app::Command sweep = rbfnav::app::add_sweep_command(app);
+  const rbfnav::app::Command render = rbfnav::app::add_render_command(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("train")) return train();
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("params")) return params();
     if (app.got_subcommand("bench-map")) return bench_map();
     if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("render")) return render();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rbfnav: error: %s\n", e.what());
     return 1;

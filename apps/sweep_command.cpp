@@ -15,6 +15,7 @@
 #include "progress.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
+#include "rbfnav/learning_curves_figure.hpp"
 #include "rbfnav/sweep.hpp"
 #include "rbfnav/sweep_config.hpp"
 
@@ -130,8 +131,10 @@ Command add_sweep_command(CLI::App& app) {
       return 0;
     }
     write_sweep_summary(spec, dir);
+    write_sweep_figures(dir, dir);
     mpi_finish(mpi);
-    std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, runs/\n", total,
+    std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, "
+                "learning_curves.png/.svg, runs/\n", total,
                 sweep_combinations(spec), static_cast<unsigned long long>(spec.last_seed - spec.first_seed + 1),
                 dir.c_str());
     return 0;

@@ -11,6 +11,7 @@
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/experiment_config.hpp"
 #include "rbfnav/map_loader.hpp"
+#include "rbfnav/run_figures.hpp"
 
 namespace rbfnav::app {
 
@@ -30,6 +31,7 @@ struct TrainFlags {
   int checkpoint_every = 0;
   CLI::Option* map_flag = nullptr;
   bool quiet = false;
+  bool no_figures = false;
   ExperimentFlags experiment;
 };
 }  // namespace
@@ -47,6 +49,8 @@ Command add_train_command(CLI::App& app) {
                     ->check(unsigned_integer());
   cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  cmd->add_flag("--no-figures", f->no_figures,
+                "skip the figures (trajectories, value, learning_curves .png/.svg; `rbfnav render` draws them later)");
   cmd->add_option("--checkpoint-every", f->checkpoint_every,
                   "save a checkpoint every N epochs (Ctrl-C always saves one and stops)")
       ->check(CLI::NonNegativeNumber);
@@ -64,6 +68,7 @@ Command add_train_command(CLI::App& app) {
     if (!f->resume.empty()) {
       try {
         const TrainResult r = resume_training(f->resume, {}, control);
+        if (!f->no_figures) write_run_figures(load_run_outputs(f->resume), f->resume);
         std::printf("resumed and finished %zu more epochs in %.2f s; outputs in %s/\n", r.epochs.size(), r.seconds,
                     f->resume.c_str());
       } catch (const TrainingInterrupted& e) {
@@ -105,11 +110,13 @@ Command add_train_command(CLI::App& app) {
     } catch (const TrainingInterrupted& e) {
       return interrupted(out, e);
     }
+    if (!f->no_figures) write_run_figures(load_run_outputs(out), out);
     std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
                 "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
-                "value_after.csv, model.json, model.bin, config.yaml)\n",
+                "value_after.csv, model.json, model.bin, config.yaml%s)\n",
                 o.epochs, map.name.c_str(), o.preset.c_str(), static_cast<unsigned long long>(o.seed),
-                r.seconds, reached, out.c_str());
+                r.seconds, reached, out.c_str(),
+                f->no_figures ? "" : "; figures: trajectories, value, learning_curves .png/.svg");
     return 0;
   };
 }

@@ -19,6 +19,7 @@ add_library(rbfnav_engine STATIC
   src/potential_field.cpp
   src/prbf_network.cpp
   src/rng.cpp
+  src/run_outputs.cpp
   src/ros_map.cpp
   src/shortest_path.cpp
   src/summary_statistics.cpp
@@ -41,3 +42,15 @@ target_compile_definitions(rbfnav_engine PRIVATE
   RBFNAV_DEFAULT_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
   RBFNAV_DEFAULT_SHARED_MAPS_DIR="${RBFNAV_SHARED_MAPS_DIR}")
 set_target_properties(rbfnav_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Figures (PNG and SVG through cairo): a library of its own, so that linking
+# the engine does not pull in cairo.
+add_library(rbfnav_figures STATIC
+  src/learning_curves_figure.cpp
+  src/plot_canvas.cpp
+  src/run_figures.cpp)
+add_library(rbfnav::figures ALIAS rbfnav_figures)
+target_link_libraries(rbfnav_figures
+  PUBLIC rbfnav::engine
+  PRIVATE rbfnav_warnings PkgConfig::CAIRO)
+set_target_properties(rbfnav_figures PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -12,4 +12,4 @@ rm -rf "$out"
 ./build/apps/rbfnav train --map env1 --epochs 50 --seed 1 --out "$out"
 ./build/apps/rbfnav eval --model "$out" | tee "$out/eval.json.tmp" && mv "$out/eval.json.tmp" "$out/eval.json"
 echo
-echo "The run's outputs are in $(pwd)/$out/ (eval.json holds the evaluation above)."
+echo "The run's outputs are in $(pwd)/$out/ (eval.json holds the evaluation above; figures: trajectories.png, value.png, learning_curves.png, and .svg)."

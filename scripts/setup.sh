@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libnanoflann-dev libtbb-dev libhwy-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
+  pkg-config libcairo2-dev fonts-dejavu-core
   libopenmpi-dev openmpi-bin python3
 )
 missing=()

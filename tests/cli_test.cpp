@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -30,6 +31,13 @@ Result run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 Result run_stdout(const std::string& args) {  // stdout only (stderr dropped)
   return run(args + " 2>/dev/null");
 }
@@ -49,7 +57,7 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, HelpForEverySubcommand) {
-  for (const char* sub : {"", "train", "eval", "params", "bench-map"}) {
+  for (const char* sub : {"", "train", "eval", "params", "bench-map", "sweep", "render"}) {
     const Result r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("--"), std::string::npos) << sub;
@@ -140,6 +148,29 @@ TEST_F(Cli, TrainThenEval) {
   EXPECT_NE(bad.out.find(path("run/model.bin") + ": holds"), std::string::npos) << bad.out;
   EXPECT_EQ(run("eval --model " + path("nowhere")).out,
             "rbfnav: error: " + path("nowhere/model.json") + ": cannot open the file\n");
+}
+
+TEST_F(Cli, TrainDrawsItsFiguresAndRenderRedrawsThemByteForByte) {
+  ASSERT_EQ(run_stdout("train --epochs 12 --seed 2 --out " + path("run")).status, 0);
+  const Result r = run_stdout("render " + path("run") + " --out " + path("again"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"trajectories", "value", "learning_curves"})
+    for (const char* ext : {".png", ".svg"}) {
+      const std::string name = std::string(f) + ext;
+      EXPECT_GT(fs::file_size(path("run/" + name)), 1000u) << name;
+      EXPECT_EQ(slurp(path("run/" + name)), slurp(path("again/" + name))) << name;
+      EXPECT_NE(r.out.find(path("again/" + name)), std::string::npos) << r.out;
+    }
+  ASSERT_EQ(run_stdout("train --epochs 3 --no-figures --out " + path("bare")).status, 0);
+  EXPECT_FALSE(fs::exists(path("bare/value.png")));
+  // A sweep folder gets its learning curves; a folder that is not a run is named.
+  ASSERT_EQ(run_stdout("sweep --epochs 4 --seeds 1-2 --quiet --out " + path("sweep")).status, 0);
+  EXPECT_TRUE(fs::exists(path("sweep/learning_curves.png")));
+  ASSERT_EQ(run_stdout("render " + path("sweep") + " --out " + path("sweep_fig")).status, 0);
+  EXPECT_EQ(slurp(path("sweep/learning_curves.png")), slurp(path("sweep_fig/learning_curves.png")));
+  const Result bad = run("render " + path("nowhere"));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.out, "rbfnav: error: " + path("nowhere") + ": not a finished rbfnav run: no config.yaml\n");
 }
 
 TEST_F(Cli, ParamsListsEveryKey) {

@@ -19,6 +19,7 @@
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/map_loader.hpp"
 #include "rbfnav/parameters.hpp"
+#include "rbfnav/run_outputs.hpp"
 #include "rbfnav/shortest_path.hpp"
 #include "rbfnav/summary_statistics.hpp"
 #include "rbfnav/text_format.hpp"
@@ -271,26 +272,6 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
 
 namespace {
 
-// One metrics.csv row's figures that the summary aggregates.
-struct EpochRow {
-  double learning_steps, path_length, reached, start_x, start_y;
-};
-
-std::vector<EpochRow> read_metrics(const fs::path& path) {
-  std::istringstream in(read_file(path.string()));
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<EpochRow> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> f;
-    std::istringstream cells(line);
-    for (std::string c; std::getline(cells, c, ',');) f.push_back(std::stod(c));
-    if (f.size() != 10) throw InputError(path.string(), static_cast<int>(rows.size()) + 2, "expected 10 columns");
-    rows.push_back({f[1], f[3], f[6], f[7], f[8]});
-  }
-  return rows;
-}
-
 void put(std::ostringstream& out, const SampleSummary& s) {
   out << ',' << format_double(s.mean) << ',' << format_double(s.sd) << ',' << format_double(s.ci95);
 }
@@ -323,22 +304,22 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
     const SweepRun& first = runs[c * seeds];
     const AnyAngleField& field = *maps.get(first.options).field;
     const double target_radius = first.options.robot.target_radius;
-    std::vector<std::vector<EpochRow>> metrics;
+    std::vector<std::vector<EpochMetrics>> metrics;
     std::vector<nlohmann::json> evals;
     for (std::size_t s = 0; s < seeds; ++s) {
       const fs::path run = runs_dir(dir) / runs[c * seeds + s].id;
-      metrics.push_back(read_metrics(run / "metrics.csv"));
+      metrics.push_back(read_metrics_csv((run / "metrics.csv").string()));
       evals.push_back(nlohmann::json::parse(read_file((run / "eval.json").string())));
     }
     for (int e = 0; e < spec.epochs; ++e) {
       std::vector<double> steps, success, length, ratio;
       for (const auto& m : metrics) {
-        const EpochRow& row = m.at(static_cast<std::size_t>(e));
-        steps.push_back(row.learning_steps);
-        success.push_back(row.reached);
+        const EpochMetrics& row = m.at(static_cast<std::size_t>(e));
+        steps.push_back(static_cast<double>(row.learning_steps));
+        success.push_back(row.reached ? 1.0 : 0.0);
         length.push_back(row.path_length);
-        if (row.reached > 0) {
-          const double shortest = field.distance({row.start_x, row.start_y});
+        if (row.reached) {
+          const double shortest = field.distance(row.start);
           if (std::isfinite(shortest)) ratio.push_back(row.path_length / std::max(shortest - target_radius, 1e-9));
         }
       }

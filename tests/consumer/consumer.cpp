@@ -1,12 +1,16 @@
 // The README's "Use as a library" program: load a map, build a network,
 // evaluate V at a batch of points, learn a few epochs, evaluate the greedy
-// policy. Exits non-zero if learning did not reach the target.
+// policy; then a whole run into a folder and its figures (rbfnav::figures).
+// Exits non-zero if learning did not reach the target or a figure is missing.
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 #include "rbfnav/evaluation.hpp"
+#include "rbfnav/experiment.hpp"
 #include "rbfnav/learner.hpp"
 #include "rbfnav/map_loader.hpp"
+#include "rbfnav/run_figures.hpp"
 
 int main(int argc, char** argv) {
   using namespace rbfnav;
@@ -28,5 +32,17 @@ int main(int argc, char** argv) {
   const EvalSummary s = evaluate(learner.network(), map, options, /*seed=*/1000);
   std::printf("30 epochs: %d reached; greedy success %.2f, path ratio %.3f\n", reached, s.success_rate,
               s.mean_path_ratio);
-  return s.success_rate > 0.5 ? 0 : 1;
+  if (s.success_rate <= 0.5) return 1;
+
+  // A run as `rbfnav train` makes it, and its figures.
+  const auto dir = std::filesystem::temp_directory_path() / "rbfnav_consumer_run";
+  std::filesystem::remove_all(dir);
+  options.epochs = 10;
+  run_training(map, structure, options, dir.string());
+  const std::vector<std::string> figures = write_run_figures(load_run_outputs(dir.string()), dir.string());
+  for (const std::string& f : figures)
+    if (std::filesystem::file_size(f) < 1000) return 1;
+  std::printf("10-epoch run in %s: %zu figure files\n", dir.c_str(), figures.size());
+  std::filesystem::remove_all(dir);
+  return 0;
 }
