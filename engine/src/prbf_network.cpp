@@ -114,9 +114,17 @@ void PrbfNetwork::refresh(Neighbourhood& nb) const {
 
 double PrbfNetwork::value(Vec2 x, EvalWorkspace& ws) const {
   gather(x, structure_->cutoff(), ws.near, ws);
-  const Neighbourhood& nb = ws.near;
-  const auto s = kernels::gaussian_sums_f32(0.0f, 0.0f, nb.size(), nb.cx.data(), nb.cy.data(),
-                                            nb.w.data(), nb.y.data());
+  return value_in(ws.near, x);
+}
+
+bool PrbfNetwork::covers(const Neighbourhood& nb, Vec2 x) const {
+  return nb.network_id == id_ && nb.version == version_ &&
+         distance(x, nb.origin) + structure_->cutoff() <= nb.radius;
+}
+
+double PrbfNetwork::value_in(const Neighbourhood& nb, Vec2 x) const {
+  const auto s = kernels::gaussian_sums_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y),
+                                            nb.size(), nb.cx.data(), nb.cy.data(), nb.w.data(), nb.y.data());
   if (!(s.den > 0.0)) return y_[nearest(x)];
   return s.num / s.den;
 }
@@ -153,10 +161,14 @@ double PrbfNetwork::value_dense(Vec2 x) const {
 
 double PrbfNetwork::support(Vec2 x, EvalWorkspace& ws) const {
   gather(x, structure_->cutoff(), ws.near, ws);
-  const Neighbourhood& nb = ws.near;
+  return support_in(ws.near, x, ws);
+}
+
+double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws) const {
   const std::size_t n = nb.size();
   ws.g.resize(n);
-  kernels::gaussian_terms_f32(0.0f, 0.0f, n, nb.cx.data(), nb.cy.data(), nb.w.data(), ws.g.data());
+  kernels::gaussian_terms_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y), n,
+                              nb.cx.data(), nb.cy.data(), nb.w.data(), ws.g.data());
   double den = 0.0;  // in double, so that the phi sum to 1 to double precision
   for (float g : ws.g) den += g;
   if (!(den > 0.0)) {  // no support: the nearest neuron alone

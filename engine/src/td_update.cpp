@@ -6,7 +6,7 @@
 namespace rbfnav {
 
 double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, double reward,
-                       double v_next, EvalWorkspace& ws) {
+                       double v_next, EvalWorkspace& ws, const Neighbourhood* covering) {
   const double target = reward + o_.gamma * v_next;
   double prediction = 0.0;
   if (o_.update == UpdateRule::Nearest) {
@@ -14,7 +14,7 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     ws.index.assign(1, prev_nearest);
     ws.phi.assign(1, 1.0);
   } else {
-    prediction = net.support(prev, ws);
+    prediction = covering && net.covers(*covering, prev) ? net.support_in(*covering, prev, ws) : net.support(prev, ws);
   }
   const double delta = target - prediction;
   if (o_.lambda == 0.0) {

@@ -164,6 +164,18 @@ class PrbfNetwork {
   /// ws.index and ws.phi have the same length, and hold until ws is used again.
   double support(Vec2 x, EvalWorkspace& ws) const;
 
+  /// True if nb was gathered from this network, is current (no set_y
+  /// since) and holds x's whole cutoff ball: then value_in and support_in
+  /// may use it instead of a gather of their own.
+  bool covers(const Neighbourhood& nb, Vec2 x) const;
+  /// value(x) over the neurons of nb, which covers(nb, x) (a superset of
+  /// x's cutoff ball, so the truncation bound holds): one gather, e.g. the
+  /// greedy search's, serves several evaluations.
+  double value_in(const Neighbourhood& nb, Vec2 x) const;
+  /// support(x) over the neurons of nb, which covers(nb, x); ws.index and
+  /// ws.phi as support() leaves them (nb.size() entries).
+  double support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws) const;
+
   /// Gathers every neuron within `radius` (map units) of `origin` into nb,
   /// replacing its contents. nb holds copies (no reference to the network);
   /// they go stale with set_y (see version()).

@@ -39,9 +39,11 @@ class TdUpdate {
   /// is `prev_nearest`) with `reward` and bootstrap value `v_next`; returns
   /// the TD error delta. prev is in map units; prev_nearest is used only
   /// with UpdateRule::Nearest. ws is scratch space (its index and phi are
-  /// overwritten).
+  /// overwritten). covering: a gather that may hold prev's cutoff ball (the
+  /// greedy search's); used for the support when net.covers() it, else the
+  /// support gathers its own.
   double apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, double reward,
-               double v_next, EvalWorkspace& ws);
+               double v_next, EvalWorkspace& ws, const Neighbourhood* covering = nullptr);
 
   /// Number of neurons with a live trace.
   std::size_t live_traces() const { return traces_.size(); }
