@@ -1,6 +1,7 @@
 add_library(rbfnav_engine STATIC
   src/atomic_file.cpp
   src/candidate_search.cpp
+  src/dyna_planner.cpp
   src/evaluation.cpp
   src/experiment.cpp
   src/experiment_config.cpp
@@ -22,6 +23,7 @@ add_library(rbfnav_engine STATIC
   src/run_outputs.cpp
   src/ros_map.cpp
   src/shortest_path.cpp
+  src/start_curriculum.cpp
   src/summary_statistics.cpp
   src/sweep.cpp
   src/sweep_config.cpp

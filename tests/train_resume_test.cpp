@@ -18,14 +18,18 @@ class TrainResume : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // The reference: the same run in one go.
-    ASSERT_EQ(run("train " + args_ + " --out " + (dir_ / "whole").string()), 0);
+    std::string args;
+    for (const std::string& a : args_) args += " " + a;
+    ASSERT_EQ(run("train" + args + " --out " + (dir_ / "whole").string()), 0);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Starts the run with checkpoints, waits for the first, then sends `sig`.
   int start_and_signal(const fs::path& out, int sig) {
-    std::vector<std::string> argv{"train", "--map", "env3", "--preset", "paper", "--epochs", "200", "--seed", "3",
-                                  "--quiet", "--checkpoint-every", "10", "--out", out.string()};
+    std::vector<std::string> argv{"train"};
+    argv.insert(argv.end(), args_.begin(), args_.end());
+    for (const char* a : {"--checkpoint-every", "10", "--out"}) argv.push_back(a);
+    argv.push_back(out.string());
     const pid_t pid = spawn(argv);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (!fs::exists(out / "checkpoint.json") && std::chrono::steady_clock::now() < deadline)
@@ -43,9 +47,32 @@ class TrainResume : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out / "checkpoint.json"));  // a finished run drops its checkpoint
   }
 
-  const std::string args_ = "--map env3 --preset paper --epochs 200 --seed 3 --quiet";
+  std::vector<std::string> args_{"--map", "env3", "--preset", "paper", "--epochs", "200", "--seed", "3", "--quiet"};
   fs::path dir_;
 };
+
+// The same with the learner's own state beyond y and the generator: the
+// start curriculum's radius and counts, and the planner's memory.
+class TrainResumeCurriculumPlanning : public TrainResume {
+ protected:
+  void SetUp() override {
+    args_ = {"--map", "env3", "--preset", "default", "--epochs", "200", "--seed", "3", "--quiet",
+             "--set", "curriculum.enabled=true", "--set", "curriculum.initial_radius=4",
+             "--set", "learner.planning_sweeps=1"};
+    TrainResume::SetUp();
+  }
+};
+
+TEST_F(TrainResumeCurriculumPlanning, KilledRunResumesToTheSameOutputs) {
+  const fs::path out = dir_ / "killed";
+  const int status = start_and_signal(out, SIGKILL);
+  if (!WIFSIGNALED(status)) GTEST_SKIP() << "the run finished before it could be killed";
+  const std::string checkpoint = slurp(out / "checkpoint.json");
+  EXPECT_NE(checkpoint.find("\"curriculum\""), std::string::npos);
+  EXPECT_NE(checkpoint.find("\"planning_memory\""), std::string::npos);
+  ASSERT_EQ(run("train --resume " + out.string()), 0);
+  expect_same_outputs(out);
+}
 
 TEST_F(TrainResume, KilledRunResumesToTheSameOutputs) {
   const fs::path out = dir_ / "killed";

@@ -102,6 +102,14 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
   nlohmann::ordered_json rng = nlohmann::ordered_json::array();
   for (const std::uint64_t w : learner.rng().state()) rng.push_back(hex64(w));
   j["rng"] = rng;
+  if (const auto c = learner.curriculum_state())
+    j["curriculum"] = {{"radius", c->radius}, {"epochs", c->epochs}, {"successes", c->successes}};
+  const std::vector<Vec2> memory = learner.planning_memory();
+  if (!memory.empty()) {
+    std::string xy;
+    for (const Vec2& p : memory) xy += format_double(p.x) + ',' + format_double(p.y) + ';';
+    j["planning_memory"] = xy;
+  }
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
@@ -209,7 +217,23 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
                                          std::to_string(learner.network().size()) + " neurons");
     std::vector<double> y(n);
     std::memcpy(y.data(), bin.data(), bin.size());
-    learner.restore(std::move(y), rng);
+    std::optional<CurriculumState> curriculum;
+    if (j.contains("curriculum")) {
+      const auto& c = j.at("curriculum");
+      curriculum = CurriculumState{c.at("radius").get<double>(), c.at("epochs").get<int>(), c.at("successes").get<int>()};
+    }
+    if (curriculum.has_value() != config.options.curriculum.enabled)
+      throw InputError(json_path, 0, "the checkpoint's curriculum state does not fit the run's curriculum.enabled");
+    learner.restore(std::move(y), rng, curriculum);
+    if (j.contains("planning_memory")) {
+      std::vector<Vec2> memory;
+      std::istringstream in(j.at("planning_memory").get<std::string>());
+      for (std::string item; std::getline(in, item, ';');) {
+        const std::size_t comma = item.find(',');
+        memory.push_back({std::stod(item.substr(0, comma)), std::stod(item.substr(comma + 1))});
+      }
+      learner.restore_planning_memory(std::move(memory));
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
   }

@@ -7,7 +7,10 @@
 #include <numbers>
 #include <optional>
 
+#include "rbfnav/dyna_planner.hpp"
 #include "rbfnav/error.hpp"
+#include "rbfnav/shortest_path.hpp"
+#include "rbfnav/start_curriculum.hpp"
 #include "rbfnav/td_update.hpp"
 
 namespace rbfnav {
@@ -172,10 +175,12 @@ class Episode {
         const bool near_obstacle =
             reflex_since_learning_ || clearance_at_least(o_.robot.reward_radius) < o_.robot.reward_radius;
         const double r = near_obstacle ? o_.learner.reward_obstacle : 0.0;
-        const double v_next = o_.learner.bootstrap == BootstrapRule::Position
-                                  ? net_.value(pos_, ws_)
-                                  : previous_->chosen_value;
-        td_update(r, v_next);
+        // The search's gather holds pos_'s and (unless reflexes took the
+        // robot farther than R) prev's cutoff balls: one gather per step.
+        const double v_next = o_.learner.bootstrap != BootstrapRule::Position ? previous_->chosen_value
+                              : net_.covers(ws_.search, pos_)               ? net_.value_in(ws_.search, pos_)
+                                                                            : net_.value(pos_, ws_);
+        td_update(r, v_next, &ws_.search);
       }
     }
     reflex_since_learning_ = false;
@@ -198,8 +203,8 @@ class Episode {
 
   // TD update of V at the previous learning-step position toward
   // reward + gamma * v_next.
-  void td_update(double reward, double v_next) {
-    if (learn_) update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_);
+  void td_update(double reward, double v_next, const Neighbourhood* covering = nullptr) {
+    if (learn_) update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
   }
 
   PrbfNetwork& net_;
@@ -240,20 +245,55 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
     : map_(std::move(map)),
       options_(std::move(options)),
       net_(make_initial_network(std::move(structure), map_, options_)),
-      rng_(options_.seed) {}
+      rng_(options_.seed) {
+  if (options_.curriculum.enabled)
+    curriculum_ = std::make_unique<StartCurriculum>(
+        map_, options_, std::make_shared<const AnyAngleField>(AnyAngleField::for_map(map_)));
+  if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(map_, options_);
+}
 
-void Learner::restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state) {
+Learner::~Learner() = default;
+Learner::Learner(Learner&&) noexcept = default;
+Learner& Learner::operator=(Learner&&) noexcept = default;
+
+void Learner::restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state,
+                      const std::optional<CurriculumState>& curriculum) {
+  if (curriculum.has_value() != (curriculum_ != nullptr))
+    throw std::invalid_argument(curriculum ? "a curriculum state for a run without one"
+                                           : "a run with a curriculum needs its state");
   net_ = PrbfNetwork(net_.shared_structure(), std::move(y));
   rng_.set_state(rng_state);
+  if (curriculum_) curriculum_->restore(*curriculum);
+}
+
+std::optional<CurriculumState> Learner::curriculum_state() const {
+  if (!curriculum_) return std::nullopt;
+  return curriculum_->state();
 }
 
 EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const LearnerOptions& l = options_.learner;
-  const Vec2 start = map_.world->sample_free(rng_, l.start_clearance, map_.target, l.start_min_distance);
+  const Vec2 start = curriculum_ ? curriculum_->draw(rng_)
+                                 : map_.world->sample_free(rng_, l.start_clearance, map_.target, l.start_min_distance);
   const Box b = map_.world->bounds();
   const EpisodeLimits limits{options_.max_epoch_simulation_steps(std::hypot(b.width(), b.height())),
                              std::numeric_limits<double>::infinity()};
-  return run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, trajectory);
+  Trajectory own;
+  Trajectory* path = trajectory ? trajectory : planner_ ? &own : nullptr;
+  const std::size_t first = path ? path->size() : 0;
+  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path);
+  if (curriculum_) curriculum_->record(s);
+  if (planner_) {
+    planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
+    planner_->sweep(net_);
+  }
+  return s;
+}
+
+std::vector<Vec2> Learner::planning_memory() const { return planner_ ? planner_->memory() : std::vector<Vec2>{}; }
+
+void Learner::restore_planning_memory(std::vector<Vec2> memory) {
+  if (planner_) planner_->restore(std::move(memory), net_);
 }
 
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,

@@ -108,6 +108,15 @@ void validate(const ExperimentOptions& o) {
   check(o.search.cache_margin >= 0, "search.cache_margin", "must be >= 0, got " + format_double(o.search.cache_margin));
   check(o.search.parallel_threshold >= 0, "search.parallel_threshold",
         "must be >= 0, got " + std::to_string(o.search.parallel_threshold));
+  check(l.planning_sweeps >= 0, "learner.planning_sweeps", "must be >= 0, got " + std::to_string(l.planning_sweeps));
+  check(l.planning_step > 0 && l.planning_step <= 1, "learner.planning_step",
+        "must be in (0, 1], got " + format_double(l.planning_step));
+  const CurriculumOptions& c = o.curriculum;
+  check(c.initial_radius > 0, "curriculum.initial_radius", "must be > 0, got " + format_double(c.initial_radius));
+  check(c.growth > 1, "curriculum.growth", "must be > 1, got " + format_double(c.growth));
+  check(c.window >= 1, "curriculum.window", "must be >= 1, got " + std::to_string(c.window));
+  check(c.success_rate > 0 && c.success_rate <= 1, "curriculum.success_rate",
+        "must be in (0, 1], got " + format_double(c.success_rate));
   check(o.output.value_grid_points >= 2, "output.value_grid_points",
         "must be >= 2, got " + std::to_string(o.output.value_grid_points));
 }

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -70,6 +71,16 @@ EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentO
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
                          Trajectory* trajectory);
 
+/// A start curriculum's state between epochs (start_curriculum.hpp).
+struct CurriculumState {
+  double radius = 0.0;  ///< map units of shortest path
+  int epochs = 0;       ///< epochs at the current radius
+  int successes = 0;    ///< of those, reached within the budget
+};
+
+class StartCurriculum;
+class DynaPlanner;
+
 class Learner {
  public:
   /// A fresh run on `map`, sharing `structure` (from make_network_structure on
@@ -77,9 +88,13 @@ class Learner {
   /// copies of map (sharing its world) and options.
   Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
           ExperimentOptions options);
+  ~Learner();
+  Learner(Learner&&) noexcept;
+  Learner& operator=(Learner&&) noexcept;
 
   /// One learning epoch from a random free start drawn from the run's
-  /// generator. trajectory: appended to if not null. Throws
+  /// generator (with curriculum.enabled, from the start curriculum); then
+  /// learner.planning_sweeps planning sweeps (dyna_planner.hpp). trajectory: appended to if not null. Throws
   /// std::runtime_error if no start can be drawn (World::sample_free).
   EpisodeStats run_epoch(Trajectory* trajectory = nullptr);
 
@@ -94,13 +109,23 @@ class Learner {
   /// Continues from a checkpoint: these y values (one per neuron, else
   /// std::invalid_argument) and generator state. Replaces the network's values,
   /// so spans from network().ys() are invalidated.
-  void restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state);
+  void restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state,
+               const std::optional<CurriculumState>& curriculum = std::nullopt);
+  /// The start curriculum's state (nullopt without one): with y and the
+  /// generator, what a checkpoint saves.
+  std::optional<CurriculumState> curriculum_state() const;
+  /// The planner's memory (learner.planning_sweeps > 0; else empty), which
+  /// a checkpoint saves too, and its restore.
+  std::vector<Vec2> planning_memory() const;
+  void restore_planning_memory(std::vector<Vec2> memory);
 
  private:
   MapSpec map_;
   ExperimentOptions options_;
   PrbfNetwork net_;
   Rng rng_;
+  std::unique_ptr<StartCurriculum> curriculum_;  // null unless curriculum.enabled
+  std::unique_ptr<DynaPlanner> planner_;         // null unless learner.planning_sweeps > 0
 };
 
 /// `count` seeded random free starts, as epochs draw them. Throws

@@ -124,6 +124,12 @@ struct LearnerOptions {
   double start_clearance = 0.5;
   /// ... and at least this distance from the target.
   double start_min_distance = 2.0;
+  /// Dyna-style planning sweeps over the visited positions after each
+  /// epoch (dyna_planner.hpp); 0: none.
+  int planning_sweeps = 0;
+  /// Share of the difference to its backup by which a planning backup
+  /// moves V(x), (0, 1].
+  double planning_step = 0.2;
 };
 
 struct EvalOptions {
@@ -166,6 +172,20 @@ struct SearchOptions {
   long parallel_threshold = 32768;
 };
 
+/// The reverse curriculum of start points (start_curriculum.hpp).
+struct CurriculumOptions {
+  /// Starts near the target first, farther out as epochs succeed.
+  bool enabled = false;
+  /// The first radius, map units of shortest-path distance to the target.
+  double initial_radius = 10.0;
+  /// The radius's factor at each step out, > 1.
+  double growth = 1.5;
+  /// Epochs at one radius before the success rate is judged.
+  int window = 10;
+  /// Share of a window's epochs that must succeed to step out, (0, 1].
+  double success_rate = 0.8;
+};
+
 struct OutputOptions {
   /// Points of the value grid along the map's larger side.
   int value_grid_points = 101;
@@ -186,6 +206,7 @@ struct ExperimentOptions {
   EvalOptions eval;
   PotentialFieldOptions potential;
   SearchOptions search;
+  CurriculumOptions curriculum;
   OutputOptions output;
 
   /// R: the radius of the greedy search, the distance of one learning step.
