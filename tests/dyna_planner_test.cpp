@@ -58,11 +58,12 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
   EXPECT_GE(backups, 99 * planner.memory().size());  // (nearly) every position, every sweep
   const EpisodeStats s = rollout();
   EXPECT_TRUE(s.reached);
-  // Out through the open end (x = 8) and around the cup: the shortest way is
-  // about 36 long; the straight line, 14.
-  EXPECT_GT(s.path_length, 30.0);
-  EXPECT_LT(s.path_length, 45.0);
-  // The closed end's value fell toward the truth (about 250 * 0.99^33 = 180)
+  // Out through the open end (x = 8) and around the cup: the shortest way,
+  // by the corners (8, 13), (8, 16), (20, 16), is 28.5 long; the straight
+  // line 14. Within 30% of the shortest.
+  EXPECT_GT(s.path_length, 28.0);
+  EXPECT_LT(s.path_length, 1.3 * 28.5);
+  // The closed end's value fell toward the truth (about 250 * 0.99^30 = 185)
   // and nothing rose more than 1% above the target's r_p / (1 - gamma) = 250
   // (without the clamp, max backups drift upward).
   EXPECT_LT(net.value({16.0, 10.0}, ws), closed_end_before - 20.0);

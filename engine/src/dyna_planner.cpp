@@ -52,9 +52,11 @@ std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
                                   : 0.0;
         backup = reward + l.gamma * c.value;
       }
-      // No value can exceed the target's, r_p / (1 - gamma): clamped there,
-      // max backups over interpolated values cannot drift upward.
-      backup = std::min(backup, ceiling);
+      // No value exceeds that of a straight path to the target,
+      // r_p / (1 - gamma) gamma^(|x - target| / R) (rewards are <= 0 but
+      // r_p): clamped there, max backups over interpolated values cannot
+      // drift upward.
+      backup = std::min(backup, ceiling * std::pow(l.gamma, d[k] / step));
       const double v = net.covers(ws_.search, x) ? net.support_in(ws_.search, x, ws_) : net.support(x, ws_);
       // Normalized step: y += a delta phi / sum phi^2 moves V(x) itself by
       // a delta (a = learner.planning_step), whatever the support's width.

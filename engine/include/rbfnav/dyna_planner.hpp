@@ -5,8 +5,9 @@
 // search the robot uses online:
 //   V(x) <- r(x) + gamma * max over reachable candidates c of V(c)
 //   (r_p + gamma V(target) where the target is within one step)
-// clamped to the largest value there is, r_p / (1 - gamma) (max backups
-// over interpolated values would otherwise drift upward), as a normalized
+// clamped to the value of a straight path from x, r_p / (1 - gamma)
+// gamma^(|x - target| / R), which no path beats (max backups over
+// interpolated values would otherwise drift upward), as a normalized
 // semi-gradient update over x's support that moves V(x) by
 // learner.planning_step of the difference, no traces. (The online rule's
 // eta * delta * phi moves V(x) by only eta sum phi^2 of it, a few percent
