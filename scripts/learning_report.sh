@@ -23,7 +23,7 @@ mkdir -p docs/figures
 for map in $maps; do
   "$bin" sweep --map "$map" --epochs "$epochs" --seeds "$seeds" --grid "$grid" --threads "$threads" \
     --quiet --out "$tmp/$map" >/dev/null
-  cp "$tmp/$map/learning_curves.png" "docs/figures/learning_${map}.png"
+  cp "$tmp/$map/learning_curves.png" "docs/figures/learning_${map}.png"  # not committed: large
   python3 - "$tmp/$map" "$map" "$epochs" "$seeds" <<'PY'
 import csv, json, os, sys
 d, name, epochs, seeds = sys.argv[1:5]
