@@ -201,3 +201,14 @@ if os.path.isdir(maps_dir):
       "the network's shared structure plus one run's y values. Peak RSS: the whole bench-map process.")
     p()
     p(table.rstrip())
+
+# What is written by hand (commentary on the figures, the sweep scaling
+# runs of scripts/sweep_scaling.sh) follows this marker in RESULTS.md and is
+# carried over from the current file.
+MARKER = "<!-- written by hand below: bench/make_results.py keeps it -->"
+current = os.path.join(os.path.dirname(os.path.abspath(__file__)), "RESULTS.md")
+if os.path.isfile(current):
+    text = open(current).read()
+    if MARKER in text:
+        p()
+        p(MARKER + text.split(MARKER, 1)[1].rstrip())
