@@ -17,6 +17,7 @@ namespace {
 struct RenderFlags {
   std::string dir;
   std::string out;
+  bool no_value_path = false;
 };
 }  // namespace
 
@@ -26,6 +27,7 @@ Command add_render_command(CLI::App& app) {
       "render", "draw the figures of a train output folder, or the learning curves of a sweep folder");
   cmd->add_option("dir", f->dir, "the folder `rbfnav train` or `rbfnav sweep` wrote")->required();
   cmd->add_option("--out", f->out, "where the figures go (default: DIR itself)");
+  cmd->add_flag("--no-value-path", f->no_value_path, "leave the last path off the value heat map");
   return [f] {
     namespace fs = std::filesystem;
     const fs::path dir(f->dir);
@@ -36,7 +38,9 @@ Command add_render_command(CLI::App& app) {
         throw InputError(f->dir, 0, "the sweep has not finished (no summary.csv): `rbfnav sweep --resume` it first");
       written = write_sweep_figures(f->dir, out);
     } else {
-      written = write_run_figures(load_run_outputs(f->dir), out);
+      RunFigureOptions options;
+      options.path_on_value = !f->no_value_path;
+      written = write_run_figures(load_run_outputs(f->dir), out, options);
     }
     for (const std::string& w : written) std::printf("%s\n", w.c_str());
     return 0;

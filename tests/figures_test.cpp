@@ -193,6 +193,30 @@ TEST_F(Figures, Env1TrajectoriesValueSurfaceAndCurvesAreWhereTheRunSays) {
       }
     EXPECT_GT(checked, 1000);
   }
+  // The last path is drawn in white over "after"; with path_on_value off,
+  // those pixels are the heat map's.
+  {
+    const RunFigureOptions no_path{false};
+    write_run_figures(run, (dir_ / "no_path").string(), no_path);
+    const Image bare(dir_ / "no_path" / "value.png");
+    const auto& path = run.paths.back().points;
+    int checked = 0, white = 0, white_without = 0;
+    for (std::size_t p = 0; p + 1 < path.size(); ++p) {
+      const Vec2 a = l.after.to_pixel(path[p]), b = l.after.to_pixel(path[p + 1]);
+      const int n = static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 3);
+      for (int i = 0; i < n; ++i) {
+        const Vec2 q = a + (static_cast<double>(i) / n) * (b - a);
+        const Vec2 s0 = l.after.to_pixel(path[0]), t = l.after.to_pixel(run.map.target);
+        if (std::hypot(q.x - s0.x, q.y - s0.y) < 8 || std::hypot(q.x - t.x, q.y - t.y) < 12) continue;
+        ++checked;
+        white += colour_distance(img.at(q.x, q.y), palette::trajectory_on_value) < 0.25 ? 1 : 0;
+        white_without += colour_distance(bare.at(q.x, q.y), palette::trajectory_on_value) < 0.25 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(checked, 20);
+    EXPECT_GE(white, 0.95 * checked);
+    EXPECT_EQ(white_without, 0);
+  }
   // The colour bar runs from viridis(0) at the bottom to viridis(1) at the top.
   const PixelFrame& bar = l.colour_bar;
   EXPECT_LT(colour_distance(img.at(bar.left + bar.width / 2, bar.top + bar.height - 3), viridis(0.0)), 0.03);

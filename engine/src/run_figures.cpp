@@ -178,7 +178,7 @@ void draw_colour_bar(cairo_t* cr, const ValueFigureLayout& l) {
   plot::text(cr, "V(x)", f.left + f.width / 2, f.top - 12, 16, plot::Align::centre);
 }
 
-void draw_values(cairo_t* cr, const RunOutputs& run, const ValueFigureLayout& l) {
+void draw_values(cairo_t* cr, const RunOutputs& run, const ValueFigureLayout& l, bool path) {
   plot::text(cr, run_title(run) + ": the value function V(x)", l.width / 2.0, 34, 20, plot::Align::centre,
              plot::Align::end, 0.0, true);
   const int last = run.metrics.empty() ? 0 : run.metrics.back().epoch + 1;
@@ -189,21 +189,23 @@ void draw_values(cairo_t* cr, const RunOutputs& run, const ValueFigureLayout& l)
     plot::draw_obstacles(cr, *run.map.world, *f, palette::obstacle_on_value);
     draw_target(cr, *f, run);
   }
-  if (!run.paths.empty()) {
+  const bool with_path = path && !run.paths.empty();
+  if (with_path) {
     plot::polyline(cr, l.after, run.paths.back().points, palette::trajectory_on_value, 2.0);
     if (!run.paths.back().points.empty())
       plot::marker(cr, l.after, run.paths.back().points.front(), 5.0, palette::start);
   }
   plot::draw_axes(cr, l.before, map_axes("before learning"));
   const std::string after = "after " + std::to_string(last) + " epochs" +
-                            (run.paths.empty() ? "" : ", the path of epoch " + std::to_string(run.paths.back().epoch));
+                            (with_path ? ", the path of epoch " + std::to_string(run.paths.back().epoch) : "");
   plot::draw_axes(cr, l.after, map_axes(after));
   draw_colour_bar(cr, l);
 }
 
 }  // namespace
 
-std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir) {
+std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir,
+                                           const RunFigureOptions& options) {
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
   std::vector<std::string> written;
@@ -217,7 +219,7 @@ std::vector<std::string> write_run_figures(const RunOutputs& run, const std::str
   const TrajectoryFigureLayout tl = trajectory_figure_layout(run);
   both("trajectories", tl.width, tl.height, [&](cairo_t* cr) { draw_trajectories(cr, run, tl); });
   const ValueFigureLayout vl = value_figure_layout(run);
-  both("value", vl.width, vl.height, [&](cairo_t* cr) { draw_values(cr, run, vl); });
+  both("value", vl.width, vl.height, [&](cairo_t* cr) { draw_values(cr, run, vl, options.path_on_value); });
   for (const std::string& f : write_learning_curves({run_curve_series(run.metrics)},
                                                     run_title(run) + ": learning curves",
                                                     (fs::path(out_dir) / "learning_curves").string()))

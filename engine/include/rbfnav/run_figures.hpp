@@ -6,7 +6,8 @@
 //                            the paper's figures 4 to 6)
 //   value.png/.svg           V before and after learning as heat maps on one
 //                            colour scale, obstacles over them, the last
-//                            recorded path on "after" (paper figure 7)
+//                            recorded path on "after" unless turned off
+//                            (paper figure 7)
 //   learning_curves.png/.svg learning steps and success against epoch
 //                            (learning_curves_figure.hpp)
 // Sized for a 1920-pixel screen: at most three map panels a row, text of 14
@@ -44,8 +45,15 @@ ValueFigureLayout value_figure_layout(const RunOutputs& run);
 /// The colour the value figure gives V = v (at a grid node's pixel).
 Rgb value_colour(const ValueFigureLayout& layout, double v);
 
+/// What the figures show beyond the fixed content.
+struct RunFigureOptions {
+  /// Draw the last recorded path over the "after" heat map.
+  bool path_on_value = true;
+};
+
 /// Draws the three figures of the run into out_dir (created if needed),
 /// each file written atomically; returns the paths written.
-std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir);
+std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir,
+                                           const RunFigureOptions& options = {});
 
 }  // namespace rbfnav
