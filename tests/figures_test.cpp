@@ -77,6 +77,24 @@ double distance_to_path(const PixelFrame& f, const std::vector<Vec2>& path, Vec2
   return d;
 }
 
+// Pixel points every 3 pixels along a drawn path, leaving out those within 8
+// pixels of its start marker and within target_clear of the target's.
+std::vector<Vec2> path_pixels(const PixelFrame& f, const std::vector<Vec2>& path, Vec2 target, double target_clear) {
+  std::vector<Vec2> out;
+  if (path.empty()) return out;
+  const Vec2 s = f.to_pixel(path[0]), t = f.to_pixel(target);
+  for (std::size_t p = 0; p + 1 < path.size(); ++p) {
+    const Vec2 a = f.to_pixel(path[p]), b = f.to_pixel(path[p + 1]);
+    const int n = static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 3);
+    for (int i = 0; i < n; ++i) {
+      const Vec2 q = a + (static_cast<double>(i) / n) * (b - a);
+      if (std::hypot(q.x - s.x, q.y - s.y) < 8 || std::hypot(q.x - t.x, q.y - t.y) < target_clear) continue;
+      out.push_back(q);
+    }
+  }
+  return out;
+}
+
 class Figures : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -142,18 +160,10 @@ class Figures : public ::testing::Test {
         }
       EXPECT_GT(obstacle, 200) << "panel " << k;
       EXPECT_GT(free, 1000) << "panel " << k;
-      // The path: pixels every 3 along each segment, away from the markers.
-      const Vec2 s = f.to_pixel(path[0]), t = f.to_pixel(run.map.target);
-      for (std::size_t p = 0; p + 1 < path.size(); ++p) {
-        const Vec2 a = f.to_pixel(path[p]), b = f.to_pixel(path[p + 1]);
-        const int n = static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 3);
-        for (int i = 0; i < n; ++i) {
-          const Vec2 q = a + (static_cast<double>(i) / n) * (b - a);
-          if (std::hypot(q.x - s.x, q.y - s.y) < 8 || std::hypot(q.x - t.x, q.y - t.y) < std::max(target_px, 6.0) + 3)
-            continue;
-          ++checked_path;
-          on_path += colour_distance(img.at(q.x, q.y), palette::trajectory) < 0.25 ? 1 : 0;
-        }
+      // The path, away from the markers.
+      for (const Vec2 q : path_pixels(f, path, run.map.target, std::max(target_px, 6.0) + 3)) {
+        ++checked_path;
+        on_path += colour_distance(img.at(q.x, q.y), palette::trajectory) < 0.25 ? 1 : 0;
       }
     }
     EXPECT_GT(checked_path, 30);
@@ -199,19 +209,11 @@ TEST_F(Figures, Env1TrajectoriesValueSurfaceAndCurvesAreWhereTheRunSays) {
     const RunFigureOptions no_path{false};
     write_run_figures(run, (dir_ / "no_path").string(), no_path);
     const Image bare(dir_ / "no_path" / "value.png");
-    const auto& path = run.paths.back().points;
     int checked = 0, white = 0, white_without = 0;
-    for (std::size_t p = 0; p + 1 < path.size(); ++p) {
-      const Vec2 a = l.after.to_pixel(path[p]), b = l.after.to_pixel(path[p + 1]);
-      const int n = static_cast<int>(std::hypot(b.x - a.x, b.y - a.y) / 3);
-      for (int i = 0; i < n; ++i) {
-        const Vec2 q = a + (static_cast<double>(i) / n) * (b - a);
-        const Vec2 s0 = l.after.to_pixel(path[0]), t = l.after.to_pixel(run.map.target);
-        if (std::hypot(q.x - s0.x, q.y - s0.y) < 8 || std::hypot(q.x - t.x, q.y - t.y) < 12) continue;
-        ++checked;
-        white += colour_distance(img.at(q.x, q.y), palette::trajectory_on_value) < 0.25 ? 1 : 0;
-        white_without += colour_distance(bare.at(q.x, q.y), palette::trajectory_on_value) < 0.25 ? 1 : 0;
-      }
+    for (const Vec2 q : path_pixels(l.after, run.paths.back().points, run.map.target, 12)) {
+      ++checked;
+      white += colour_distance(img.at(q.x, q.y), palette::trajectory_on_value) < 0.25 ? 1 : 0;
+      white_without += colour_distance(bare.at(q.x, q.y), palette::trajectory_on_value) < 0.25 ? 1 : 0;
     }
     EXPECT_GT(checked, 20);
     EXPECT_GE(white, 0.95 * checked);

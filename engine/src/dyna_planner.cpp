@@ -45,9 +45,10 @@ std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
       if (d[k] <= step + r.target_radius && world.segment_free(x, target)) {
         backup = l.reward_target + l.gamma * net.value(target, ws_);
       } else {
-        const CandidateChoice c = search_.choose(net, world, x, ws_, world.clearance_lower_bound(x));
+        const double free_lb = world.clearance_lower_bound(x);
+        const CandidateChoice c = search_.choose(net, world, x, ws_, free_lb);
         if (!c.found) continue;
-        const double reward = world.clearance_lower_bound(x) < r.reward_radius && world.clearance(x) < r.reward_radius
+        const double reward = free_lb < r.reward_radius && world.clearance(x) < r.reward_radius
                                   ? l.reward_obstacle
                                   : 0.0;
         backup = reward + l.gamma * c.value;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
@@ -30,9 +31,6 @@ std::vector<int> recorded_epochs(int epochs) {
 
 namespace {
 
-constexpr const char* kMetricsHeader =
-    "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,start_y,straight_line\n";
-
 std::string metrics_row(std::size_t i, const EpisodeStats& s) {
   std::ostringstream out;
   out << i << ',' << s.learning_steps << ',' << s.simulation_steps << ',' << format_double(s.path_length) << ','
@@ -44,7 +42,7 @@ std::string metrics_row(std::size_t i, const EpisodeStats& s) {
 }  // namespace
 
 std::string metrics_csv(const std::vector<EpisodeStats>& epochs) {
-  std::string out = kMetricsHeader;
+  std::string out = std::string(kMetricsCsvHeader) + '\n';
   for (std::size_t i = 0; i < epochs.size(); ++i) out += metrics_row(i, epochs[i]);
   return out;
 }
@@ -56,7 +54,7 @@ std::string value_grid_csv(const PrbfNetwork& net, const MapSpec& map, const Exp
   const int ny = static_cast<int>(std::floor(b.height() / step + 1e-9)) + 1;
   EvalWorkspace ws;
   std::ostringstream out;
-  out << "x,y,v\n";
+  out << kValueGridCsvHeader << '\n';
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const Vec2 p{b.lo.x + i * step, b.lo.y + j * step};
@@ -157,11 +155,11 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
     if (stopping && st.epochs_done < options.epochs) throw TrainingInterrupted(st.epochs_done);
   }
   write_file_atomic(file("value_after.csv"), value_grid_csv(learner.network(), map, options));
-  write_file_atomic(file("trajectories.csv"), "epoch,point,x,y\n" + st.trajectory_rows);
+  write_file_atomic(file("trajectories.csv"), std::string(kTrajectoriesCsvHeader) + '\n' + st.trajectory_rows);
   write_file_atomic(file("timing.csv"), "epoch,seconds\n" + st.timing_rows);
   save_model(out_dir, map, options, learner.network());
   // metrics.csv last: its presence means the run finished.
-  write_file_atomic(file("metrics.csv"), kMetricsHeader + st.metrics_rows);
+  write_file_atomic(file("metrics.csv"), std::string(kMetricsCsvHeader) + '\n' + st.metrics_rows);
   remove_checkpoint(out_dir);
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   result.network = std::make_shared<const PrbfNetwork>(learner.network());
@@ -172,10 +170,11 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
 
 TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
                          const ExperimentOptions& options, const std::string& out_dir,
-                         const EpochCallback& on_epoch, const TrainControl& control) {
+                         const EpochCallback& on_epoch, const TrainControl& control,
+                         std::shared_ptr<const AnyAngleField> field) {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
-  Learner learner(map, std::move(structure), options);
+  Learner learner(map, std::move(structure), options, std::move(field));
   fs::create_directories(out_dir);
   auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
   // metrics.csv marks a finished run: an older run's must not vouch for this one.
@@ -236,6 +235,8 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
+  } catch (const std::logic_error&) {  // std::stoull / std::stod on a damaged field
+    throw InputError(json_path, 0, "bad checkpoint: a number in it does not parse");
   }
   if (st.epochs_done < 0 || st.epochs_done > config.options.epochs)
     throw InputError(json_path, 0, "epochs_done " + std::to_string(st.epochs_done) + " outside the run's " +

@@ -240,15 +240,16 @@ EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentO
   return Episode(net, map, options, learn, rng, trajectory).run(start, limits);
 }
 
-Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
-                 ExperimentOptions options)
+Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
+                 std::shared_ptr<const AnyAngleField> field)
     : map_(std::move(map)),
       options_(std::move(options)),
       net_(make_initial_network(std::move(structure), map_, options_)),
       rng_(options_.seed) {
-  if (options_.curriculum.enabled)
-    curriculum_ = std::make_unique<StartCurriculum>(
-        map_, options_, std::make_shared<const AnyAngleField>(AnyAngleField::for_map(map_)));
+  if (options_.curriculum.enabled) {
+    if (!field) field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(map_));
+    curriculum_ = std::make_unique<StartCurriculum>(map_, options_, std::move(field));
+  }
   if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(map_, options_);
 }
 

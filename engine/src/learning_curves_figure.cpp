@@ -111,9 +111,12 @@ CurvesFigureLayout curves_figure_layout(const std::vector<CurveSeries>& series) 
 
 namespace {
 
+// The shaded band mean +- half over the epochs, clipped to the frame.
 void band(cairo_t* cr, const PixelFrame& f, const std::vector<double>& mean, const std::vector<double>& half,
           Rgb colour) {
   if (half.empty() || mean.size() < 2) return;
+  cairo_save(cr);
+  plot::clip_to(cr, f);
   for (std::size_t e = 0; e < mean.size(); ++e) {
     const Vec2 p = f.to_pixel({static_cast<double>(e), mean[e] + half[e]});
     e == 0 ? cairo_move_to(cr, p.x, p.y) : cairo_line_to(cr, p.x, p.y);
@@ -125,6 +128,7 @@ void band(cairo_t* cr, const PixelFrame& f, const std::vector<double>& mean, con
   cairo_close_path(cr);
   plot::set_colour(cr, colour, 0.22);
   cairo_fill(cr);
+  cairo_restore(cr);
 }
 
 std::vector<Vec2> curve(const std::vector<double>& ys) {
@@ -144,22 +148,15 @@ std::vector<std::string> write_learning_curves(const std::vector<CurveSeries>& s
     for (std::size_t k = 0; k < series.size(); ++k) {
       const CurveSeries& s = series[k];
       const Rgb c = palette::series[k % std::size(palette::series)];
-      cairo_save(cr);
-      plot::clip_to(cr, l.steps);
       band(cr, l.steps, s.steps, s.steps_band, c);
-      cairo_restore(cr);
-      cairo_save(cr);
-      plot::clip_to(cr, l.success);
       band(cr, l.success, s.success, s.success_band, c);
-      cairo_restore(cr);
-      if (!s.steps_raw.empty()) {
-        plot::polyline(cr, l.steps, curve(s.steps_raw), {0.7, 0.78, 0.88}, 1.0);
-      }
+      if (!s.steps_raw.empty()) plot::polyline(cr, l.steps, curve(s.steps_raw), {0.7, 0.78, 0.88}, 1.0);
       plot::polyline(cr, l.steps, curve(s.steps), c, 2.5);
       plot::polyline(cr, l.success, curve(s.success), c, 2.5);
     }
-    const std::string window = lone ? " (mean of the last 10 epochs)" : "";
-    plot::draw_axes(cr, l.steps, {lone ? "learning steps per epoch (faint), mean of the last 10" : "learning steps per epoch",
+    const std::string last = "the last " + std::to_string(kWindow) + " epochs";
+    const std::string window = lone ? " (mean of " + last + ")" : "";
+    plot::draw_axes(cr, l.steps, {lone ? "learning steps per epoch (faint), mean of " + last : "learning steps per epoch",
                                   "epoch", "learning steps"});
     plot::draw_axes(cr, l.success, {"success" + window, "epoch", "share of epochs reaching the target"});
     if (labelled(series)) {

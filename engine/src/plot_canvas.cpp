@@ -189,8 +189,8 @@ void world_transform(cairo_t* cr, const PixelFrame& f) {
   cairo_translate(cr, -f.data.lo.x, -f.data.lo.y);
 }
 
-// Paints `colour` through an A8 mask of w x h pixels whose first row is the
-// top; `to_world` is applied to cairo first, mapping mask pixels to world.
+// Paints `colour` through an A8 mask of w x h pixels, pixel (c, r) set
+// where on(c, r); the caller's transform maps mask pixels to the page.
 void paint_mask(cairo_t* cr, int w, int h, const std::function<bool(int, int)>& on, Rgb colour) {
   cairo_surface_t* mask = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
   cairo_surface_flush(mask);

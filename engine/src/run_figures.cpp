@@ -24,7 +24,7 @@ std::string run_title(const RunOutputs& run) {
   return run.map.name + ", preset " + run.config.options.preset + ", seed " + std::to_string(run.config.options.seed);
 }
 
-const plot::AxesText map_axes(std::string title) { return {std::move(title), "x", "y"}; }
+plot::AxesText map_axes(std::string title) { return {std::move(title), "x", "y"}; }
 
 // The target: its disc of target_radius (world units) and a marker.
 void draw_target(cairo_t* cr, const PixelFrame& f, const RunOutputs& run) {

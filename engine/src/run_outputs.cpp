@@ -8,6 +8,7 @@
 
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
+#include "rbfnav/experiment.hpp"
 #include "rbfnav/map_loader.hpp"
 
 namespace rbfnav {
@@ -46,9 +47,7 @@ std::vector<std::vector<double>> read_number_rows(const std::string& path, const
 }  // namespace
 
 std::vector<EpochMetrics> read_metrics_csv(const std::string& path) {
-  const auto rows = read_number_rows(
-      path, "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,start_y,straight_line",
-      10);
+  const auto rows = read_number_rows(path, kMetricsCsvHeader, 10);
   std::vector<EpochMetrics> out;
   out.reserve(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -61,7 +60,7 @@ std::vector<EpochMetrics> read_metrics_csv(const std::string& path) {
 }
 
 std::vector<RecordedPath> read_trajectories_csv(const std::string& path) {
-  const auto rows = read_number_rows(path, "epoch,point,x,y", 4);
+  const auto rows = read_number_rows(path, kTrajectoriesCsvHeader, 4);
   std::vector<RecordedPath> out;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const int epoch = static_cast<int>(rows[k][0]);
@@ -78,7 +77,7 @@ std::vector<RecordedPath> read_trajectories_csv(const std::string& path) {
 }
 
 ValueGrid read_value_grid_csv(const std::string& path) {
-  const auto rows = read_number_rows(path, "x,y,v", 3);
+  const auto rows = read_number_rows(path, kValueGridCsvHeader, 3);
   ValueGrid g;
   if (rows.empty()) throw InputError(path, 0, "no values");
   while (static_cast<std::size_t>(g.nx) < rows.size() && rows[g.nx][1] == rows[0][1]) ++g.nx;

@@ -243,7 +243,8 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
       const TrainResult t = run_training(map, structures.at(structure_key(r.options)), r.options, tmp.string(),
                                          [&](int, const EpisodeStats&, double) {
                                            if (stop && stop->load()) throw Cancelled{};
-                                         });
+                                         },
+                                         {}, entry.field);
       const EvalSummary e = evaluate(*t.network, map, r.options, spec.eval_seed, entry.field.get());
       write_file_atomic((tmp / "eval.json").string(), eval_summary_json(e) + "\n");
       fs::rename(tmp, runs_dir(dir) / r.id);

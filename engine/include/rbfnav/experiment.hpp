@@ -70,10 +70,12 @@ struct TrainingInterrupted : std::runtime_error {
 
 /// The same on a structure already built for this map and these options
 /// (make_network_structure), shared with other runs: the run and its
-/// result's network hold a reference count on it.
+/// result's network hold a reference count on it. field: the map's
+/// any-angle field if one is at hand (as Learner takes it).
 TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
                          const ExperimentOptions& options, const std::string& out_dir,
-                         const EpochCallback& on_epoch = {}, const TrainControl& control = {});
+                         const EpochCallback& on_epoch = {}, const TrainControl& control = {},
+                         std::shared_ptr<const AnyAngleField> field = nullptr);
 
 /// Continues the run in out_dir from its checkpoint (its config.yaml gives
 /// the map and the parameters): the outputs come out exactly as if it had
@@ -81,6 +83,13 @@ TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStruct
 /// Throws InputError if there is no checkpoint or it does not match.
 TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch = {},
                             const TrainControl& control = {});
+
+/// The header lines (without the newline) of metrics.csv, trajectories.csv
+/// and the value grids, as written here and read by run_outputs.hpp.
+inline constexpr const char* kMetricsCsvHeader =
+    "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,start_y,straight_line";
+inline constexpr const char* kTrajectoriesCsvHeader = "epoch,point,x,y";
+inline constexpr const char* kValueGridCsvHeader = "x,y,v";
 
 /// metrics.csv's text for these epochs: a header line, then one row per
 /// element, its index as the epoch.

@@ -79,15 +79,18 @@ struct CurriculumState {
 };
 
 class StartCurriculum;
+class AnyAngleField;
 class DynaPlanner;
 
 class Learner {
  public:
   /// A fresh run on `map`, sharing `structure` (from make_network_structure on
   /// the same map and options). options must have passed validate(). Keeps
-  /// copies of map (sharing its world) and options.
-  Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
-          ExperimentOptions options);
+  /// copies of map (sharing its world) and options. field: the map's
+  /// any-angle field (AnyAngleField::for_map), shared, for the start
+  /// curriculum; null: the Learner builds its own if curriculum.enabled.
+  Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
+          std::shared_ptr<const AnyAngleField> field = nullptr);
   ~Learner();
   Learner(Learner&&) noexcept;
   Learner& operator=(Learner&&) noexcept;
