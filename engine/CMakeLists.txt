@@ -2,6 +2,7 @@ add_library(rbfnav_engine STATIC
   src/atomic_file.cpp
   src/candidate_search.cpp
   src/dyna_planner.cpp
+  src/sensed_graph_planner.cpp
   src/evaluation.cpp
   src/experiment.cpp
   src/experiment_config.cpp

@@ -201,7 +201,7 @@ TEST_F(Cli, BenchMapOnArenaLearnsNearShortestPaths) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j, nlohmann::json::parse(std::ifstream(path("bench.json"))));
   EXPECT_EQ(j["targets"].size(), 2u);
-  EXPECT_EQ(j["neurons"], 50 * 50 + 1);  // lattice on the 49 x 49 cells' corners, plus the target
+  EXPECT_EQ(j["neurons"], 99 * 99 + 1);  // spacing 0.5 on the 49 x 49 cells: corners and centres, plus the target
   EXPECT_GE(j["success_rate"].get<double>(), 0.9);
   EXPECT_LE(j["mean_path_ratio"].get<double>(), 1.3);
   EXPECT_GE(j["mean_path_ratio"].get<double>(), 0.99);  // nothing beats the shortest path by more than rounding

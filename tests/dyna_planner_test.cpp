@@ -7,13 +7,11 @@
 
 #include "rbfnav/dyna_planner.hpp"
 #include "rbfnav/learner.hpp"
-#include "rbfnav/rng.hpp"
 #include "rbfnav/text_map.hpp"
+#include "planning_helpers.hpp"
 
 namespace rbfnav {
 namespace {
-
-MapSpec shipped(const std::string& name) { return load_text_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/" + name + ".map"); }
 
 // Every free point of a 0.5 grid over the map: what a robot that had been
 // everywhere would remember.
@@ -36,17 +34,14 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
       "name thick_cup\nbounds 0 0 30 20\ntarget 26 10\npolygon 8 4 20 4 20 16 8 16 8 13 17 13 17 7 8 7\n",
       "thick_cup");
   ExperimentOptions o = preset_options("default");
+  o.network.lattice_spacing = 1.0;  // one neuron per unit, sigma 0.5 / 1
+  o.network.sigma_negative = 0.5;
   o.learner.planning_sweeps = 10;
   o.learner.escape_steps = 0;  // no stuck detector: only the values can get it out
   validate(o);
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
-  const EpisodeLimits limits{20000, 200.0};
   const Vec2 inside{12.0, 10.0};
-  auto rollout = [&] {
-    PrbfNetwork copy = net;
-    Rng rng(1);
-    return run_episode(copy, map, o, inside, false, limits, rng, nullptr);
-  };
+  auto rollout = [&] { return testing::greedy_rollout(net, map, o, inside); };
   EXPECT_FALSE(rollout().reached);
   DynaPlanner planner(map, o);
   planner.remember(free_points(map), net);
@@ -71,7 +66,7 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
 }
 
 TEST(DynaPlanner, RemembersOnePositionPerNeuronCellAndRestoresIt) {
-  const MapSpec map = shipped("env1");
+  const MapSpec map = testing::shipped_map("env1");
   ExperimentOptions o = preset_options("default");
   o.learner.planning_sweeps = 1;
   validate(o);

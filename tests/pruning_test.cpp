@@ -26,6 +26,8 @@ MapSpec block_map() {
 TEST(Pruning, LeavesOutOnlyNeuronsDeepInside) {
   const MapSpec m = block_map();
   ExperimentOptions o = preset_options("default");
+  o.network.lattice_spacing = 1.0;  // the counts below are for one neuron per cell and sigma 0.5 / 1
+  o.network.sigma_negative = 0.5;
   const auto full = make_network_structure(m, o);
   o.network.prune_deep_obstacles = true;
   const auto pruned = make_network_structure(m, o);

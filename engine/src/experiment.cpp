@@ -72,6 +72,23 @@ TrainResult run_training(const MapSpec& map, const ExperimentOptions& options,
 
 namespace {
 
+// A checkpoint's list of points: "x,y;" each, exact (format_double).
+std::string points_text(const std::vector<Vec2>& points) {
+  std::string xy;
+  for (const Vec2& p : points) xy += format_double(p.x) + ',' + format_double(p.y) + ';';
+  return xy;
+}
+
+std::vector<Vec2> parse_points_text(const std::string& text) {
+  std::vector<Vec2> points;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ';');) {
+    const std::size_t comma = item.find(',');
+    points.push_back({std::stod(item.substr(0, comma)), std::stod(item.substr(comma + 1))});
+  }
+  return points;
+}
+
 // A run in progress: what its outputs hold so far, to continue from.
 struct RunState {
   int epochs_done = 0;
@@ -102,12 +119,10 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
   j["rng"] = rng;
   if (const auto c = learner.curriculum_state())
     j["curriculum"] = {{"radius", c->radius}, {"epochs", c->epochs}, {"successes", c->successes}};
-  const std::vector<Vec2> memory = learner.planning_memory();
-  if (!memory.empty()) {
-    std::string xy;
-    for (const Vec2& p : memory) xy += format_double(p.x) + ',' + format_double(p.y) + ';';
-    j["planning_memory"] = xy;
-  }
+  if (const std::vector<Vec2> memory = learner.planning_memory(); !memory.empty())
+    j["planning_memory"] = points_text(memory);
+  if (const std::vector<Vec2> memory = learner.sensing_memory(); !memory.empty())
+    j["sensing_memory"] = points_text(memory);
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
@@ -224,15 +239,10 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     if (curriculum.has_value() != config.options.curriculum.enabled)
       throw InputError(json_path, 0, "the checkpoint's curriculum state does not fit the run's curriculum.enabled");
     learner.restore(std::move(y), rng, curriculum);
-    if (j.contains("planning_memory")) {
-      std::vector<Vec2> memory;
-      std::istringstream in(j.at("planning_memory").get<std::string>());
-      for (std::string item; std::getline(in, item, ';');) {
-        const std::size_t comma = item.find(',');
-        memory.push_back({std::stod(item.substr(0, comma)), std::stod(item.substr(comma + 1))});
-      }
-      learner.restore_planning_memory(std::move(memory));
-    }
+    if (j.contains("planning_memory"))
+      learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
+    if (j.contains("sensing_memory"))
+      learner.restore_sensing_memory(parse_points_text(j.at("sensing_memory").get<std::string>()));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
   } catch (const std::logic_error&) {  // std::stoull / std::stod on a damaged field

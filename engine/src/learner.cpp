@@ -9,6 +9,7 @@
 
 #include "rbfnav/dyna_planner.hpp"
 #include "rbfnav/error.hpp"
+#include "rbfnav/sensed_graph_planner.hpp"
 #include "rbfnav/shortest_path.hpp"
 #include "rbfnav/start_curriculum.hpp"
 #include "rbfnav/td_update.hpp"
@@ -251,6 +252,8 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
     curriculum_ = std::make_unique<StartCurriculum>(map_, options_, std::move(field));
   }
   if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(map_, options_);
+  if (options_.learner.graph_planning)
+    graph_planner_ = std::make_unique<SensedGraphPlanner>(map_, net_.shared_structure(), options_);
 }
 
 Learner::~Learner() = default;
@@ -280,13 +283,17 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const EpisodeLimits limits{options_.max_epoch_simulation_steps(std::hypot(b.width(), b.height())),
                              std::numeric_limits<double>::infinity()};
   Trajectory own;
-  Trajectory* path = trajectory ? trajectory : planner_ ? &own : nullptr;
+  Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &own : nullptr;
   const std::size_t first = path ? path->size() : 0;
   const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path);
   if (curriculum_) curriculum_->record(s);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
     planner_->sweep(net_);
+  }
+  if (graph_planner_) {
+    graph_planner_->sense({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()});
+    graph_planner_->plan(net_);
   }
   return s;
 }
@@ -295,6 +302,14 @@ std::vector<Vec2> Learner::planning_memory() const { return planner_ ? planner_-
 
 void Learner::restore_planning_memory(std::vector<Vec2> memory) {
   if (planner_) planner_->restore(std::move(memory), net_);
+}
+
+std::vector<Vec2> Learner::sensing_memory() const {
+  return graph_planner_ ? graph_planner_->memory() : std::vector<Vec2>{};
+}
+
+void Learner::restore_sensing_memory(const std::vector<Vec2>& memory) {
+  if (graph_planner_) graph_planner_->restore(memory);
 }
 
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,

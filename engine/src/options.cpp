@@ -22,6 +22,12 @@ ExperimentOptions preset_options(const std::string& name) {
   o.learner.gamma = 0.99;
   o.learner.lambda = 0.9;
   o.learner.traces = TraceRule::Replacing;
+  // Planning on the sensed free space (docs/learning.md): what closes the
+  // gap on maze-like maps. Its lattice is finer, with narrower widths, so
+  // the network holds a value step across walls 1 unit thick (env3).
+  o.learner.graph_planning = true;
+  o.network.lattice_spacing = 0.5;
+  o.network.sigma_negative = 0.25;
   return o;
 }
 
@@ -111,6 +117,8 @@ void validate(const ExperimentOptions& o) {
   check(l.planning_sweeps >= 0, "learner.planning_sweeps", "must be >= 0, got " + std::to_string(l.planning_sweeps));
   check(l.planning_step > 0 && l.planning_step <= 1, "learner.planning_step",
         "must be in (0, 1], got " + format_double(l.planning_step));
+  check(std::isfinite(l.sensing_radius) && l.sensing_radius > 0, "learner.sensing_radius",
+        "must be > 0 (map units), got " + format_double(l.sensing_radius));
   const CurriculumOptions& c = o.curriculum;
   check(c.initial_radius > 0, "curriculum.initial_radius", "must be > 0, got " + format_double(c.initial_radius));
   check(c.growth > 1, "curriculum.growth", "must be > 1, got " + format_double(c.growth));

@@ -81,6 +81,7 @@ struct CurriculumState {
 class StartCurriculum;
 class AnyAngleField;
 class DynaPlanner;
+class SensedGraphPlanner;
 
 class Learner {
  public:
@@ -97,7 +98,9 @@ class Learner {
 
   /// One learning epoch from a random free start drawn from the run's
   /// generator (with curriculum.enabled, from the start curriculum); then
-  /// learner.planning_sweeps planning sweeps (dyna_planner.hpp). trajectory: appended to if not null. Throws
+  /// learner.planning_sweeps planning sweeps (dyna_planner.hpp), then with
+  /// learner.graph_planning the graph planner's sensing and plan
+  /// (sensed_graph_planner.hpp). trajectory: appended to if not null. Throws
   /// std::runtime_error if no start can be drawn (World::sample_free).
   EpisodeStats run_epoch(Trajectory* trajectory = nullptr);
 
@@ -121,6 +124,10 @@ class Learner {
   /// a checkpoint saves too, and its restore.
   std::vector<Vec2> planning_memory() const;
   void restore_planning_memory(std::vector<Vec2> memory);
+  /// The graph planner's memory (learner.graph_planning; else empty): the
+  /// positions it sensed from, which a checkpoint saves, and its restore.
+  std::vector<Vec2> sensing_memory() const;
+  void restore_sensing_memory(const std::vector<Vec2>& memory);
 
  private:
   MapSpec map_;
@@ -129,6 +136,7 @@ class Learner {
   Rng rng_;
   std::unique_ptr<StartCurriculum> curriculum_;  // null unless curriculum.enabled
   std::unique_ptr<DynaPlanner> planner_;         // null unless learner.planning_sweeps > 0
+  std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
 };
 
 /// `count` seeded random free starts, as epochs draw them. Throws

@@ -130,6 +130,13 @@ struct LearnerOptions {
   /// Share of the difference to its backup by which a planning backup
   /// moves V(x), (0, 1].
   double planning_step = 0.2;
+  /// Plan on the sensed graph after each epoch (sensed_graph_planner.hpp):
+  /// the network's values set from the Bellman equation on the free space
+  /// the robot has sensed.
+  bool graph_planning = false;
+  /// Range of the robot's sensor for graph planning (map units, > 0): it
+  /// sees the lattice centres within it, blocked or in sight.
+  double sensing_radius = 4.0;
 };
 
 struct EvalOptions {

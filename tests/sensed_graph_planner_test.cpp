@@ -1,0 +1,141 @@
+// Planning on the sensed graph: the exact Bellman values on the lattice of
+// sensed free cells, walls at 0, the frontier's optimism, and a greedy robot
+// led out of env3's thin-walled cup by them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "rbfnav/learner.hpp"
+#include "rbfnav/sensed_graph_planner.hpp"
+#include "rbfnav/shortest_path.hpp"
+#include "rbfnav/text_map.hpp"
+#include "planning_helpers.hpp"
+
+namespace rbfnav {
+namespace {
+
+ExperimentOptions planning_options() {
+  ExperimentOptions o = preset_options("default");
+  o.learner.graph_planning = true;
+  o.learner.sensing_radius = 4.0;
+  o.network.lattice_spacing = 1.0;
+  validate(o);
+  return o;
+}
+
+std::size_t slot(const NeuronLayout& layout, Vec2 p) {
+  const Lattice& l = layout.lattice();
+  return static_cast<std::size_t>(std::lround((p.y - l.origin.y) / l.spacing)) * l.nx +
+         static_cast<std::size_t>(std::lround((p.x - l.origin.x) / l.spacing));
+}
+
+TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
+  // No obstacle within the robot's sight: every value is the target's offer
+  // r_p + gamma V(target), discounted by gamma^(length / R) along the
+  // shortest 8-neighbour lattice path to a node within R + target radius of
+  // the target. With spacing 1 and R = 1 the octile lengths are exact.
+  const MapSpec map = parse_text_map("name open\nbounds 0 0 30 30\ntarget 15 15\n", "open");
+  const ExperimentOptions o = planning_options();
+  ASSERT_DOUBLE_EQ(o.search_radius(), 1.0);
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  planner.sense({{15.0, 15.0}});  // sees every centre within 4
+  const std::size_t seen = planner.nodes();
+  EXPECT_EQ(seen, 49u);  // the lattice points within 4 of (15, 15)
+  EXPECT_EQ(planner.walls(), 0u);
+  EvalWorkspace ws;
+  const double offer = o.learner.reward_target + o.learner.gamma * net.value(map.target, ws);
+  EXPECT_EQ(planner.plan(net), seen);
+  const double g = o.learner.gamma;
+  const NeuronLayout& layout = net.structure().layout();
+  // (16, 15): within R + 0.3 of the target, in sight: the offer itself.
+  EXPECT_NEAR(net.y(slot(layout, {16, 15})), offer, 1e-9);
+  // (17, 15): one step of 1 to (16, 15).
+  EXPECT_NEAR(net.y(slot(layout, {17, 15})), g * offer, 1e-9);
+  // (18, 17): the nearest node that sees the target is (16, 15), two
+  // diagonal steps away: 2 sqrt 2.
+  EXPECT_NEAR(net.y(slot(layout, {18, 17})), std::pow(g, 2.0 * std::sqrt(2.0)) * offer, 1e-9);
+  // The frontier: (19, 15) is a node whose neighbour (20, 15) is unseen, so
+  // the optimistic initial value y(20, 15) = V_T gamma^5 offers gamma y;
+  // below the target's way (gamma^3 offer), so the target's way wins.
+  EXPECT_NEAR(net.y(slot(layout, {19, 15})), std::pow(g, 3.0) * offer, 1e-9);
+}
+
+TEST(SensedGraphPlanner, SetsSeenWallsToZeroAndLetsTheFrontierPull) {
+  // A wall across the middle with one gap; the robot has sensed only the
+  // left part. Blocked centres it saw become 0; an unseen cell whose value
+  // is raised pulls its seen neighbours toward it.
+  const MapSpec map = parse_text_map("name wall\nbounds 0 0 30 10\ntarget 28 5\nrect 10 0 11 8\n", "wall");
+  const ExperimentOptions o = planning_options();
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  const NeuronLayout& layout = net.structure().layout();
+  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  planner.sense({{8.0, 5.0}});
+  EXPECT_GT(planner.walls(), 5u);
+  EXPECT_GT(net.y(slot(layout, {10, 5})), 100.0);  // optimistic, inside the wall
+  // A lure: an unseen cell beyond the sensor (x = 3 is 5 from x = 8) raised
+  // to 1000; its seen neighbour (4, 5) is worth gamma * 1000 + r (clear of
+  // obstacles, r = 0).
+  net.set_y(slot(layout, {3, 5}), 1000.0);
+  planner.plan(net);
+  EXPECT_EQ(net.y(slot(layout, {10, 5})), 0.0);
+  EXPECT_EQ(net.y(slot(layout, {11, 3})), 0.0);
+  EXPECT_NEAR(net.y(slot(layout, {4, 5})), o.learner.gamma * 1000.0, 1e-9);
+  EXPECT_NEAR(net.y(slot(layout, {8, 5})), std::pow(o.learner.gamma, 5.0) * 1000.0, 1e-9);
+  EXPECT_EQ(net.y(slot(layout, {3, 5})), 1000.0);  // unseen: left as it was
+}
+
+TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
+  // env3's cup (walls 1 thick) faces the target with its closed end; the
+  // optimistic values hold a greedy robot inside. Sensed from a walk
+  // through the free space and planned, the values lead it out and around.
+  // The walls are as thick as the default lattice's spacing, too thin for
+  // sigma 1 to hold the step across them: this runs at spacing 0.5.
+  const MapSpec map = testing::shipped_map("env3");
+  ExperimentOptions o = planning_options();
+  o.network.lattice_spacing = 0.5;
+  o.network.sigma_negative = 0.25;
+  o.learner.escape_steps = 0;  // no stuck detector: only the values can get it out
+  validate(o);
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  const Vec2 inside{12.0, 10.0};
+  auto rollout = [&] { return testing::greedy_rollout(net, map, o, inside); };
+  EXPECT_FALSE(rollout().reached);
+  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  std::vector<Vec2> walk;  // every 2 map units over the free space
+  for (double y = 1.0; y < 20.0; y += 2.0)
+    for (double x = 1.0; x < 20.0; x += 2.0)
+      if (!map.world->blocked({x, y})) walk.push_back({x, y});
+  planner.sense(walk);
+  planner.plan(net);
+  const EpisodeStats s = rollout();
+  EXPECT_TRUE(s.reached);
+  // Out of the open end (x = 8) and around, within 30% of the shortest
+  // way (about 17.5; the straight line is 6).
+  const double shortest = AnyAngleField::for_map(map).distance(inside);
+  EXPECT_GT(shortest, 15.0);
+  EXPECT_GT(s.path_length, shortest - o.robot.target_radius - 1e-9);
+  EXPECT_LT(s.path_length, 1.3 * shortest);
+}
+
+TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
+  const MapSpec map = testing::shipped_map("env2");
+  const ExperimentOptions o = planning_options();
+  PrbfNetwork a = make_initial_network(make_network_structure(map, o), map, o);
+  PrbfNetwork b = a;
+  SensedGraphPlanner first(map, a.shared_structure(), o);
+  first.sense({{2.0, 2.0}, {2.1, 2.05}, {7.0, 2.0}, {9.0, 9.0}});  // two in one cell
+  EXPECT_EQ(first.memory().size(), 3u);
+  SensedGraphPlanner second(map, b.shared_structure(), o);
+  second.sense({{15.0, 15.0}});
+  second.restore(first.memory());
+  EXPECT_EQ(second.nodes(), first.nodes());
+  EXPECT_EQ(second.walls(), first.walls());
+  first.plan(a);
+  second.plan(b);
+  for (std::size_t p = 0; p < a.size(); ++p) ASSERT_EQ(a.y(p), b.y(p)) << p;
+}
+
+}  // namespace
+}  // namespace rbfnav
