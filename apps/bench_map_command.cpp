@@ -69,21 +69,6 @@ struct Pool {
   }
 };
 
-// G goals spread evenly over the scenario file (its buckets grow with the
-// path length, so the goals span near and far problems), distinct cells.
-std::vector<Vec2> scenario_targets(const std::string& scen, const GridWorld& grid, int goals) {
-  const auto problems = load_movingai_scenario(scen);
-  check_scenario_against(problems, grid, scen);
-  if (problems.empty()) throw InputError(scen, 0, "no problems");
-  std::vector<Vec2> out;
-  for (int g = 0; g < goals; ++g) {
-    const std::size_t k = (problems.size() - 1) * (2 * g + 1) / (2 * goals);
-    const Vec2 t = grid.cell_centre(problems[k].goal);
-    if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
-  }
-  return out;
-}
-
 }  // namespace
 
 Command add_bench_map_command(CLI::App& app) {
@@ -114,7 +99,7 @@ Command add_bench_map_command(CLI::App& app) {
     std::vector<Vec2> targets;
     if (!f->scen.empty()) {
       if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
-      targets = scenario_targets(f->scen, *grid, f->goals);
+      targets = scenario_goal_targets(f->scen, *grid, f->goals);
     } else {
       Rng rng(f->seed, /*stream=*/7);
       for (int g = 0; g < f->goals; ++g)

@@ -15,9 +15,14 @@
 #include "progress.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
+#include "rbfnav/grid_world.hpp"
 #include "rbfnav/learning_curves_figure.hpp"
+#include "rbfnav/map_loader.hpp"
+#include "rbfnav/movingai_map.hpp"
+#include "rbfnav/parameters.hpp"
 #include "rbfnav/sweep.hpp"
 #include "rbfnav/sweep_config.hpp"
+#include "rbfnav/text_format.hpp"
 
 namespace rbfnav::app {
 
@@ -33,6 +38,8 @@ struct SweepFlags {
   std::string seeds = "1";
   int threads = 0;
   std::vector<std::string> grid;
+  std::string scen;
+  int goals = 3;
   std::string out;
   std::string resume;
   std::string config;
@@ -55,6 +62,11 @@ Command add_sweep_command(CLI::App& app) {
   f->seeds_flag = cmd->add_option("--seeds", f->seeds, "seeds A-B (inclusive) or one seed A")->capture_default_str();
   cmd->add_option("--threads", f->threads, "threads (default: all cores; 1 runs inline)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--grid", f->grid, "KEY=V1,V2,... : one axis of the parameter grid (repeatable)");
+  cmd->add_option("--scen", f->scen,
+                  "MovingAI scenario file of the map: adds a map.target axis of its goals (see --goals)");
+  cmd->add_option("--goals", f->goals, "targets taken from --scen, spread over its problems")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--out", f->out, "output folder");
   cmd->add_option("--resume", f->resume, "finish the sweep in this folder (its sweep.json): only missing runs");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
@@ -100,6 +112,17 @@ Command add_sweep_command(CLI::App& app) {
           start = comma + 1;
         }
         spec.grid.push_back(axis);
+      }
+      if (!f->scen.empty()) {
+        ExperimentOptions o = preset_options(spec.preset);
+        for (const std::string& s : spec.sets) set_parameter_assignment(o, s);
+        const MapSpec map = load_map(spec.map, o.map);
+        const auto* grid = dynamic_cast<const GridWorld*>(map.world.get());
+        if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
+        SweepAxis axis{"map.target", {}};
+        for (const Vec2 t : scenario_goal_targets(f->scen, *grid, f->goals))
+          axis.values.push_back(format_double(t.x) + "," + format_double(t.y));
+        spec.grid.insert(spec.grid.begin(), axis);
       }
     }
     const std::size_t total = plan_sweep(spec).size();  // refuses bad keys and values before any output

@@ -17,6 +17,7 @@ endfunction()
 
 rbfnav_add_test(gaussian_sums)
 rbfnav_add_test(geometry)
+rbfnav_add_test(text_format)
 rbfnav_add_test(text_map)
 rbfnav_add_test(spatial_index)
 rbfnav_add_test(prbf_network)

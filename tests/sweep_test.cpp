@@ -106,6 +106,19 @@ TEST_F(Sweep, InterruptKeepsOnlyFinishedRuns) {
   }
 }
 
+TEST_F(Sweep, RefusesAFolderHoldingAnotherSweep) {
+  // The runs of another sweep in --out would pass for this one's (c000-s1
+  // of learner.eta=0.3 taken for c000-s1 of learner.eta=0.4).
+  const std::string out = (dir_ / "s").string();
+  ASSERT_EQ(run("sweep --map env1 --epochs 2 --grid learner.eta=0.3,0.5 --threads 1 --quiet --out " + out), 0);
+  const std::string summary = slurp(dir_ / "s" / "summary.csv");
+  EXPECT_EQ(run("sweep --map env1 --epochs 2 --grid learner.eta=0.4,0.5 --threads 1 --quiet --out " + out), 1);
+  EXPECT_EQ(slurp(dir_ / "s" / "summary.csv"), summary);  // left as it was
+  // The same sweep again: nothing to run, the same summary.
+  EXPECT_EQ(run("sweep --map env1 --epochs 2 --grid learner.eta=0.3,0.5 --threads 1 --quiet --out " + out), 0);
+  EXPECT_EQ(slurp(dir_ / "s" / "summary.csv"), summary);
+}
+
 TEST_F(Sweep, BadGridNamesTheKey) {
   const std::string out = (dir_ / "bad").string();
   EXPECT_EQ(run("sweep --epochs 2 --grid learner.etaa=0.1 --out " + out), 1);
@@ -173,6 +186,35 @@ TEST_F(Sweep, ConfigFileGivesTheSameSweepAsFlags) {
   EXPECT_NE(pclose(p), 0);
   EXPECT_NE(std::string(buf, n).find(config.string() + ":3: option 'learner.etta'"), std::string::npos) << buf;
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+}  // namespace
+
+namespace {
+
+// --scen adds a map.target axis of the scenario's goals (values "X,Y", so
+// summary.csv quotes them), and the sweep's curves still read it back.
+TEST_F(Sweep, ScenarioGoalsBecomeATargetAxis) {
+  const fs::path maps = fs::path(RBFNAV_SHARED_MAPS_DIR) / "movingai";
+  if (!fs::is_regular_file(maps / "arena.map.scen")) GTEST_SKIP() << "benchmark maps not found at " << maps;
+  const std::string out = (dir_ / "scen").string();
+  ASSERT_EQ(run("sweep --map " + (maps / "arena.map").string() + " --scen " + (maps / "arena.map.scen").string() +
+                " --goals 2 --epochs 3 --threads 1 --quiet --out " + out),
+            0);
+  const std::string summary = slurp(dir_ / "scen" / "summary.csv");
+  EXPECT_EQ(summary.rfind("combination,map.target,epoch,seeds,", 0), 0u);
+  // Two targets, cell centres (x.5, y.5), quoted; 3 epochs each.
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 2 * 3);
+  std::istringstream rows(summary);
+  std::string header, row;
+  std::getline(rows, header);
+  std::getline(rows, row);
+  EXPECT_EQ(row.rfind("0,\"", 0), 0u) << row;
+  EXPECT_NE(row.find(".5,"), std::string::npos) << row;
+  EXPECT_TRUE(fs::exists(dir_ / "scen" / "learning_curves.png"));
+  // Each run trained for its own target.
+  EXPECT_NE(slurp(dir_ / "scen" / "runs" / "c000-s1" / "config.yaml"),
+            slurp(dir_ / "scen" / "runs" / "c001-s1" / "config.yaml"));
 }
 
 }  // namespace

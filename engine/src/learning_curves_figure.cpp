@@ -8,20 +8,13 @@
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/sweep.hpp"
+#include "rbfnav/text_format.hpp"
 
 namespace rbfnav {
 
 namespace {
 constexpr int kWindow = 10;  // epochs of a run's moving means
 constexpr double kPlotW = 720, kPlotH = 420, kLeft = 90, kGap = 120, kTop = 80, kLegendRow = 26;
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::istringstream in(line);
-  for (std::string c; std::getline(in, c, ',');) f.push_back(c);
-  if (!line.empty() && line.back() == ',') f.emplace_back();
-  return f;
-}
 
 bool labelled(const std::vector<CurveSeries>& series) {
   return std::any_of(series.begin(), series.end(), [](const CurveSeries& s) { return !s.label.empty(); });
@@ -50,7 +43,7 @@ std::vector<CurveSeries> sweep_curve_series(const std::string& summary_csv) {
   std::istringstream in(read_file(summary_csv));
   std::string line;
   if (!std::getline(in, line)) throw InputError(summary_csv, 1, "empty: expected the sweep summary's header");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) throw InputError(summary_csv, 1, "no column '" + name + "'");
@@ -61,7 +54,7 @@ std::vector<CurveSeries> sweep_curve_series(const std::string& summary_csv) {
   const std::size_t c_success = column("success_mean"), c_success_ci = column("success_ci95");
   std::vector<CurveSeries> series;
   for (int number = 2; std::getline(in, line); ++number) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = split_csv_line(line);
     if (f.size() != header.size())
       throw InputError(summary_csv, number, "expected " + std::to_string(header.size()) + " fields");
     try {

@@ -1,5 +1,6 @@
 #include "rbfnav/movingai_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -163,6 +164,19 @@ void check_scenario_against(const std::vector<ScenarioProblem>& problems, const 
         throw InputError(scenario_path, p.line,
                          "cell (" + std::to_string(c.i) + ", " + std::to_string(c.j) + ") is blocked or outside the map");
   }
+}
+
+std::vector<Vec2> scenario_goal_targets(const std::string& scenario_path, const GridWorld& grid, int goals) {
+  const auto problems = load_movingai_scenario(scenario_path);
+  check_scenario_against(problems, grid, scenario_path);
+  if (problems.empty()) throw InputError(scenario_path, 0, "no problems");
+  std::vector<Vec2> out;
+  for (int g = 0; g < goals; ++g) {
+    const std::size_t k = (problems.size() - 1) * static_cast<std::size_t>(2 * g + 1) / static_cast<std::size_t>(2 * goals);
+    const Vec2 t = grid.cell_centre(problems[k].goal);
+    if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
+  }
+  return out;
 }
 
 }  // namespace rbfnav

@@ -206,8 +206,13 @@ void store_finished_run(const std::string& dir, const std::string& id,
 bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop,
                const SweepCallback& on_run, SweepShare share) {
   const std::vector<SweepRun> runs = plan_sweep(spec);
+  // A folder holding another sweep: its runs would pass for this one's.
+  const fs::path spec_path = fs::path(dir) / "sweep.json";
+  if (fs::is_regular_file(spec_path) && read_file(spec_path.string()) != sweep_spec_json(spec))
+    throw InputError(spec_path.string(), 0,
+                     "the folder holds a different sweep: give a new --out, or --resume " + dir + " to finish that one");
   fs::create_directories(runs_dir(dir));
-  if (share.part == 0) write_file_atomic((fs::path(dir) / "sweep.json").string(), sweep_spec_json(spec));
+  if (share.part == 0) write_file_atomic(spec_path.string(), sweep_spec_json(spec));
   // Leftovers of this share's runs that were stopped or killed: never complete.
   std::vector<const SweepRun*> mine;
   for (std::size_t k = 0; k < runs.size(); ++k)
@@ -290,7 +295,7 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
   MapCache maps(spec.map);
   std::ostringstream csv;
   csv << "combination";
-  for (const SweepAxis& a : spec.grid) csv << ',' << a.key;
+  for (const SweepAxis& a : spec.grid) csv << ',' << csv_field(a.key);
   csv << ",epoch,seeds";
   for (const char* m : {"learning_steps", "success", "path_length", "path_ratio"})
     csv << ',' << m << "_mean," << m << "_sd," << m << "_ci95";
@@ -325,7 +330,7 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
         }
       }
       csv << c;
-      for (const std::string& v : values) csv << ',' << v;
+      for (const std::string& v : values) csv << ',' << csv_field(v);
       csv << ',' << e << ',' << seeds;
       put(csv, summarize(steps));
       put(csv, summarize(success));

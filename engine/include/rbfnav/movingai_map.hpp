@@ -57,4 +57,11 @@ std::vector<ScenarioProblem> load_movingai_scenario(const std::string& path);
 void check_scenario_against(const std::vector<ScenarioProblem>& problems, const GridWorld& grid,
                             const std::string& scenario_path);
 
+/// `goals` targets (cell centres, map units) from the scenario file at
+/// scenario_path: the goals of problems spread evenly over it (its buckets
+/// grow with the path length, so they span near and far problems),
+/// duplicates dropped. Throws InputError for a bad file, one that does not
+/// fit the grid, or one without problems.
+std::vector<Vec2> scenario_goal_targets(const std::string& scenario_path, const GridWorld& grid, int goals);
+
 }  // namespace rbfnav
