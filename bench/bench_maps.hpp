@@ -13,11 +13,12 @@
 
 namespace rbfnav::bench {
 
-/// A room of side s = round(sqrt(neurons)) - 1 map units (so a lattice of
-/// spacing 1 has about `neurons` centres), target at (0.85 s, 0.5 s); with
-/// obstacles, a wall and two discs between most starts and the target.
-inline MapSpec room_map(long neurons, bool obstacles = true) {
-  const double s = std::round(std::sqrt(static_cast<double>(neurons))) - 1.0;
+/// A room of side s = (round(sqrt(neurons)) - 1) * spacing map units (so a
+/// lattice of that spacing has about `neurons` centres), target at
+/// (0.85 s, 0.5 s); with obstacles, a wall and two discs between most
+/// starts and the target.
+inline MapSpec room_map(long neurons, double spacing, bool obstacles = true) {
+  const double s = (std::round(std::sqrt(static_cast<double>(neurons))) - 1.0) * spacing;
   std::ostringstream text;
   text << "name room" << neurons << "\nbounds 0 0 " << s << ' ' << s << "\ntarget " << 0.85 * s << ' '
        << 0.5 * s << "\n";

@@ -24,8 +24,8 @@ using namespace rbfnav;
 constexpr long kNeurons = 1000000;
 
 struct Fixture {
-  MapSpec map = bench::room_map(kNeurons);
   ExperimentOptions options = preset_options("default");
+  MapSpec map = bench::room_map(kNeurons, options.network.lattice_spacing);
   std::shared_ptr<const NetworkStructure> lattice, kdtree;
   std::unique_ptr<PrbfNetwork> net, net_kdtree;
   std::vector<Vec2> random_points, walk;

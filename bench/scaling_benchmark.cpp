@@ -76,7 +76,6 @@ int main(int argc, char** argv) {
     else if (arg.rfind("runs=", 0) == 0) shared_runs = std::stoi(arg.substr(5));
     else sets.push_back(arg);
   }
-  const MapSpec map = bench::room_map(neurons);
   ExperimentOptions o = preset_options("default");
   nlohmann::ordered_json j;
   for (const std::string& kv : sets) {
@@ -85,6 +84,7 @@ int main(int argc, char** argv) {
     j["set"].push_back(kv);
   }
   validate(o);
+  const MapSpec map = bench::room_map(neurons, o.network.lattice_spacing);
   j["neurons_requested"] = neurons;
   j["simd_target"] = kernels::simd_target_name();
 
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
     j[std::string(key) + "_steps"] = total;
   };
   learning_rate(map, structure, "learning_steps_per_s");
-  const MapSpec open = bench::room_map(neurons, false);
+  const MapSpec open = bench::room_map(neurons, o.network.lattice_spacing, false);
   learning_rate(open, make_network_structure(open, o), "learning_steps_per_s_open");
   j["peak_rss_mib"] = peak_rss_mib();
   j["sink"] = sink != 0;

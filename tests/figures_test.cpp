@@ -266,6 +266,7 @@ TEST_F(Figures, GridMapCellsAreDrawnExactly) {
 TEST_F(Figures, SweepCurvesShowTheMeanAndTheBandAcrossSeeds) {
   SweepSpec spec;
   spec.map = "env1";
+  spec.preset = "paper";  // its runs differ across seeds: bands wide enough to sample
   spec.epochs = 12;
   spec.first_seed = 1;
   spec.last_seed = 4;

@@ -119,6 +119,33 @@ TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
   EXPECT_LT(s.path_length, 1.3 * shortest);
 }
 
+TEST(SensedGraphPlanner, PlansWhenDueAndOtherwiseSetsThePlannedValuesBack) {
+  // learner.replan_steps_per_node = 1: a plan once the epochs since the
+  // last made as many learning steps as the graph has nodes, and only if
+  // something new was sensed; in between, the epoch's online changes near
+  // its path are undone.
+  const MapSpec map = parse_text_map("name open\nbounds 0 0 30 30\ntarget 15 15\n", "open");
+  ExperimentOptions o = planning_options();
+  o.learner.replan_steps_per_node = 1.0;
+  validate(o);
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  const std::size_t p = slot(net.structure().layout(), {17, 15});
+  const double initial = net.y(p);
+  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, 10, net), 0u);  // 10 steps < 49 nodes
+  EXPECT_EQ(net.y(p), initial);
+  EXPECT_EQ(planner.clock().steps_since_plan, 10);
+  EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, 39, net), 49u);  // 49 steps: due
+  const double planned = net.y(p);
+  EXPECT_NE(planned, initial);
+  EXPECT_EQ(planner.clock().steps_since_plan, 0);
+  EXPECT_EQ(planner.clock().sensed_at_plan, 49u);
+  net.set_y(p, -3.0);  // as an online update near the path would
+  EXPECT_EQ(planner.sense_and_plan({{15.2, 15.1}}, 1000, net), 0u);  // nothing new sensed
+  EXPECT_EQ(net.y(p), planned);
+  EXPECT_EQ(planner.clock().steps_since_plan, 1000);
+}
+
 TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   const MapSpec map = testing::shipped_map("env2");
   const ExperimentOptions o = planning_options();
@@ -129,7 +156,7 @@ TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   EXPECT_EQ(first.memory().size(), 3u);
   SensedGraphPlanner second(map, b.shared_structure(), o);
   second.sense({{15.0, 15.0}});
-  second.restore(first.memory());
+  second.restore(first.memory(), first.clock());
   EXPECT_EQ(second.nodes(), first.nodes());
   EXPECT_EQ(second.walls(), first.walls());
   first.plan(a);

@@ -121,8 +121,10 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
     j["curriculum"] = {{"radius", c->radius}, {"epochs", c->epochs}, {"successes", c->successes}};
   if (const std::vector<Vec2> memory = learner.planning_memory(); !memory.empty())
     j["planning_memory"] = points_text(memory);
-  if (const std::vector<Vec2> memory = learner.sensing_memory(); !memory.empty())
-    j["sensing_memory"] = points_text(memory);
+  if (const auto s = learner.sensing_state())
+    j["sensing"] = {{"memory", points_text(s->memory)},
+                    {"steps_since_plan", s->steps_since_plan},
+                    {"sensed_at_plan", s->sensed_at_plan}};
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
@@ -241,8 +243,11 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     learner.restore(std::move(y), rng, curriculum);
     if (j.contains("planning_memory"))
       learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
-    if (j.contains("sensing_memory"))
-      learner.restore_sensing_memory(parse_points_text(j.at("sensing_memory").get<std::string>()));
+    if (j.contains("sensing")) {
+      const auto& s = j.at("sensing");
+      learner.restore_sensing_state({parse_points_text(s.at("memory").get<std::string>()),
+                                     s.at("steps_since_plan").get<long>(), s.at("sensed_at_plan").get<std::size_t>()});
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
   } catch (const std::logic_error&) {  // std::stoull / std::stod on a damaged field

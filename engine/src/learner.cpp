@@ -292,8 +292,8 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
     planner_->sweep(net_);
   }
   if (graph_planner_) {
-    graph_planner_->sense({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()});
-    graph_planner_->plan(net_);
+    graph_planner_->sense_and_plan({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()},
+                                   s.learning_steps, net_);
   }
   return s;
 }
@@ -304,12 +304,14 @@ void Learner::restore_planning_memory(std::vector<Vec2> memory) {
   if (planner_) planner_->restore(std::move(memory), net_);
 }
 
-std::vector<Vec2> Learner::sensing_memory() const {
-  return graph_planner_ ? graph_planner_->memory() : std::vector<Vec2>{};
+std::optional<SensingState> Learner::sensing_state() const {
+  if (!graph_planner_) return std::nullopt;
+  const SensedGraphPlanner::Clock c = graph_planner_->clock();
+  return SensingState{graph_planner_->memory(), c.steps_since_plan, c.sensed_at_plan};
 }
 
-void Learner::restore_sensing_memory(const std::vector<Vec2>& memory) {
-  if (graph_planner_) graph_planner_->restore(memory);
+void Learner::restore_sensing_state(const SensingState& state) {
+  if (graph_planner_) graph_planner_->restore(state.memory, {state.steps_since_plan, state.sensed_at_plan});
 }
 
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,

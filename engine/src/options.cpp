@@ -119,6 +119,8 @@ void validate(const ExperimentOptions& o) {
         "must be in (0, 1], got " + format_double(l.planning_step));
   check(std::isfinite(l.sensing_radius) && l.sensing_radius > 0, "learner.sensing_radius",
         "must be > 0 (map units), got " + format_double(l.sensing_radius));
+  check(std::isfinite(l.replan_steps_per_node) && l.replan_steps_per_node >= 0, "learner.replan_steps_per_node",
+        "must be >= 0, got " + format_double(l.replan_steps_per_node));
   const CurriculumOptions& c = o.curriculum;
   check(c.initial_radius > 0, "curriculum.initial_radius", "must be > 0, got " + format_double(c.initial_radius));
   check(c.growth > 1, "curriculum.growth", "must be > 1, got " + format_double(c.growth));

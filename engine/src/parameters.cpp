@@ -199,6 +199,10 @@ const std::vector<Entry>& entries() {
             "none", RBFNAV_FIELD(learner.graph_planning)),
       entry("learner.sensing_radius", "range of the sensor graph planning builds its graph from (map units)", "none",
             RBFNAV_FIELD(learner.sensing_radius)),
+      entry("learner.replan_steps_per_node",
+            "graph planning plans again after this many learning steps per node of its graph, if it sensed anything new "
+            "(0: every epoch)",
+            "none", RBFNAV_FIELD(learner.replan_steps_per_node)),
       entry("eval.starts", "seeded random starts of `rbfnav eval`", "", RBFNAV_FIELD(eval.starts)),
       entry("eval.budget_factor", "success needs path <= factor * shortest path + extra * R", "",
             RBFNAV_FIELD(eval.budget_factor)),

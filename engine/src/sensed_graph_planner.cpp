@@ -1,6 +1,7 @@
 #include "rbfnav/sensed_graph_planner.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -10,8 +11,11 @@ namespace rbfnav {
 
 namespace {
 
-constexpr int kDi[8] = {1, 1, 0, -1, -1, -1, 0, 1};
-constexpr int kDj[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+// Directions 0-7: the 8 around, counter-clockwise; 8-15: the knight's
+// moves, counter-clockwise. The opposite of k is kOpposite[k].
+constexpr int kDi[16] = {1, 1, 0, -1, -1, -1, 0, 1, 2, 1, -1, -2, -2, -1, 1, 2};
+constexpr int kDj[16] = {0, 1, 1, 1, 0, -1, -1, -1, 1, 2, 2, 1, -1, -2, -2, -1};
+constexpr int kOpposite[16] = {4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11};
 
 }  // namespace
 
@@ -25,7 +29,10 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
       reward_obstacle_(options.learner.reward_obstacle),
       reward_target_(options.learner.reward_target),
       reward_radius_(options.robot.reward_radius),
-      target_reach_(options.search_radius() + options.robot.target_radius) {
+      target_reach_(options.search_radius() + options.robot.target_radius),
+      replan_steps_per_node_(options.learner.replan_steps_per_node) {
+  const double h = structure_->layout().lattice().spacing;
+  for (int k = 0; k < 16; ++k) edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
   const std::size_t slots = structure_->layout().lattice_size();
   state_.assign(slots, kUnknown);
   node_of_.assign(slots, kNone);
@@ -55,22 +62,35 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
   node_slot_.push_back(slot);
   node_reward_.push_back(world.clearance(p) < reward_radius_ ? static_cast<float>(reward_obstacle_) : 0.0f);
   node_sees_target_.push_back(distance(p, map_.target) <= target_reach_ && world.segment_free(p, map_.target));
-  edge_to_.resize(edge_to_.size() + 8, kNone);
-  edge_factor_.resize(edge_factor_.size() + 8, 0.0);
+  node_edges_.push_back(0);
+  node_frontier_.push_back(0);
   const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
   for (int k = 0; k < 8; ++k) {
     const int ii = i + kDi[k], jj = j + kDj[k];
     if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
+    const std::size_t s = static_cast<std::size_t>(jj) * l.nx + ii;
+    if (state_[s] == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
+      node_frontier_.back() |= static_cast<std::uint8_t>(1u << k);
+  }
+  mark_known(slot);
+  for (int k = 0; k < 16; ++k) {
+    const int ii = i + kDi[k], jj = j + kDj[k];
+    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
     const std::int32_t other = node_of_[static_cast<std::size_t>(jj) * l.nx + ii];
-    if (other == kNone) continue;
-    const Vec2 q = node_pos_[static_cast<std::size_t>(other)];
-    if (!world.segment_free(p, q)) continue;
-    const double f = std::pow(gamma_, distance(p, q) / step_);
-    edge_to_[8 * static_cast<std::size_t>(id) + k] = other;
-    edge_factor_[8 * static_cast<std::size_t>(id) + k] = f;
-    const int back = (k + 4) % 8;  // the opposite direction
-    edge_to_[8 * static_cast<std::size_t>(other) + back] = id;
-    edge_factor_[8 * static_cast<std::size_t>(other) + back] = f;
+    if (other == kNone || !world.segment_free(p, node_pos_[static_cast<std::size_t>(other)])) continue;
+    node_edges_[static_cast<std::size_t>(id)] |= static_cast<std::uint16_t>(1u << k);
+    node_edges_[static_cast<std::size_t>(other)] |= static_cast<std::uint16_t>(1u << kOpposite[k]);
+  }
+}
+
+void SensedGraphPlanner::mark_known(std::uint32_t slot) {
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+  for (int k = 0; k < 8; ++k) {  // the node in direction k sees this slot in direction opposite k
+    const int ii = i + kDi[k], jj = j + kDj[k];
+    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
+    const std::int32_t other = node_of_[static_cast<std::size_t>(jj) * l.nx + ii];
+    if (other != kNone) node_frontier_[static_cast<std::size_t>(other)] &= static_cast<std::uint8_t>(~(1u << kOpposite[k]));
   }
 }
 
@@ -92,6 +112,7 @@ void SensedGraphPlanner::sense_from(Vec2 x, std::uint32_t slot) {
       if (world.blocked(c)) {
         state_[s] = kWall;
         walls_.push_back(static_cast<std::uint32_t>(s));
+        mark_known(static_cast<std::uint32_t>(s));
       } else if (world.segment_free(x, c)) {
         add_node(static_cast<std::uint32_t>(s), c);
       }
@@ -108,7 +129,7 @@ void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
   }
 }
 
-void SensedGraphPlanner::restore(const std::vector<Vec2>& memory) {
+void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock) {
   const std::size_t slots = state_.size();
   state_.assign(slots, kUnknown);
   node_of_.assign(slots, kNone);
@@ -118,10 +139,26 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory) {
   node_slot_.clear();
   node_reward_.clear();
   node_sees_target_.clear();
-  edge_to_.clear();
-  edge_factor_.clear();
+  node_edges_.clear();
+  node_frontier_.clear();
   walls_.clear();
   sense(memory);
+  clock_ = clock;
+}
+
+std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& positions, long learning_steps,
+                                               PrbfNetwork& net) {
+  sense(positions);
+  clock_.steps_since_plan += learning_steps;
+  const bool news = sensed() > clock_.sensed_at_plan;
+  const bool paid = static_cast<double>(clock_.steps_since_plan) >=
+                    replan_steps_per_node_ * static_cast<double>(nodes());
+  if (!news || !paid) {
+    write_near(positions, net);  // undoes the epoch's online updates of the planned values
+    return 0;
+  }
+  clock_ = Clock{0, sensed()};
+  return plan(net);
 }
 
 std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
@@ -137,17 +174,13 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // Max-heap on value; ties by node id, so the order is deterministic.
   std::priority_queue<std::pair<double, std::int32_t>> open;
   for (std::size_t a = 0; a < n; ++a) {
+    if (!node_sees_target_[a] && node_frontier_[a] == 0) continue;
     double best = node_sees_target_[a] ? target_offer : -std::numeric_limits<double>::infinity();
-    const int i = static_cast<int>(node_slot_[a] % l.nx), j = static_cast<int>(node_slot_[a] / l.nx);
-    for (int k = 0; k < 8; ++k) {
-      const int ii = i + kDi[k], jj = j + kDj[k];
-      if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
-      const std::size_t s = static_cast<std::size_t>(jj) * l.nx + ii;
-      if (state_[s] != kUnknown) continue;
-      const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
-      if (p == kNone) continue;
-      const Vec2 c{l.origin.x + ii * l.spacing, l.origin.y + jj * l.spacing};
-      best = std::max(best, std::pow(gamma_, distance(node_pos_[a], c) / step_) * net.y(static_cast<std::size_t>(p)));
+    const std::uint32_t slot = node_slot_[a];
+    for (std::uint32_t open_dirs = node_frontier_[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
+      const int k = std::countr_zero(open_dirs);
+      const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + kDj[k] * static_cast<std::int64_t>(l.nx) + kDi[k]);
+      best = std::max(best, edge_factor_[k] * net.y(static_cast<std::size_t>(neuron_of(s))));
     }
     if (best == -std::numeric_limits<double>::infinity()) continue;
     value_[a] = std::max(floor, node_reward_[a] + best);
@@ -160,19 +193,54 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     const auto [v, b] = open.top();
     open.pop();
     if (v < value_[static_cast<std::size_t>(b)]) continue;
-    for (int k = 0; k < 8; ++k) {
-      const std::int32_t a = edge_to_[8 * static_cast<std::size_t>(b) + k];
-      if (a == kNone) continue;
-      const double offer = std::max(floor, node_reward_[static_cast<std::size_t>(a)] +
-                                               edge_factor_[8 * static_cast<std::size_t>(b) + k] * v);
+    const std::uint32_t slot = node_slot_[static_cast<std::size_t>(b)];
+    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+    for (std::uint32_t edges = node_edges_[static_cast<std::size_t>(b)]; edges != 0; edges &= edges - 1) {
+      const int k = std::countr_zero(edges);
+      const std::int32_t a = node_of_[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])];
+      const double offer = std::max(floor, node_reward_[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
       if (offer > value_[static_cast<std::size_t>(a)] + 1e-12 * std::abs(offer)) {
         value_[static_cast<std::size_t>(a)] = offer;
         open.emplace(offer, a);
       }
     }
   }
+  return write(net);
+}
+
+void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) const {
+  // The online updates changed only neurons within the cutoff of the
+  // epoch's positions: the windows around their (distinct) cells.
+  std::vector<std::int64_t> cells;
+  cells.reserve(positions.size());
+  for (const Vec2& p : positions) cells.push_back(slot_of(p));
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const Lattice& l = structure_->layout().lattice();
+  const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing));
+  for (const std::int64_t cell : cells) {
+    if (cell < 0) continue;
+    const int i = static_cast<int>(cell % l.nx), j = static_cast<int>(cell / l.nx);
+    for (int jj = std::max(0, j - r); jj <= std::min(static_cast<int>(l.ny) - 1, j + r); ++jj)
+      for (int ii = std::max(0, i - r); ii <= std::min(static_cast<int>(l.nx) - 1, i + r); ++ii) {
+        const std::size_t s = static_cast<std::size_t>(jj) * l.nx + ii;
+        if (state_[s] == kUnknown) continue;
+        const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
+        if (p == kNone) continue;
+        if (state_[s] == kWall) {
+          net.set_y(static_cast<std::size_t>(p), 0.0);
+          continue;
+        }
+        const auto a = static_cast<std::size_t>(node_of_[s]);
+        if (a < value_.size() && value_[a] != -std::numeric_limits<double>::infinity())
+          net.set_y(static_cast<std::size_t>(p), value_[a]);
+      }
+  }
+}
+
+std::size_t SensedGraphPlanner::write(PrbfNetwork& net) const {
   std::size_t valued = 0;
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = 0; a < value_.size(); ++a) {  // the nodes of the last plan
     if (value_[a] == -std::numeric_limits<double>::infinity()) continue;
     const std::int32_t p = neuron_of(node_slot_[a]);
     if (p == kNone) continue;

@@ -78,6 +78,13 @@ struct CurriculumState {
   int successes = 0;    ///< of those, reached within the budget
 };
 
+/// The graph planner's state between epochs (sensed_graph_planner.hpp).
+struct SensingState {
+  std::vector<Vec2> memory;        ///< the positions sensed from, in order (map units)
+  long steps_since_plan = 0;       ///< learning steps since the last plan
+  std::size_t sensed_at_plan = 0;  ///< cells sensed at the last plan
+};
+
 class StartCurriculum;
 class AnyAngleField;
 class DynaPlanner;
@@ -124,10 +131,11 @@ class Learner {
   /// a checkpoint saves too, and its restore.
   std::vector<Vec2> planning_memory() const;
   void restore_planning_memory(std::vector<Vec2> memory);
-  /// The graph planner's memory (learner.graph_planning; else empty): the
-  /// positions it sensed from, which a checkpoint saves, and its restore.
-  std::vector<Vec2> sensing_memory() const;
-  void restore_sensing_memory(const std::vector<Vec2>& memory);
+  /// The graph planner's state (learner.graph_planning; else nullopt): the
+  /// positions it sensed from and when it last planned, which a checkpoint
+  /// saves, and its restore.
+  std::optional<SensingState> sensing_state() const;
+  void restore_sensing_state(const SensingState& state);
 
  private:
   MapSpec map_;

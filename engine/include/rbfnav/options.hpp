@@ -137,6 +137,10 @@ struct LearnerOptions {
   /// Range of the robot's sensor for graph planning (map units, > 0): it
   /// sees the lattice centres within it, blocked or in sight.
   double sensing_radius = 4.0;
+  /// Graph planning plans again once it has sensed something new and the
+  /// epochs since its last plan made this many learning steps per node of
+  /// its graph (sensed_graph_planner.hpp); 0: after every epoch. >= 0.
+  double replan_steps_per_node = 0.1;
 };
 
 struct EvalOptions {

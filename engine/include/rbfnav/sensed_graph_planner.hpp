@@ -6,10 +6,12 @@
 // to them is free). The planner keeps that as a graph on the lattice:
 //   - nodes: the lattice cells the robot has been in (at the first position
 //     it had there) and the free centres it has seen;
-//   - edges: between nodes of neighbouring lattice cells (8-neighbourhood)
-//     whose straight line is free, worth gamma^(length / R);
+//   - edges: between nodes of neighbouring lattice cells whose straight line
+//     is free, worth gamma^(length / R), length between the cells' centres;
+//     16 neighbours (the 8 around and the 8 a knight's move away), so that
+//     lattice paths are at most 2.7% longer than straight ones (8: 8.2%);
 //   - walls: the blocked centres it has seen;
-//   - the frontier: lattice cells next to a node that it has neither been
+//   - the frontier: lattice cells next to a node (8-neighbourhood) that it has neither been
 //     in nor seen; they keep the network's value, which with optimistic
 //     initial values is a straight path's (unexplored space stays inviting).
 // After each epoch the planner solves the Bellman equation on that graph,
@@ -20,6 +22,16 @@
 // and writes it into the network: y = V(a) for each node's neuron, y = 0
 // (no return, and the narrow width of y <= 0) for each wall's. Neurons of
 // unseen cells are left to the online TD updates.
+//
+// When: a plan costs time in proportion to the nodes (about 0.1-0.2 us each,
+// against 5-10 us per learning step), so the learner plans after an epoch
+// only if it has sensed something new since its last plan and the epochs
+// since made at least learner.replan_steps_per_node learning steps per node
+// (0: after every epoch). With the default 0.1, planning stays within a few
+// percent of the time however large the sensed space grows; once the robot
+// stops finding new space (a map it has covered) plans stop. Between plans
+// the new cells' neurons are left to the online updates, and the planned
+// ones are set back to their planned values after every epoch.
 //
 // Why: the online updates lower the values of a dead end one visit at a
 // time, and max backups over the network's smooth interpolation drift
@@ -55,14 +67,29 @@ class SensedGraphPlanner {
   /// Solves the graph and writes it into net (of the planner's structure);
   /// returns the nodes valued.
   std::size_t plan(PrbfNetwork& net);
+  /// After an epoch of `learning_steps`: sense(positions), then plan(net)
+  /// if it is due (above); if not, the last plan's values are written again
+  /// (the epoch's online updates moved them). Returns the nodes valued by a
+  /// new plan (0: none).
+  std::size_t sense_and_plan(const std::vector<Vec2>& positions, long learning_steps, PrbfNetwork& net);
+
+  /// When the last plan was: with the memory, the planner's state.
+  struct Clock {
+    long steps_since_plan = 0;     ///< learning steps since the last plan
+    std::size_t sensed_at_plan = 0;  ///< sensed() at the last plan
+  };
+  Clock clock() const { return clock_; }
 
   /// The positions sensed from, in order: with the options, the planner's
   /// whole state (checkpoints save it).
   const std::vector<Vec2>& memory() const { return memory_; }
-  /// Rebuilds the planner from a checkpoint's memory, as sense() built it.
-  void restore(const std::vector<Vec2>& memory);
+  /// Rebuilds the planner from a checkpoint's memory and clock, as sense()
+  /// and sense_and_plan() built them.
+  void restore(const std::vector<Vec2>& memory, const Clock& clock);
 
   std::size_t nodes() const { return node_pos_.size(); }
+  /// Cells sensed: nodes plus walls.
+  std::size_t sensed() const { return node_pos_.size() + walls_.size(); }
   std::size_t walls() const { return walls_.size(); }
 
  private:
@@ -73,6 +100,9 @@ class SensedGraphPlanner {
   std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
+  void mark_known(std::uint32_t slot);  // no longer frontier for its neighbours
+  std::size_t write(PrbfNetwork& net) const;  // the last plan's values, walls at 0
+  void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) const;  // the same, near positions
 
   MapSpec map_;
   std::shared_ptr<const NetworkStructure> structure_;
@@ -83,6 +113,9 @@ class SensedGraphPlanner {
   double reward_target_;
   double reward_radius_;
   double target_reach_;  // R + target radius
+  double replan_steps_per_node_;
+  Clock clock_;
+  double edge_factor_[16];  // gamma^(length / R) per direction
 
   std::vector<std::uint8_t> state_;      // per lattice slot
   std::vector<std::int32_t> node_of_;    // per lattice slot: node id or kNone
@@ -93,8 +126,8 @@ class SensedGraphPlanner {
   std::vector<std::uint32_t> node_slot_;
   std::vector<float> node_reward_;
   std::vector<std::uint8_t> node_sees_target_;
-  std::vector<std::int32_t> edge_to_;    // 8 per node, kNone where no edge
-  std::vector<double> edge_factor_;      // 8 per node
+  std::vector<std::uint16_t> node_edges_;  // bit k: an edge in direction k
+  std::vector<std::uint8_t> node_frontier_;  // bit k < 8: the neighbour in direction k is unknown
   std::vector<std::uint32_t> walls_;     // wall slots
   std::vector<double> value_;            // plan(): per node
 };
