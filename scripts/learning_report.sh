@@ -1,47 +1,94 @@
 #!/usr/bin/env bash
-# Issue 7's comparison, as far as it goes: for each map, an rbfnav sweep of
-# the default preset against each learning option, then a Markdown table
-# (greedy success over 100 starts, path ratio against the any-angle
-# shortest path, reflexes, learning steps per second), mean and 95%
-# half-width across seeds; each sweep's learning_curves.png is copied to
-# docs/figures/.
+# Issue 7's comparison, one command: rbfnav sweeps of
+#   - the paper preset against the default preset (the best combination),
+#     with their learning curves (mean and 95% band across seeds);
+#   - the paper preset with each learning option alone;
+#   - the default preset without graph planning (the preset before it);
+# on env1, env2, env3 (their own targets), and arena, lak303d, Berlin_0_256
+# and maze512-32-9 (3 goals of each scenario file as targets), each at its
+# epoch count; then docs/learning_results.md (tables, from
+# scripts/learning_tables.py) and docs/figures/learning_MAP.png.
 #   usage: scripts/learning_report.sh [BUILD_DIR]
-#   env:   MAPS="lak303d ..."  SEEDS=1-3  EPOCHS=200  THREADS=(all cores)
-#          GRID="learner.planning_sweeps=0,1,3"   (one --grid axis)
+#   env:   OUT=runs/learning-report   sweep folders (kept: a rerun finishes
+#                                     what is missing and reuses the rest)
+#          SEEDS=1-10                 seeds of the paper / default sweeps
+#          OPTION_SEEDS=1-10          seeds of the option sweeps
+#          MAPS="env1 ... maze512-32-9"  maps of the paper / default sweeps
+#          OPTION_MAPS="env1 env2 env3 arena lak303d"  maps of the option sweeps
+#          BIG_SEEDS=$SEEDS           seeds on Berlin_0_256 and maze512-32-9
+#          BIG_PRESETS=paper,default  presets there (paper runs to the step
+#                                     cap on failed epochs: slow on big maps)
+#          THREADS=(all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 bin="$build/apps/rbfnav"
-maps=${MAPS:-lak303d}
-seeds=${SEEDS:-1-3}
-epochs=${EPOCHS:-200}
-grid=${GRID:-learner.planning_sweeps=0,1,3}
+out=${OUT:-runs/learning-report}
+seeds=${SEEDS:-1-10}
+option_seeds=${OPTION_SEEDS:-$seeds}
+maps=${MAPS:-env1 env2 env3 arena lak303d Berlin_0_256 maze512-32-9}
+option_maps=${OPTION_MAPS:-env1 env2 env3 arena lak303d}
+big_seeds=${BIG_SEEDS:-$seeds}
+big_presets=${BIG_PRESETS:-paper,default}
 threads=${THREADS:-$(nproc)}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-mkdir -p docs/figures
+shared=${RBFNAV_SHARED_MAPS_DIR:-$(cd .. && pwd)/shared/maps}
+mkdir -p "$out" docs/figures
+
+epochs_of() {
+  case $1 in
+    env1) echo 50 ;; env2 | arena) echo 100 ;; env3 | Berlin_0_256 | maze512-32-9) echo 500 ;; *) echo 200 ;;
+  esac
+}
+# The map and target flags: a text map keeps its target; a MovingAI map gets
+# 3 goals of its scenario file.
+map_flags() {
+  case $1 in
+    env*) echo "--map $1" ;;
+    *) echo "--map $shared/movingai/$1.map --scen $shared/movingai/$1.map.scen --goals 3" ;;
+  esac
+}
+sweep() {  # NAME MAP SEEDS FLAGS...
+  local name=$1 map=$2 s=$3
+  shift 3
+  echo "learning_report: $name" >&2
+  # shellcheck disable=SC2046
+  "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$s" --threads "$threads" --quiet \
+    --out "$out/$name" "$@" >/dev/null
+}
+
 for map in $maps; do
-  "$bin" sweep --map "$map" --epochs "$epochs" --seeds "$seeds" --grid "$grid" --threads "$threads" \
-    --quiet --out "$tmp/$map" >/dev/null
-  cp "$tmp/$map/learning_curves.png" "docs/figures/learning_${map}.png"  # not committed: large
-  python3 - "$tmp/$map" "$map" "$epochs" "$seeds" <<'PY'
-import csv, json, os, sys
-d, name, epochs, seeds = sys.argv[1:5]
-final = json.load(open(os.path.join(d, "final.json")))
-print(f"\n{name}, {epochs} epochs, seeds {seeds}:\n")
-print("| options | success | path ratio | reflexes | learning steps/s |")
-print("|---|---|---|---|---|")
-for c in final["combinations"]:
-    runs = sorted(r for r in os.listdir(os.path.join(d, "runs")) if r.startswith("c%03d-" % c["combination"]))
-    rates = []
-    for r in runs:
-        m = list(csv.DictReader(open(os.path.join(d, "runs", r, "metrics.csv"))))
-        t = list(csv.DictReader(open(os.path.join(d, "runs", r, "timing.csv"))))
-        rates.append(sum(int(x["learning_steps"]) for x in m) / sum(float(x["seconds"]) for x in t))
-    rates.sort()
-    f = lambda k: "%.3f ± %.3f" % (c[k]["mean"], c[k]["ci95"])
-    label = ", ".join(f"{k}={v}" for k, v in c["parameters"].items()) or "default"
-    print(f"| {label} | {f('success_rate')} | {f('mean_path_ratio')} | "
-          f"{c['mean_reflexes']['mean']:.1f} | {rates[len(rates) // 2]:,.0f} |")
-PY
+  case $map in
+    Berlin_0_256 | maze512-32-9) sweep "$map-presets" "$map" "$big_seeds" --grid "preset=$big_presets" ;;
+    *) sweep "$map-presets" "$map" "$seeds" --grid preset=paper,default ;;
+  esac
+  cp "$out/$map-presets/learning_curves.png" "docs/figures/learning_$map.png"
 done
+# env1's target: no worse at 100 and 200 epochs than at 50.
+for e in 100 200; do
+  echo "learning_report: env1-default-$e" >&2
+  "$bin" sweep --map env1 --epochs "$e" --seeds "$seeds" --threads "$threads" --quiet \
+    --out "$out/env1-default-$e" >/dev/null
+done
+options=(
+  "init network.init=optimistic"
+  "reachable learner.reachable_candidates=true"
+  "gradient learner.update=gradient"
+  "gamma learner.gamma=0.99"
+  "traces learner.lambda=0.9 learner.traces=replacing"
+  "graph learner.graph_planning=true network.lattice_spacing=0.5 network.sigma_negative=0.25"
+  "curriculum curriculum.enabled=true"
+  "dyna learner.planning_sweeps=1"
+)
+for map in $option_maps; do
+  for o in "${options[@]}"; do
+    read -r label sets <<<"$o"
+    flags=()
+    for kv in $sets; do flags+=(--set "$kv"); done
+    sweep "$map-paper+$label" "$map" "$option_seeds" --preset paper "${flags[@]}"
+  done
+  sweep "$map-default-graph" "$map" "$option_seeds" --set learner.graph_planning=false \
+    --set network.lattice_spacing=1 --set network.sigma_negative=0.5
+done
+python3 scripts/learning_tables.py "$out" >docs/learning_results.md.tmp
+mv docs/learning_results.md.tmp docs/learning_results.md
+echo "docs/learning_results.md rewritten from $out" >&2

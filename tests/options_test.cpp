@@ -5,7 +5,9 @@
 #include <string>
 
 #include "rbfnav/error.hpp"
+#include "rbfnav/learner.hpp"
 #include "rbfnav/parameters.hpp"
+#include "rbfnav/text_map.hpp"
 
 namespace rbfnav {
 namespace {
@@ -54,6 +56,31 @@ TEST(Options, ImpossibleValuesNameTheirKey) {
   EXPECT_EQ(validation_error("robot.sensor_range", "0.05"),
             "option 'robot.sensor_range': must be >= robot.speed (0.1), got 0.05");
   EXPECT_EQ(validation_error("learner.candidates", "0"), "option 'learner.candidates': must be >= 1, got 0");
+  EXPECT_EQ(validation_error("learner.horizon", "-1"), "option 'learner.horizon': must be >= 0, got -1");
+  EXPECT_EQ(validation_error("learner.sensing_radius", "0"),
+            "option 'learner.sensing_radius': must be > 0 (map units), got 0");
+  EXPECT_EQ(validation_error("learner.replan_steps_per_node", "-0.5"),
+            "option 'learner.replan_steps_per_node': must be >= 0, got -0.5");
+}
+
+TEST(Options, HorizonSetsGammaFromTheMapsDiagonal) {
+  // A 30 x 40 map (diagonal 50), R = 1: horizon 2 gives 1 - 1 / 100.
+  const MapSpec map = parse_text_map("name box\nbounds 0 0 30 40\ntarget 15 20\n", "box");
+  ExperimentOptions o = preset_options("default");
+  EXPECT_EQ(options_for_map(o, map).learner.gamma, o.learner.gamma);  // horizon 0: as given
+  o.learner.horizon = 2.0;
+  EXPECT_DOUBLE_EQ(options_for_map(o, map).learner.gamma, 0.99);
+  // The optimistic initial values use it: V_T = r_p / (1 - gamma) at the target.
+  const PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  EXPECT_NEAR(net.y(net.structure().layout().target_index()), 2.5 / 0.01, 1e-9);
+  // A horizon too short for the map: gamma would be below 0.
+  o.learner.horizon = 0.01;
+  try {
+    options_for_map(o, map);
+    ADD_FAILURE() << "no error";
+  } catch (const OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("learner.horizon"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Options, SetParameterParsesAndRefuses) {

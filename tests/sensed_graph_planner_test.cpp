@@ -32,7 +32,7 @@ std::size_t slot(const NeuronLayout& layout, Vec2 p) {
 
 TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   // No obstacle within the robot's sight: every value is the target's offer
-  // r_p + gamma V(target), discounted by gamma^(length / R) along the
+  // V_T = r_p / (1 - gamma), discounted by gamma^(length / R) along the
   // shortest 8-neighbour lattice path to a node within R + target radius of
   // the target. With spacing 1 and R = 1 the octile lengths are exact.
   const MapSpec map = parse_text_map("name open\nbounds 0 0 30 30\ntarget 15 15\n", "open");
@@ -44,9 +44,11 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   const std::size_t seen = planner.nodes();
   EXPECT_EQ(seen, 49u);  // the lattice points within 4 of (15, 15)
   EXPECT_EQ(planner.walls(), 0u);
-  EvalWorkspace ws;
-  const double offer = o.learner.reward_target + o.learner.gamma * net.value(map.target, ws);
+  // A step into the target is worth r_p + gamma V_T = V_T = r_p / (1 - gamma),
+  // the fixed point of the bootstrap there, which the target's neuron gets.
+  const double offer = o.learner.reward_target / (1.0 - o.learner.gamma);
   EXPECT_EQ(planner.plan(net), seen);
+  EXPECT_DOUBLE_EQ(net.y(net.structure().layout().target_index()), offer);
   const double g = o.learner.gamma;
   const NeuronLayout& layout = net.structure().layout();
   // (16, 15): within R + 0.3 of the target, in sight: the offer itself.

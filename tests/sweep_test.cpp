@@ -106,6 +106,23 @@ TEST_F(Sweep, InterruptKeepsOnlyFinishedRuns) {
   }
 }
 
+TEST_F(Sweep, APresetAxisStartsEachCombinationFromItsPreset) {
+  // preset=paper,default with a sweep-wide set on top: each combination is
+  // the train run of its preset with that set.
+  const std::string out = (dir_ / "p").string();
+  ASSERT_EQ(run("sweep --map env1 --epochs 6 --grid preset=paper,default --set learner.eta=0.3 --threads 2 --quiet "
+                "--out " + out),
+            0);
+  for (const char* preset : {"paper", "default"}) {
+    const std::string id = std::string(preset) == "paper" ? "c000-s1" : "c001-s1";
+    ASSERT_EQ(run(std::string("train --map env1 --epochs 6 --preset ") + preset + " --set learner.eta=0.3 --quiet "
+                  "--no-figures --out " + (dir_ / preset).string()),
+              0);
+    EXPECT_EQ(slurp(dir_ / preset / "metrics.csv"), slurp(dir_ / "p" / "runs" / id / "metrics.csv")) << preset;
+  }
+  EXPECT_NE(slurp(dir_ / "paper" / "metrics.csv"), slurp(dir_ / "default" / "metrics.csv"));
+}
+
 TEST_F(Sweep, RefusesAFolderHoldingAnotherSweep) {
   // The runs of another sweep in --out would pass for this one's (c000-s1
   // of learner.eta=0.3 taken for c000-s1 of learner.eta=0.4).

@@ -13,6 +13,7 @@
 #include "rbfnav/shortest_path.hpp"
 #include "rbfnav/start_curriculum.hpp"
 #include "rbfnav/td_update.hpp"
+#include "rbfnav/text_format.hpp"
 
 namespace rbfnav {
 
@@ -39,8 +40,22 @@ std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& ma
       n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
 }
 
+ExperimentOptions options_for_map(ExperimentOptions options, const MapSpec& map) {
+  LearnerOptions& l = options.learner;
+  if (l.horizon > 0) {
+    const Box b = map.world->bounds();
+    const double gamma = 1.0 - options.search_radius() / (l.horizon * std::hypot(b.width(), b.height()));
+    if (!(gamma >= 0.0))
+      throw OptionError("learner.horizon", "gives gamma " + format_double(gamma) + " < 0 on map '" + map.name +
+                                               "' (its diagonal is shorter than R / horizon)");
+    l.gamma = gamma;
+  }
+  return options;
+}
+
 PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
-                                 const MapSpec& map, const ExperimentOptions& options) {
+                                 const MapSpec& map, const ExperimentOptions& given) {
+  const ExperimentOptions options = options_for_map(given, map);
   const NetworkOptions& n = options.network;
   const NeuronLayout& layout = structure->layout();
   std::vector<double> y;
@@ -244,7 +259,7 @@ EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentO
 Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
                  std::shared_ptr<const AnyAngleField> field)
     : map_(std::move(map)),
-      options_(std::move(options)),
+      options_(options_for_map(std::move(options), map_)),
       net_(make_initial_network(std::move(structure), map_, options_)),
       rng_(options_.seed) {
   if (options_.curriculum.enabled) {

@@ -117,6 +117,7 @@ void validate(const ExperimentOptions& o) {
   check(l.planning_sweeps >= 0, "learner.planning_sweeps", "must be >= 0, got " + std::to_string(l.planning_sweeps));
   check(l.planning_step > 0 && l.planning_step <= 1, "learner.planning_step",
         "must be in (0, 1], got " + format_double(l.planning_step));
+  check(std::isfinite(l.horizon) && l.horizon >= 0, "learner.horizon", "must be >= 0, got " + format_double(l.horizon));
   check(std::isfinite(l.sensing_radius) && l.sensing_radius > 0, "learner.sensing_radius",
         "must be > 0 (map units), got " + format_double(l.sensing_radius));
   check(std::isfinite(l.replan_steps_per_node) && l.replan_steps_per_node >= 0, "learner.replan_steps_per_node",

@@ -195,6 +195,8 @@ const std::vector<Entry>& entries() {
             "none", RBFNAV_FIELD(learner.planning_sweeps)),
       entry("learner.planning_step", "share of the difference to its backup by which a planning backup moves V(x)", "",
             RBFNAV_FIELD(learner.planning_step)),
+      entry("learner.horizon", "if > 0, gamma = 1 - R / (horizon * the map's diagonal), set per map (0: learner.gamma)",
+            "none", RBFNAV_FIELD(learner.horizon)),
       entry("learner.graph_planning", "after each epoch, set the values from the Bellman equation on the sensed free space",
             "none", RBFNAV_FIELD(learner.graph_planning)),
       entry("learner.sensing_radius", "range of the sensor graph planning builds its graph from (map units)", "none",

@@ -168,8 +168,14 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // gamma): offers are clamped there, so the search ends even where the
   // network's frontier values are lower.
   const double floor = std::min(0.0, reward_obstacle_) / (1.0 - gamma_);
-  EvalWorkspace ws;
-  const double target_offer = reward_target_ + gamma_ * net.value(map_.target, ws);
+  // The target's value is the fixed point of the literal bootstrap there,
+  // V_T = r_p + gamma V_T: a step into it offers r_p + gamma V_T = V_T, and
+  // the target's neuron holds it, so V peaks at the target whatever the
+  // initial values were (the paper's bump puts 10 there, below what a step
+  // into it is worth: a ring of higher values would circle it).
+  const double v_target = reward_target_ / (1.0 - gamma_);
+  const double target_offer = reward_target_ + gamma_ * v_target;
+  net.set_y(structure_->layout().target_index(), v_target);
   value_.assign(n, -std::numeric_limits<double>::infinity());
   // Max-heap on value; ties by node id, so the order is deterministic.
   std::priority_queue<std::pair<double, std::int32_t>> open;

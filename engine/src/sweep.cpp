@@ -158,14 +158,23 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
     if (a.values.empty()) throw OptionError(a.key, "a grid axis needs at least one value");
     if (a.key == "seed" || a.key == "epochs") throw OptionError(a.key, "set by the sweep itself (--seeds, --epochs)");
   }
-  ExperimentOptions base = preset_options(spec.preset);
-  for (const std::string& s : spec.sets) set_parameter_assignment(base, s);
-  base.epochs = spec.epochs;
+  const auto from_preset = [&](const std::string& preset) {
+    ExperimentOptions o = preset_options(preset);
+    for (const std::string& s : spec.sets) set_parameter_assignment(o, s);
+    o.epochs = spec.epochs;
+    return o;
+  };
+  const ExperimentOptions base = from_preset(spec.preset);
   std::vector<SweepRun> runs;
   for (std::size_t c = 0; c < sweep_combinations(spec); ++c) {
     ExperimentOptions o = base;
     const auto values = sweep_combination_values(spec, c);
-    for (std::size_t k = 0; k < values.size(); ++k) set_parameter(o, spec.grid[k].key, values[k]);
+    // A `preset` axis: the combination starts from that preset (then the
+    // sweep's sets and the other axes).
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (spec.grid[k].key == "preset") o = from_preset(values[k]);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (spec.grid[k].key != "preset") set_parameter(o, spec.grid[k].key, values[k]);
     for (std::uint64_t seed = spec.first_seed;; ++seed) {
       o.seed = seed;
       validate(o);

@@ -51,6 +51,12 @@ using Trajectory = std::vector<Vec2>;
 std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
                                                                const ExperimentOptions& options);
 
+/// The options as a run on `map` uses them: with learner.horizon > 0,
+/// learner.gamma = 1 - R / (horizon * the map's diagonal). Throws
+/// OptionError (learner.horizon) if that is below 0 (a map shorter than
+/// R / horizon).
+ExperimentOptions options_for_map(ExperimentOptions options, const MapSpec& map);
+
 /// The network before learning: the structure with the initial values of
 /// options.network.init, one per neuron. The network shares `structure`.
 PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,

@@ -103,6 +103,12 @@ struct LearnerOptions {
   double reward_target = 2.5;     ///< r_p. Paper: 2.5.
   double eta = 0.1;               ///< step size, in (0, 1]. Paper: 0.1.
   double gamma = 0.9;             ///< discount per learning step, in [0, 1). Paper: 0.9.
+  /// If > 0, gamma comes from the map instead (options_for_map): 1 - R /
+  /// (horizon * the map's diagonal), so the target's pull over one diagonal
+  /// of path is about e^(-1 / horizon) of V_T, whatever the map's size
+  /// (0.99 per step fades to 4e-5 over 1000 steps, below one wall
+  /// penalty). >= 0.
+  double horizon = 0.0;
   UpdateRule update = UpdateRule::Nearest;
   BootstrapRule bootstrap = BootstrapRule::Position;
   /// TD(lambda) traces; 0 disables them (the paper has none).

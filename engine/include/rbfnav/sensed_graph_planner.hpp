@@ -11,17 +11,20 @@
 //     16 neighbours (the 8 around and the 8 a knight's move away), so that
 //     lattice paths are at most 2.7% longer than straight ones (8: 8.2%);
 //   - walls: the blocked centres it has seen;
-//   - the frontier: lattice cells next to a node (8-neighbourhood) that it has neither been
-//     in nor seen; they keep the network's value, which with optimistic
-//     initial values is a straight path's (unexplored space stays inviting).
+//   - the frontier: lattice cells next to a node (8-neighbourhood) that it
+//     has neither been in nor seen; they keep the network's value, which
+//     with optimistic initial values is a straight path's (unexplored space
+//     stays inviting).
 // After each epoch the planner solves the Bellman equation on that graph,
-//   V(a) = r(a) + max( r_p + gamma V_T        (the target within R of a, in sight),
+//   V(a) = r(a) + max( r_p + gamma V_T = V_T  (the target within R of a, in sight;
+//                                              V_T = r_p / (1 - gamma), the fixed
+//                                              point of the bootstrap there),
 //                      gamma^(|a b| / R) V(b) over a's edges and frontier b )
 // exactly, by a best-first (Dijkstra-like) search from the target and the
-// frontier (r(a) = r_n within robot.reward_radius of an obstacle, else 0),
-// and writes it into the network: y = V(a) for each node's neuron, y = 0
-// (no return, and the narrow width of y <= 0) for each wall's. Neurons of
-// unseen cells are left to the online TD updates.
+// frontier (r(a) = r_n within robot.reward_radius of an obstacle, else 0)
+// and writes it into the network: y = V(a) for each node's neuron, V_T for
+// the target's, y = 0 (no return, and the narrow width of y <= 0) for each
+// wall's. Neurons of unseen cells are left to the online TD updates.
 //
 // When: a plan costs time in proportion to the nodes (about 0.1-0.2 us each,
 // against 5-10 us per learning step), so the learner plans after an epoch

@@ -28,7 +28,9 @@
 
 namespace rbfnav {
 
-/// One axis of the parameter grid: a key and the values it takes.
+/// One axis of the parameter grid: a key and the values it takes. The key
+/// `preset` (values default, paper) makes each combination start from that
+/// preset instead of the sweep's, e.g. `--grid preset=paper,default`.
 struct SweepAxis {
   std::string key;
   std::vector<std::string> values;

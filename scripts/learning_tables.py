@@ -1,0 +1,149 @@
+#!/usr/bin/env python3
+"""Tables of issue 7's comparison from the sweep folders scripts/learning_report.sh
+writes (OUT/<map>-presets, OUT/<map>-paper+<option>, OUT/<map>-default-graph,
+OUT/env1-default-<epochs>), as Markdown on stdout.
+
+Per variant and map, over every run (seeds x targets):
+  success      greedy success rate (eval.json, 100 starts per run): mean over
+               seeds of each seed's mean over targets, and the 95% half-width
+               across seeds (Student t);
+  path ratio   path / any-angle shortest path, mean over runs with successes;
+  straight     path / straight line, the same way (env1's target);
+  reflexes     per evaluation rollout, mean over runs;
+  epochs to 95%  first epoch whose trailing 10 epochs reached the target at
+               least 95% of the time (training epochs), median over runs;
+               "never" if more than half the runs never got there;
+  steps/s      learning steps per second of training, median over runs
+               (runs shared the cores with one another).
+usage: learning_tables.py OUT
+"""
+import csv
+import json
+import math
+import os
+import statistics
+import sys
+
+T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
+       10: 2.228, 15: 2.131, 20: 2.086, 30: 2.042}
+
+
+def t95(df):
+    if df <= 0:
+        return float("nan")
+    keys = sorted(k for k in T95 if k <= df)
+    return T95[keys[-1]] if df <= 30 else 1.96
+
+
+def load_runs(sweep):
+    """Every finished run of a sweep: (parameters, seed, eval, metrics rows, seconds)."""
+    final = json.load(open(os.path.join(sweep, "final.json")))
+    params = {c["combination"]: c["parameters"] for c in final["combinations"]}
+    runs = []
+    for r in sorted(os.listdir(os.path.join(sweep, "runs"))):
+        if not r.startswith("c"):
+            continue
+        combo, seed = int(r[1:4]), int(r.split("-s")[1])
+        d = os.path.join(sweep, "runs", r)
+        ev = json.load(open(os.path.join(d, "eval.json")))
+        metrics = list(csv.DictReader(open(os.path.join(d, "metrics.csv"))))
+        seconds = sum(float(x["seconds"]) for x in csv.DictReader(open(os.path.join(d, "timing.csv"))))
+        runs.append((params[combo], seed, ev, metrics, seconds))
+    return runs
+
+
+def epochs_to_95(metrics, window=10):
+    reached = [int(m["reached"]) for m in metrics]
+    for e in range(window - 1, len(reached)):
+        if sum(reached[e - window + 1:e + 1]) >= 0.95 * window:
+            return e + 1
+    return None
+
+
+def summarize(runs):
+    by_seed = {}
+    for _, seed, ev, _, _ in runs:
+        by_seed.setdefault(seed, []).append(ev["success_rate"])
+    per_seed = [statistics.mean(v) for v in by_seed.values()]
+    mean = statistics.mean(per_seed)
+    half = t95(len(per_seed) - 1) * statistics.stdev(per_seed) / math.sqrt(len(per_seed)) if len(per_seed) > 1 else float("nan")
+    ok = [ev for _, _, ev, _, _ in runs if ev["success_rate"] > 0]
+    e95 = [epochs_to_95(m) for _, _, _, m, _ in runs]
+    reached = sorted(e for e in e95 if e is not None)
+    if len(reached) * 2 < len(e95):
+        e95_text = "never"
+    else:
+        e95_text = "%d" % statistics.median(reached + [10**9] * (len(e95) - len(reached)))
+    rates = [sum(int(x["learning_steps"]) for x in m) / s for _, _, _, m, s in runs if s > 0]
+    return {
+        "runs": len(runs),
+        "seeds": len(per_seed),
+        "success": mean,
+        "half": half,
+        "path_ratio": statistics.mean(ev["mean_path_ratio"] for ev in ok) if ok else float("nan"),
+        "straight": statistics.mean(ev["mean_straight_ratio"] for ev in ok) if ok else float("nan"),
+        "reflexes": statistics.mean(ev["mean_reflexes"] for _, _, ev, _, _ in runs),
+        "e95": e95_text,
+        "rate": statistics.median(rates) if rates else float("nan"),
+    }
+
+
+def row(label, s):
+    half = "" if math.isnan(s["half"]) else " ± %.3f" % s["half"]
+    return "| %s | %d x %d | %.3f%s | %.3f | %.3f | %.2f | %s | %s |" % (
+        label, s["seeds"], s["runs"] // max(s["seeds"], 1), s["success"], half, s["path_ratio"], s["straight"],
+        s["reflexes"], s["e95"], format(round(s["rate"]), ","))
+
+
+HEADER = ("| variant | seeds x targets | success | path ratio | path / straight | reflexes | "
+          "epochs to 95% | learning steps/s |\n|---|---|---|---|---|---|---|---|")
+
+OPTIONS = [
+    ("init", "paper + optimistic initial values"),
+    ("reachable", "paper + reachable candidates"),
+    ("gradient", "paper + gradient update"),
+    ("gamma", "paper + gamma 0.99"),
+    ("traces", "paper + replacing traces, lambda 0.9"),
+    ("graph", "paper + graph planning (lattice 0.5)"),
+    ("curriculum", "paper + reverse curriculum"),
+    ("dyna", "paper + 1 Dyna sweep per epoch"),
+]
+
+
+def main():
+    out = sys.argv[1]
+    names = set(os.listdir(out))
+    maps = [m for m in ["env1", "env2", "env3", "arena", "lak303d", "Berlin_0_256", "maze512-32-9"]
+            if m + "-presets" in names]
+    print("<!-- written by scripts/learning_report.sh (scripts/learning_tables.py): do not edit -->")
+    print("# Learning on real maps: the measured comparison\n")
+    print(__doc__.split("usage:")[0].strip() + "\n")
+    for m in maps:
+        runs = load_runs(os.path.join(out, m + "-presets"))
+        epochs = len(runs[0][3])
+        print("## %s, %d epochs\n" % (m, epochs))
+        print(HEADER)
+        by_preset = {}
+        for r in runs:
+            by_preset.setdefault(r[0].get("preset", "default"), []).append(r)
+        if "paper" in by_preset:
+            print(row("paper preset", summarize(by_preset["paper"])))
+        for key, label in OPTIONS:
+            d = os.path.join(out, "%s-paper+%s" % (m, key))
+            if os.path.isdir(d):
+                print(row(label, summarize(load_runs(d))))
+        d = os.path.join(out, m + "-default-graph")
+        if os.path.isdir(d):
+            print(row("default without graph planning (lattice 1)", summarize(load_runs(d))))
+        if "default" in by_preset:
+            print(row("**default preset**", summarize(by_preset["default"])))
+        if m == "env1":
+            for e in (100, 200):
+                d = os.path.join(out, "env1-default-%d" % e)
+                if os.path.isdir(d):
+                    print(row("default preset, %d epochs" % e, summarize(load_runs(d))))
+        print("\n![learning curves on %s](figures/learning_%s.png)\n" % (m, m))
+
+
+if __name__ == "__main__":
+    main()
