@@ -3,6 +3,7 @@
 // led out of env3's thin-walled cup by them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -64,10 +65,11 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   EXPECT_NEAR(net.y(slot(layout, {19, 15})), std::pow(g, 3.0) * offer, 1e-9);
 }
 
-TEST(SensedGraphPlanner, SetsSeenWallsToZeroAndLetsTheFrontierPull) {
+TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {
   // A wall across the middle with one gap; the robot has sensed only the
-  // left part. Blocked centres it saw become 0; an unseen cell whose value
-  // is raised pulls its seen neighbours toward it.
+  // left part. A blocked centre it saw takes the lowest planned value beside
+  // it (0 with none); an unseen cell whose value is raised pulls its seen
+  // neighbours toward it.
   const MapSpec map = parse_text_map("name wall\nbounds 0 0 30 10\ntarget 28 5\nrect 10 0 11 8\n", "wall");
   const ExperimentOptions o = planning_options();
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
@@ -81,8 +83,10 @@ TEST(SensedGraphPlanner, SetsSeenWallsToZeroAndLetsTheFrontierPull) {
   // obstacles, r = 0).
   net.set_y(slot(layout, {3, 5}), 1000.0);
   planner.plan(net);
-  EXPECT_EQ(net.y(slot(layout, {10, 5})), 0.0);
-  EXPECT_EQ(net.y(slot(layout, {11, 3})), 0.0);
+  const double beside = std::min({net.y(slot(layout, {9, 4})), net.y(slot(layout, {9, 5})), net.y(slot(layout, {9, 6}))});
+  EXPECT_GT(beside, 900.0);  // the lure's way (about 0.99^6.2 * 1000), not the straight path's 208
+  EXPECT_EQ(net.y(slot(layout, {10, 5})), beside);
+  EXPECT_EQ(net.y(slot(layout, {11, 3})), 0.0);  // no node beside it (the far side is unseen)
   EXPECT_NEAR(net.y(slot(layout, {4, 5})), o.learner.gamma * 1000.0, 1e-9);
   EXPECT_NEAR(net.y(slot(layout, {8, 5})), std::pow(o.learner.gamma, 5.0) * 1000.0, 1e-9);
   EXPECT_EQ(net.y(slot(layout, {3, 5})), 1000.0);  // unseen: left as it was

@@ -234,7 +234,7 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
         const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
         if (p == kNone) continue;
         if (state_[s] == kWall) {
-          net.set_y(static_cast<std::size_t>(p), 0.0);
+          net.set_y(static_cast<std::size_t>(p), wall_value(static_cast<std::uint32_t>(s)));
           continue;
         }
         const auto a = static_cast<std::size_t>(node_of_[s]);
@@ -256,9 +256,24 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) const {
   for (const std::uint32_t s : walls_) {
     if (state_[s] != kWall) continue;  // since stood in
     const std::int32_t p = neuron_of(s);
-    if (p != kNone) net.set_y(static_cast<std::size_t>(p), 0.0);
+    if (p != kNone) net.set_y(static_cast<std::size_t>(p), wall_value(s));
   }
   return valued;
+}
+
+double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+  double low = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 8; ++k) {
+    const int ii = i + kDi[k], jj = j + kDj[k];
+    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
+    const std::int32_t a = node_of_[static_cast<std::size_t>(jj) * l.nx + ii];
+    if (a == kNone || static_cast<std::size_t>(a) >= value_.size()) continue;
+    if (value_[static_cast<std::size_t>(a)] != -std::numeric_limits<double>::infinity())
+      low = std::min(low, value_[static_cast<std::size_t>(a)]);
+  }
+  return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
 }
 
 }  // namespace rbfnav

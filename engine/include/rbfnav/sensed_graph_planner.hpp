@@ -10,7 +10,7 @@
 //     is free, worth gamma^(length / R), length between the cells' centres;
 //     16 neighbours (the 8 around and the 8 a knight's move away), so that
 //     lattice paths are at most 2.7% longer than straight ones (8: 8.2%);
-//   - walls: the blocked centres it has seen;
+//   - walls: the blocked centres it has seen (the robot never stands there);
 //   - the frontier: lattice cells next to a node (8-neighbourhood) that it
 //     has neither been in nor seen; they keep the network's value, which
 //     with optimistic initial values is a straight path's (unexplored space
@@ -23,8 +23,11 @@
 // exactly, by a best-first (Dijkstra-like) search from the target and the
 // frontier (r(a) = r_n within robot.reward_radius of an obstacle, else 0)
 // and writes it into the network: y = V(a) for each node's neuron, V_T for
-// the target's, y = 0 (no return, and the narrow width of y <= 0) for each
-// wall's. Neurons of unseen cells are left to the online TD updates.
+// the target's, and for each wall's the lowest planned value of the nodes
+// beside it (0 if none): no longer the optimistic value that would leak
+// through the wall, and no hole either (walls at 0 dent V around every
+// small obstacle: tb3_sandbox 1.00 -> 0.10, random512 0.60 -> 0.03).
+// Neurons of unseen cells are left to the online TD updates.
 //
 // When: a plan costs time in proportion to the nodes (about 0.1-0.2 us each,
 // against 5-10 us per learning step), so the learner plans after an epoch
@@ -104,7 +107,8 @@ class SensedGraphPlanner {
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
   void mark_known(std::uint32_t slot);  // no longer frontier for its neighbours
-  std::size_t write(PrbfNetwork& net) const;  // the last plan's values, walls at 0
+  std::size_t write(PrbfNetwork& net) const;  // the last plan's values, and the walls'
+  double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
   void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) const;  // the same, near positions
 
   MapSpec map_;
