@@ -94,8 +94,12 @@ for k in sorted(b for b in kernel if b.startswith("kernel_batch32/") and b.endsw
 p()
 p("## Network operations at 10^6 neurons (`network_benchmark`)")
 p()
-p("A 999 x 999 room (`bench/bench_maps.hpp`: a wall and two discs), lattice spacing 1, the default parameters "
-  "(sigma 0.5 / 1.0, eps 1e-6: cutoff radius %.2f). Median CPU time per operation." % scaling[3]["cutoff"])
+s6 = scaling[3]
+side = (round(s6["neurons"] ** 0.5) - 1) * s6.get("lattice_spacing", 1.0)
+p("A %g x %g room (`bench/bench_maps.hpp`: a wall and two discs), lattice spacing %g, the default parameters "
+  "(sigma %g / %g, eps 1e-6: cutoff radius %.2f). Median CPU time per operation."
+  % (side, side, s6.get("lattice_spacing", 1.0), s6.get("sigma_negative", 0.5), s6.get("sigma_positive", 1.0),
+     s6["cutoff"]))
 p()
 p("| operation | time | note |")
 p("|---|---|---|")
@@ -153,24 +157,30 @@ p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
 p()
 p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core. Learning steps per second over "
   "whole epochs from random starts: in the room with obstacles, and in the open room (no obstacles: the same "
-  "work per step at every size). Median of 3 rounds of 1 s.")
+  "work per step at every size), both with the default preset's graph planning (a cost per epoch, growing "
+  "with the space the robot has sensed); and the online learning step alone (graph planning off, room with "
+  "obstacles). Median of 3 rounds of 1 s.")
 p()
 p("Greedy searches here test every candidate for reachability (no clearance bound), unlike the learner's.")
 p()
 p("| neurons | build: lattice / KD-tree | V(x), random points | greedy search: per candidate / shared / cached | "
-  "learning steps/s (obstacles) | learning steps/s (open) | shared bytes / neuron | run bytes / neuron | peak RSS |")
-p("|---|---|---|---|---|---|---|---|---|")
+  "learning steps/s (obstacles) | learning steps/s (open) | online step alone (obstacles) | shared bytes / neuron | "
+  "run bytes / neuron | peak RSS |")
+p("|---|---|---|---|---|---|---|---|---|---|")
 for s in scaling:
     n = s["neurons"]
     p(f"| {n:,} | {s['build_s_lattice'] * 1e3:.1f} ms / {s['build_s_kdtree'] * 1e3:.0f} ms | "
       f"{s['ns_per_value'] / 1e3:.2f} us | {s['ns_per_search_per_candidate'] / 1e3:.1f} / "
       f"{s['ns_per_search_shared'] / 1e3:.1f} / {s['ns_per_search_cached'] / 1e3:.1f} us | "
       f"{s['learning_steps_per_s']:,.0f} | {s['learning_steps_per_s_open']:,.0f} | "
+      f"{s['learning_steps_per_s_online']:,.0f} | "
       f"{s['structure_bytes_lattice'] / n:.1f} | {s['run_state_bytes'] / n:.1f} | {s['peak_rss_mib']:.0f} MiB |")
 first, last = scaling[0], scaling[-1]
 p()
 p(f"Open room, 10^7 against 10^3 neurons: {first['learning_steps_per_s_open'] / last['learning_steps_per_s_open']:.2f}x "
-  f"the cost per learning step (target: within 1.5x). With the KD-tree the shared part is "
+  f"the cost per learning step with graph planning, "
+  f"{first['learning_steps_per_s_online'] / last['learning_steps_per_s_online']:.2f}x for the online step alone in the room with obstacles "
+  f"(target: within 1.5x). With the KD-tree the shared part is "
   f"{last['structure_bytes_kdtree'] / last['neurons']:.1f} bytes / neuron.")
 p()
 p("## Memory: runs sharing one structure")

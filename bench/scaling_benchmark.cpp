@@ -121,6 +121,9 @@ int main(int argc, char** argv) {
   const auto structure = make_network_structure(map, o);
   j["neurons"] = structure->layout().size();
   j["cutoff"] = structure->cutoff();
+  j["lattice_spacing"] = o.network.lattice_spacing;
+  j["sigma_negative"] = o.network.sigma_negative;
+  j["sigma_positive"] = o.network.sigma_negative * o.network.positive_width_ratio;
 
   PrbfNetwork net = make_initial_network(structure, map, o);
   j["run_state_bytes"] = net.memory_bytes();
@@ -153,11 +156,12 @@ int main(int argc, char** argv) {
 
   // Learning: whole epochs from random starts until the budget is spent, in
   // the room with obstacles and in the open room (where every step does the
-  // same work at every size); the median of 3 rounds each.
+  // same work at every size), and with obstacles without graph planning;
+  // the median of 3 rounds each.
   const auto learning_rate = [&](const MapSpec& m, std::shared_ptr<const NetworkStructure> st,
-                                 const char* key) {
+                                 const char* key, const ExperimentOptions& lo) {
     std::vector<double> rates;
-    Learner learner(m, st, o);
+    Learner learner(m, st, lo);
     long total = 0;
     for (int round = 0; round < 3; ++round) {
       long steps = 0;
@@ -171,9 +175,14 @@ int main(int argc, char** argv) {
     j[key] = rates[1];
     j[std::string(key) + "_steps"] = total;
   };
-  learning_rate(map, structure, "learning_steps_per_s");
+  learning_rate(map, structure, "learning_steps_per_s", o);
   const MapSpec open = bench::room_map(neurons, o.network.lattice_spacing, false);
-  learning_rate(open, make_network_structure(open, o), "learning_steps_per_s_open");
+  learning_rate(open, make_network_structure(open, o), "learning_steps_per_s_open", o);
+  // The online learning step alone: graph planning (a per-epoch cost that
+  // grows with the space the robot has sensed) off.
+  ExperimentOptions online = o;
+  online.learner.graph_planning = false;
+  learning_rate(map, structure, "learning_steps_per_s_online", online);
   j["peak_rss_mib"] = peak_rss_mib();
   j["sink"] = sink != 0;
   std::printf("%s\n", j.dump().c_str());
