@@ -175,8 +175,14 @@ std::vector<std::string> write_sweep_figures(const std::string& sweep_dir, const
   const std::string spec_path = (fs::path(sweep_dir) / "sweep.json").string();
   const SweepSpec spec = parse_sweep_spec(read_file(spec_path), spec_path);
   const std::string map = fs::path(spec.map).stem().string();
+  std::string presets = "preset " + spec.preset;
+  for (const SweepAxis& a : spec.grid) {  // a preset axis: the combinations' own presets
+    if (a.key != "preset") continue;
+    presets = "presets";
+    for (std::size_t k = 0; k < a.values.size(); ++k) presets += (k ? ", " : " ") + a.values[k];
+  }
   return write_learning_curves(series,
-                               "sweep on " + map + ", preset " + spec.preset + ", seeds " +
+                               "sweep on " + map + ", " + presets + ", seeds " +
                                    std::to_string(spec.first_seed) + "-" + std::to_string(spec.last_seed) +
                                    ": learning curves (mean across seeds, 95% band)",
                                (fs::path(dir) / "learning_curves").string());
