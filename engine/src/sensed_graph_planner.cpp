@@ -46,6 +46,13 @@ std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   return static_cast<std::int64_t>(v) * l.nx + static_cast<std::int64_t>(u);
 }
 
+std::int64_t SensedGraphPlanner::neighbour(std::uint32_t slot, int k) const {
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx) + kDi[k], j = static_cast<int>(slot / l.nx) + kDj[k];
+  if (i < 0 || j < 0 || i >= static_cast<int>(l.nx) || j >= static_cast<int>(l.ny)) return -1;
+  return static_cast<std::int64_t>(j) * l.nx + i;
+}
+
 std::int32_t SensedGraphPlanner::neuron_of(std::uint32_t slot) const {
   const std::uint32_t* rank = structure_->layout().slot_rank();
   if (!rank) return static_cast<std::int32_t>(slot);
@@ -54,7 +61,6 @@ std::int32_t SensedGraphPlanner::neuron_of(std::uint32_t slot) const {
 
 void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
   const World& world = *map_.world;
-  const Lattice& l = structure_->layout().lattice();
   const auto id = static_cast<std::int32_t>(node_pos_.size());
   state_[slot] = kNode;
   node_of_[slot] = id;
@@ -64,19 +70,16 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
   node_sees_target_.push_back(distance(p, map_.target) <= target_reach_ && world.segment_free(p, map_.target));
   node_edges_.push_back(0);
   node_frontier_.push_back(0);
-  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
   for (int k = 0; k < 8; ++k) {
-    const int ii = i + kDi[k], jj = j + kDj[k];
-    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
-    const std::size_t s = static_cast<std::size_t>(jj) * l.nx + ii;
-    if (state_[s] == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
+    const std::int64_t s = neighbour(slot, k);
+    if (s >= 0 && state_[static_cast<std::size_t>(s)] == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
       node_frontier_.back() |= static_cast<std::uint8_t>(1u << k);
   }
   mark_known(slot);
   for (int k = 0; k < 16; ++k) {
-    const int ii = i + kDi[k], jj = j + kDj[k];
-    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
-    const std::int32_t other = node_of_[static_cast<std::size_t>(jj) * l.nx + ii];
+    const std::int64_t s = neighbour(slot, k);
+    if (s < 0) continue;
+    const std::int32_t other = node_of_[static_cast<std::size_t>(s)];
     if (other == kNone || !world.segment_free(p, node_pos_[static_cast<std::size_t>(other)])) continue;
     node_edges_[static_cast<std::size_t>(id)] |= static_cast<std::uint16_t>(1u << k);
     node_edges_[static_cast<std::size_t>(other)] |= static_cast<std::uint16_t>(1u << kOpposite[k]);
@@ -84,12 +87,10 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
 }
 
 void SensedGraphPlanner::mark_known(std::uint32_t slot) {
-  const Lattice& l = structure_->layout().lattice();
-  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
   for (int k = 0; k < 8; ++k) {  // the node in direction k sees this slot in direction opposite k
-    const int ii = i + kDi[k], jj = j + kDj[k];
-    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
-    const std::int32_t other = node_of_[static_cast<std::size_t>(jj) * l.nx + ii];
+    const std::int64_t s = neighbour(slot, k);
+    if (s < 0) continue;
+    const std::int32_t other = node_of_[static_cast<std::size_t>(s)];
     if (other != kNone) node_frontier_[static_cast<std::size_t>(other)] &= static_cast<std::uint8_t>(~(1u << kOpposite[k]));
   }
 }
@@ -262,13 +263,11 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) const {
 }
 
 double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
-  const Lattice& l = structure_->layout().lattice();
-  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
   double low = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 8; ++k) {
-    const int ii = i + kDi[k], jj = j + kDj[k];
-    if (ii < 0 || jj < 0 || ii >= static_cast<int>(l.nx) || jj >= static_cast<int>(l.ny)) continue;
-    const std::int32_t a = node_of_[static_cast<std::size_t>(jj) * l.nx + ii];
+    const std::int64_t s = neighbour(slot, k);
+    if (s < 0) continue;
+    const std::int32_t a = node_of_[static_cast<std::size_t>(s)];
     if (a == kNone || static_cast<std::size_t>(a) >= value_.size()) continue;
     if (value_[static_cast<std::size_t>(a)] != -std::numeric_limits<double>::infinity())
       low = std::min(low, value_[static_cast<std::size_t>(a)]);

@@ -104,6 +104,7 @@ class SensedGraphPlanner {
 
   std::int64_t slot_of(Vec2 p) const;  // lattice cell of p, or -1 outside
   std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
+  std::int64_t neighbour(std::uint32_t slot, int k) const;  // the slot in direction k, or -1 off the lattice
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
   void mark_known(std::uint32_t slot);  // no longer frontier for its neighbours
