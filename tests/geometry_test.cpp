@@ -90,5 +90,46 @@ TEST(Geometry, SampleFreeRespectsConstraints) {
   EXPECT_THROW(w.sample_free(rng, 20.0, {0, 0}, 0.0, 100), std::runtime_error);
 }
 
+// The world culls obstacles by their bounding boxes; its answers must be the
+// exact per-obstacle tests', also for queries that graze a box or touch an
+// obstacle's edge.
+TEST(Geometry, BoundingBoxCullingKeepsTheExactAnswers) {
+  const std::vector<Obstacle> obstacles = {
+      RectObstacle{{{1, 1}, {3, 2}}},
+      CircleObstacle{{6, 6}, 1.5},
+      PolygonObstacle{{{7, 1}, {9, 1}, {9, 4}, {8, 2}, {7, 4}}},  // non-convex
+      RectObstacle{{{2, 6}, {2.5, 9}}},
+  };
+  const VectorWorld w({{0, 0}, {10, 10}}, obstacles);
+  Rng rng(7);
+  int blocked = 0, cut = 0;
+  for (int t = 0; t < 20000; ++t) {
+    // Half the points on a lattice of 0.5 (they land on box edges and corners).
+    const bool snap = t % 2 == 0;
+    auto point = [&] {
+      Vec2 p{rng.uniform(0, 10), rng.uniform(0, 10)};
+      if (snap) p = {std::round(2 * p.x) / 2, std::round(2 * p.y) / 2};
+      return p;
+    };
+    const Vec2 a = point(), b = t % 4 < 2 ? a + Vec2{rng.uniform(-2, 2), rng.uniform(-2, 2)} : point();
+    bool in = false, meets = false;
+    double d = std::min({a.x, 10 - a.x, a.y, 10 - a.y});
+    for (const Obstacle& o : obstacles) {
+      in = in || obstacle_contains(o, a);
+      meets = meets || obstacle_meets_segment(o, a, b);
+      d = std::min(d, obstacle_distance(o, a));
+    }
+    const bool inside = w.bounds().contains(a) && w.bounds().contains(b);
+    ASSERT_EQ(w.blocked(a), in) << a.x << ' ' << a.y;
+    ASSERT_EQ(w.segment_free(a, b), inside && !meets) << a.x << ' ' << a.y << " -> " << b.x << ' ' << b.y;
+    ASSERT_EQ(w.clearance(a), std::max(0.0, d)) << a.x << ' ' << a.y;
+    blocked += in;
+    cut += inside && meets;
+  }
+  // Both answers occur often enough for the comparison to mean something.
+  EXPECT_GT(blocked, 1000);
+  EXPECT_GT(cut, 3000);
+}
+
 }  // namespace
 }  // namespace rbfnav

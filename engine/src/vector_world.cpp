@@ -1,6 +1,8 @@
 #include "rbfnav/vector_world.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 
 namespace rbfnav {
@@ -32,8 +34,21 @@ double polygon_edge_distance(const std::vector<Vec2>& v, Vec2 p) {
   return d;
 }
 
-std::vector<Vec2> box_corners(const Box& b) {
-  return {b.lo, {b.hi.x, b.lo.y}, b.hi, {b.lo.x, b.hi.y}};
+std::array<Vec2, 4> box_corners(const Box& b) {
+  return {b.lo, Vec2{b.hi.x, b.lo.y}, b.hi, Vec2{b.lo.x, b.hi.y}};
+}
+
+// Distance from p to the box (0 inside): a lower bound on the distance to
+// anything inside it.
+double box_distance(const Box& b, Vec2 p) {
+  const double dx = std::max({b.lo.x - p.x, 0.0, p.x - b.hi.x});
+  const double dy = std::max({b.lo.y - p.y, 0.0, p.y - b.hi.y});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+// True if the boxes are apart (no common point).
+bool boxes_apart(const Box& a, const Box& b) {
+  return a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y;
 }
 
 }  // namespace
@@ -51,11 +66,7 @@ bool obstacle_contains(const Obstacle& o, Vec2 p) {
 double obstacle_distance(const Obstacle& o, Vec2 p) {
   return std::visit(
       Overloaded{
-          [&](const RectObstacle& r) {
-            const double dx = std::max({r.box.lo.x - p.x, 0.0, p.x - r.box.hi.x});
-            const double dy = std::max({r.box.lo.y - p.y, 0.0, p.y - r.box.hi.y});
-            return std::sqrt(dx * dx + dy * dy);
-          },
+          [&](const RectObstacle& r) { return box_distance(r.box, p); },
           [&](const CircleObstacle& c) { return std::max(0.0, distance(p, c.centre) - c.radius); },
           [&](const PolygonObstacle& g) {
             return polygon_contains(g.vertices, p) ? 0.0 : polygon_edge_distance(g.vertices, p);
@@ -86,27 +97,58 @@ bool obstacle_meets_segment(const Obstacle& o, Vec2 a, Vec2 b) {
       o);
 }
 
+Box obstacle_bounding_box(const Obstacle& o) {
+  return std::visit(
+      Overloaded{
+          [](const RectObstacle& r) { return r.box; },
+          [](const CircleObstacle& c) {
+            return Box{c.centre - Vec2{c.radius, c.radius}, c.centre + Vec2{c.radius, c.radius}};
+          },
+          [](const PolygonObstacle& g) {
+            Box b{g.vertices.front(), g.vertices.front()};
+            for (const Vec2& v : g.vertices) {
+              b.lo = {std::min(b.lo.x, v.x), std::min(b.lo.y, v.y)};
+              b.hi = {std::max(b.hi.x, v.x), std::max(b.hi.y, v.y)};
+            }
+            return b;
+          },
+      },
+      o);
+}
+
 VectorWorld::VectorWorld(Box bounds, std::vector<Obstacle> obstacles)
-    : bounds_(bounds), obstacles_(std::move(obstacles)) {}
+    : bounds_(bounds), obstacles_(std::move(obstacles)) {
+  boxes_.reserve(obstacles_.size());
+  // Padded, so that rounding at a box's edge never culls a touching query.
+  const Vec2 pad{1e-9, 1e-9};
+  for (const Obstacle& o : obstacles_) {
+    const Box b = obstacle_bounding_box(o);
+    boxes_.push_back({b.lo - pad, b.hi + pad});
+  }
+}
 
 bool VectorWorld::blocked(Vec2 p) const {
   if (!bounds_.contains(p)) return true;
-  return std::any_of(obstacles_.begin(), obstacles_.end(),
-                     [&](const Obstacle& o) { return obstacle_contains(o, p); });
+  for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    if (boxes_[i].contains(p) && obstacle_contains(obstacles_[i], p)) return true;
+  return false;
 }
 
 bool VectorWorld::segment_free(Vec2 a, Vec2 b) const {
   // The bounds are convex: both ends inside means the whole segment is.
   if (!bounds_.contains(a) || !bounds_.contains(b)) return false;
-  return std::none_of(obstacles_.begin(), obstacles_.end(),
-                      [&](const Obstacle& o) { return obstacle_meets_segment(o, a, b); });
+  const Box span{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+  for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    if (!boxes_apart(span, boxes_[i]) && obstacle_meets_segment(obstacles_[i], a, b)) return false;
+  return true;
 }
 
 double VectorWorld::clearance(Vec2 p) const {
   if (!bounds_.contains(p)) return 0.0;
   double d = std::min({p.x - bounds_.lo.x, bounds_.hi.x - p.x, p.y - bounds_.lo.y,
                        bounds_.hi.y - p.y});
-  for (const Obstacle& o : obstacles_) d = std::min(d, obstacle_distance(o, p));
+  for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    if (box_distance(boxes_[i], p) < d) d = std::min(d, obstacle_distance(obstacles_[i], p));
   return d;
 }
 

@@ -88,15 +88,15 @@ class SensedGraphPlanner {
 
   /// The positions sensed from, in order: with the options, the planner's
   /// whole state (checkpoints save it).
-  const std::vector<Vec2>& memory() const { return memory_; }
+  const std::vector<Vec2>& memory() const { return g_.memory; }
   /// Rebuilds the planner from a checkpoint's memory and clock, as sense()
   /// and sense_and_plan() built them.
   void restore(const std::vector<Vec2>& memory, const Clock& clock);
 
-  std::size_t nodes() const { return node_pos_.size(); }
+  std::size_t nodes() const { return g_.node_pos.size(); }
   /// Cells sensed: nodes plus walls.
-  std::size_t sensed() const { return node_pos_.size() + walls_.size(); }
-  std::size_t walls() const { return walls_.size(); }
+  std::size_t sensed() const { return g_.node_pos.size() + g_.walls.size(); }
+  std::size_t walls() const { return g_.walls.size(); }
 
  private:
   static constexpr std::int32_t kNone = -1;
@@ -110,7 +110,7 @@ class SensedGraphPlanner {
   void mark_known(std::uint32_t slot);  // no longer frontier for its neighbours
   std::size_t write(PrbfNetwork& net) const;  // the last plan's values, and the walls'
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
-  void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) const;  // the same, near positions
+  void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);  // the same, near positions
 
   MapSpec map_;
   std::shared_ptr<const NetworkStructure> structure_;
@@ -125,19 +125,29 @@ class SensedGraphPlanner {
   Clock clock_;
   double edge_factor_[16];  // gamma^(length / R) per direction
 
-  std::vector<std::uint8_t> state_;      // per lattice slot
-  std::vector<std::int32_t> node_of_;    // per lattice slot: node id or kNone
-  std::vector<std::uint8_t> visited_;    // per lattice slot: sensed from
-  std::vector<Vec2> memory_;
-  // Per node:
-  std::vector<Vec2> node_pos_;
-  std::vector<std::uint32_t> node_slot_;
-  std::vector<float> node_reward_;
-  std::vector<std::uint8_t> node_sees_target_;
-  std::vector<std::uint16_t> node_edges_;  // bit k: an edge in direction k
-  std::vector<std::uint8_t> node_frontier_;  // bit k < 8: the neighbour in direction k is unknown
-  std::vector<std::uint32_t> walls_;     // wall slots
-  std::vector<double> value_;            // plan(): per node
+  // What the robot has sensed, and the last plan: everything restore()
+  // rebuilds, reset at once by assigning a fresh Graph.
+  struct Graph {
+    explicit Graph(std::size_t slots = 0) : state(slots, kUnknown), node_of(slots, kNone), visited(slots, 0) {}
+    std::vector<std::uint8_t> state;      // per lattice slot
+    std::vector<std::int32_t> node_of;    // per lattice slot: node id or kNone
+    std::vector<std::uint8_t> visited;    // per lattice slot: sensed from
+    std::vector<Vec2> memory;
+    // Per node:
+    std::vector<Vec2> node_pos;
+    std::vector<std::uint32_t> node_slot;
+    std::vector<float> node_reward;
+    std::vector<std::uint8_t> node_sees_target;
+    std::vector<std::uint16_t> node_edges;     // bit k: an edge in direction k
+    std::vector<std::uint8_t> node_frontier;   // bit k < 8: the neighbour in direction k is unknown
+    std::vector<std::uint32_t> walls;          // wall slots
+    std::vector<double> value;                 // plan(): per node
+  };
+  Graph g_;
+  // write_near() scratch: the slots it has written this call (one byte per
+  // slot, cleared through the list), so overlapping windows cost once.
+  std::vector<std::uint8_t> written_;
+  std::vector<std::uint32_t> written_list_;
 };
 
 }  // namespace rbfnav

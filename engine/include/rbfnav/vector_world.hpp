@@ -1,7 +1,10 @@
 // A world of vector obstacles: axis-aligned rectangles, circles and simple
 // polygons (convex or not). Queries are linear in the number of obstacles,
 // which suits the hand-drawn maps (tens of obstacles); grid maps have their
-// own World.
+// own World. Each obstacle's bounding box is kept beside it, and a query
+// skips the obstacles whose box cannot matter (a segment's box apart from
+// it, a point outside it, a box farther than the clearance found so far):
+// the same answers, most of the exact tests saved.
 //
 // Thread safety: immutable after construction; const queries are safe concurrently.
 #pragma once
@@ -46,7 +49,11 @@ class VectorWorld final : public World {
  private:
   Box bounds_;
   std::vector<Obstacle> obstacles_;
+  std::vector<Box> boxes_;  // obstacles_[i] lies inside boxes_[i]
 };
+
+/// The smallest axis-aligned box holding the obstacle.
+Box obstacle_bounding_box(const Obstacle& o);
 
 /// True if p lies inside or on the obstacle.
 bool obstacle_contains(const Obstacle& o, Vec2 p);
