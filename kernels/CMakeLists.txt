@@ -2,7 +2,9 @@ find_package(hwy REQUIRED)
 
 add_library(rbfnav_kernels STATIC
   src/gaussian_sums_scalar.cpp
-  src/gaussian_sums_simd.cpp)
+  src/gaussian_sums_simd.cpp
+  src/lattice_gaussian_sums_scalar.cpp
+  src/lattice_gaussian_sums_simd.cpp)
 add_library(rbfnav::kernels ALIAS rbfnav_kernels)
 target_include_directories(rbfnav_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

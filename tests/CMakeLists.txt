@@ -16,6 +16,7 @@ function(rbfnav_add_test name)
 endfunction()
 
 rbfnav_add_test(gaussian_sums)
+rbfnav_add_test(lattice_gaussian_sums)
 rbfnav_add_test(geometry)
 rbfnav_add_test(text_format)
 rbfnav_add_test(text_map)

@@ -72,6 +72,9 @@ TEST(CandidateSearch, FastPathsChooseAsPerCandidate) {
         }
       }
       EXPECT_GT(compared, 300);
+      // The shared gathers came as lattice rows: the lattice kernel ran.
+      EXPECT_GT(wb.search.lattice_count, 100u);
+      EXPECT_LE(wb.search.size() - wb.search.lattice_count, 1u);  // and the target neuron, if near
       EXPECT_LE(near_ties, 2 * compared / 50) << name << " " << preset;
     }
   }

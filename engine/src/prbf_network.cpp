@@ -96,6 +96,40 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
     k += s.count;
   }
   nb.version = version_;
+  // Lattice rows: the lattice index of a complete layout gives one span per
+  // row segment (then the target's).
+  nb.row.clear();
+  nb.col.clear();
+  nb.len.clear();
+  nb.lattice_count = 0;
+  nb.columns = 0;
+  const NeuronLayout& layout = structure_->layout();
+  if (structure_->index_kind() != IndexKind::Lattice || !layout.complete()) return;
+  const Lattice& l = layout.lattice();
+  const double bi = std::round((origin.x - l.origin.x) / l.spacing), bj = std::round((origin.y - l.origin.y) / l.spacing);
+  nb.lattice_base = {l.origin.x + bi * l.spacing, l.origin.y + bj * l.spacing};
+  const auto ib = static_cast<std::int64_t>(bi), jb = static_cast<std::int64_t>(bj);
+  std::int64_t c0 = 0, c1 = 0;
+  bool off_lattice_seen = false;
+  for (const IndexSpan& s : ws.spans) {
+    if (s.first >= layout.lattice_size()) {  // the target
+      off_lattice_seen = true;
+      continue;
+    }
+    if (off_lattice_seen) {  // the rows must come first: else no row form
+      nb.row.clear(), nb.col.clear(), nb.len.clear();
+      nb.lattice_count = 0;
+      return;
+    }
+    const std::int64_t j = s.first / l.nx, i = s.first % l.nx;
+    nb.row.push_back(static_cast<std::int32_t>(j - jb));
+    nb.col.push_back(static_cast<std::int32_t>(i - ib));
+    nb.len.push_back(s.count);
+    c0 = nb.lattice_count == 0 ? i - ib : std::min(c0, i - ib);
+    c1 = nb.lattice_count == 0 ? i - ib + s.count : std::max(c1, i - ib + static_cast<std::int64_t>(s.count));
+    nb.lattice_count += s.count;
+  }
+  nb.columns = static_cast<std::size_t>(c1 - c0);
 }
 
 void PrbfNetwork::refresh(Neighbourhood& nb) const {

@@ -10,6 +10,8 @@
 
 #include <hwy/highway.h>
 
+#include "exp2_f32-inl.h"
+
 #include <algorithm>
 #include <cstring>
 
@@ -23,38 +25,18 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<float>;
 using V = hn::Vec<D>;
 
-// exp(e) for e in [kMinExponent, 0] as 2^t, t = e log2(e): t = n + f with n
-// the nearest integer and |f| <= 1/2; 2^f by a degree-6 polynomial fitted
-// (Remez, relative error, constant term 1) on [-1/2, 1/2]: 3.9e-9 relative,
-// so rounding dominates (about 1 ulp); 2^n goes into the exponent bits. The
-// rounding of t adds |e| 2^-24 relative, within the header's bound.
-// Exponents below kMinExponent give g < 4.5e-38: flushed to 0, which also
-// keeps denormals (slow on x86) out of the arithmetic.
+// Exponents (of e) below kMinExponent give g < 4.5e-38: flushed to 0
+// (exp2_f32-inl.h). The rounding of t = e log2(e) adds |e| 2^-24 relative,
+// within the header's bound.
 constexpr float kMinExponent = -86.0f;
-
-HWY_INLINE V Exp2Poly(D d, V f) {
-  V p = hn::Set(d, 1.5469731973e-04f);
-  p = hn::MulAdd(p, f, hn::Set(d, 1.3410000966e-03f));
-  p = hn::MulAdd(p, f, hn::Set(d, 9.6180307825e-03f));
-  p = hn::MulAdd(p, f, hn::Set(d, 5.5502973142e-02f));
-  p = hn::MulAdd(p, f, hn::Set(d, 2.4022651084e-01f));
-  p = hn::MulAdd(p, f, hn::Set(d, 6.9314722540e-01f));
-  return hn::MulAdd(p, f, hn::Set(d, 1.0f));
-}
 
 // g for one vector of neighbours.
 HWY_INLINE V Terms(D d, V qx, V qy, V cx, V cy, V w) {
-  const hn::RebindToSigned<D> di;
   const V dx = hn::Sub(qx, cx);
   const V dy = hn::Sub(qy, cy);
-  const V lo = hn::Set(d, kMinExponent * 1.44269504089f);
-  // t = -w d^2 log2(e), clamped so that the bit arithmetic stays valid.
-  const V t_raw = hn::Mul(hn::Mul(w, hn::MulAdd(dx, dx, hn::Mul(dy, dy))), hn::Set(d, -1.44269504089f));
-  const V t = hn::Max(t_raw, lo);
-  const V n = hn::Round(t);
-  const V p = Exp2Poly(d, hn::Sub(t, n));
-  const auto bits = hn::Add(hn::BitCast(di, p), hn::ShiftLeft<23>(hn::ConvertTo(di, n)));
-  return hn::IfThenElseZero(hn::Gt(t_raw, lo), hn::BitCast(d, bits));
+  // t = -w d^2 log2(e).
+  const V t_raw = hn::Mul(hn::Mul(w, hn::MulAdd(dx, dx, hn::Mul(dy, dy))), hn::Set(d, -kLog2e));
+  return Exp2AboveFloor(d, t_raw, kMinExponent * kLog2e);
 }
 
 // The last n % Lanes neighbours, copied into zero-padded buffers (no loads

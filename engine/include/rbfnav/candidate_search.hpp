@@ -5,9 +5,14 @@
 // How V is evaluated there (SearchOptions):
 //  - per candidate: K truncated evaluations, K spatial queries;
 //  - shared gather (default): one query of radius R + cutoff (+ margin)
-//    around the robot finds every neuron any candidate needs; the batched
+//    around the robot finds every neuron any candidate needs; a batched
 //    float kernel evaluates all K against that one set. A superset of each
-//    candidate's cutoff ball, so the truncation bound still holds.
+//    candidate's cutoff ball, so the truncation bound still holds. From the
+//    lattice index of a complete layout the gather comes as lattice rows,
+//    and the lattice kernel (lattice_gaussian_sums.hpp: one exponential per
+//    column and row, not per neuron; 2.7x the general kernel on the default
+//    gather) sums them; the target neuron, off the lattice, goes through the
+//    general kernel. Otherwise (KD-tree, pruned layouts) the general one.
 //  - cache: the gathered set is kept in the EvalWorkspace and reused while
 //    |robot - its origin| <= margin (then it still covers every candidate's
 //    ball); y and w are recopied when the network changed since.

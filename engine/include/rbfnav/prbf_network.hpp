@@ -87,6 +87,17 @@ struct Neighbourhood {
   std::vector<std::uint32_t> index;   ///< neuron indices
   /// Copies: cx, cy in map units relative to origin, w per map unit^2.
   std::vector<float> cx, cy, w, y;    ///< SoA, index.size() each
+  /// The same neurons as lattice rows, where the gather came from the
+  /// lattice index of a complete layout (else lattice_count = 0): the first
+  /// lattice_count entries above are rows row[r], from column col[r], len[r]
+  /// long, in lattice cells relative to the lattice point lattice_base (map
+  /// units); columns: the span of columns they cover. The rest (the target
+  /// neuron) are off the lattice. Read by lattice_gaussian_sums.hpp's kernel.
+  std::vector<std::int32_t> row, col;
+  std::vector<std::uint32_t> len;
+  Vec2 lattice_base;
+  std::size_t lattice_count = 0;
+  std::size_t columns = 0;
   std::size_t size() const { return index.size(); }
 };
 
@@ -103,6 +114,8 @@ struct EvalWorkspace {
   Neighbourhood search;        ///< CandidateSearch: the shared gather, kept as a cache
   std::vector<float> qx, qy;   ///< CandidateSearch: admissible candidates, local coordinates
   std::vector<double> num, den;
+  std::vector<double> extra_num, extra_den;  ///< CandidateSearch: the off-lattice neurons' part
+  std::vector<float> lattice_scratch;        ///< CandidateSearch: the lattice kernel's scratch
   std::vector<int> candidate;
 };
 

@@ -1,0 +1,177 @@
+// The lattice Gaussian sums in SIMD, one query per lane, compiled once per
+// Highway target and dispatched at run time (lattice_gaussian_sums.hpp
+// states the layout and the accuracy).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "lattice_gaussian_sums_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include "exp2_f32-inl.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "rbfnav/kernels/lattice_gaussian_sums.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace rbfnav::kernels {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using D = hn::ScalableTag<float>;
+using V = hn::Vec<D>;
+
+// A factor exp(-w d^2) below exp(-43) is dropped: two factors above it
+// multiply to a normal float (>= 4.5e-38).
+constexpr float kMinFactorExponent = -43.0f;
+
+HWY_INLINE V Factor(D d, V delta, V minus_w_log2e) {
+  return Exp2AboveFloor(d, hn::Mul(hn::Mul(delta, delta), minus_w_log2e), kMinFactorExponent * kLog2e);
+}
+
+// sum_i y[i] ex[i], sum_i ex[i] over a row whose values all take one width
+// (ex: that width's column factors from the row's first column, L apart):
+// four accumulator pairs, so the adds overlap instead of waiting on each
+// other.
+HWY_INLINE void RowSums(D d, const float* HWY_RESTRICT yr, std::uint32_t nr, const float* HWY_RESTRICT ex,
+                        std::size_t L, V& s, V& dsum) {
+  V s0 = hn::Zero(d), s1 = hn::Zero(d), s2 = hn::Zero(d), s3 = hn::Zero(d);
+  V d0 = hn::Zero(d), d1 = hn::Zero(d), d2 = hn::Zero(d), d3 = hn::Zero(d);
+  std::uint32_t i = 0;
+  for (; i + 4 <= nr; i += 4) {
+    const V e0 = hn::LoadU(d, ex + i * L), e1 = hn::LoadU(d, ex + (i + 1) * L);
+    const V e2 = hn::LoadU(d, ex + (i + 2) * L), e3 = hn::LoadU(d, ex + (i + 3) * L);
+    s0 = hn::MulAdd(hn::Set(d, yr[i]), e0, s0);
+    s1 = hn::MulAdd(hn::Set(d, yr[i + 1]), e1, s1);
+    s2 = hn::MulAdd(hn::Set(d, yr[i + 2]), e2, s2);
+    s3 = hn::MulAdd(hn::Set(d, yr[i + 3]), e3, s3);
+    d0 = hn::Add(d0, e0);
+    d1 = hn::Add(d1, e1);
+    d2 = hn::Add(d2, e2);
+    d3 = hn::Add(d3, e3);
+  }
+  for (; i < nr; ++i) {
+    const V e = hn::LoadU(d, ex + i * L);
+    s0 = hn::MulAdd(hn::Set(d, yr[i]), e, s0);
+    d0 = hn::Add(d0, e);
+  }
+  s = hn::Add(hn::Add(s0, s1), hn::Add(s2, s3));
+  dsum = hn::Add(hn::Add(d0, d1), hn::Add(d2, d3));
+}
+
+void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* HWY_RESTRICT qy, float h,
+                     std::size_t rows, const std::int32_t* HWY_RESTRICT row,
+                     const std::int32_t* HWY_RESTRICT col, const std::uint32_t* HWY_RESTRICT len,
+                     const float* HWY_RESTRICT y, float w_pos, float w_neg, double* HWY_RESTRICT num,
+                     double* HWY_RESTRICT den, float* HWY_RESTRICT scratch) {
+  const D d;
+  const std::size_t L = hn::Lanes(d);
+  // The columns the rows cover, and whether any value takes each width.
+  std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
+  std::size_t n = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    if (len[r] == 0) continue;
+    c0 = std::min(c0, col[r]);
+    c1 = std::max(c1, col[r] + static_cast<std::int32_t>(len[r]));
+    n += len[r];
+  }
+  bool any_pos = false, any_neg = false;
+  for (std::size_t i = 0; i < n; ++i) (y[i] > 0.0f ? any_pos : any_neg) = true;
+  const std::size_t columns = n > 0 ? static_cast<std::size_t>(c1 - c0) : 0;
+  float* HWY_RESTRICT ex_pos = scratch;                // columns x L
+  float* HWY_RESTRICT ex_neg = scratch + columns * L;  // columns x L
+  const V mp = hn::Set(d, -w_pos * kLog2e), mn = hn::Set(d, -w_neg * kLog2e);
+  HWY_ALIGN float bx[HWY_MAX_BYTES / sizeof(float)];
+  HWY_ALIGN float by[HWY_MAX_BYTES / sizeof(float)];
+  HWY_ALIGN float bn[HWY_MAX_BYTES / sizeof(float)];
+  HWY_ALIGN float bd[HWY_MAX_BYTES / sizeof(float)];
+  for (std::size_t j = 0; j < k; j += L) {
+    // A block of queries, the last one padded with copies of its first.
+    const std::size_t m = std::min(L, k - j);
+    for (std::size_t l = 0; l < L; ++l) {
+      bx[l] = qx[j + (l < m ? l : 0)];
+      by[l] = qy[j + (l < m ? l : 0)];
+    }
+    const V vx = hn::Load(d, bx), vy = hn::Load(d, by);
+    for (std::size_t c = 0; c < columns; ++c) {
+      const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + static_cast<std::int32_t>(c)) * h));
+      if (any_pos) hn::StoreU(Factor(d, dx, mp), d, ex_pos + c * L);
+      if (any_neg) hn::StoreU(Factor(d, dx, mn), d, ex_neg + c * L);
+    }
+    V vnum = hn::Zero(d), vden = hn::Zero(d);
+    std::size_t o = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::size_t base = static_cast<std::size_t>(col[r] - c0);
+      const float* HWY_RESTRICT yr = y + o;
+      const std::uint32_t nr = len[r];
+      o += nr;
+      if (nr == 0) continue;
+      const V dy = hn::Sub(vy, hn::Set(d, static_cast<float>(row[r]) * h));
+      V sp = hn::Zero(d), dp = hn::Zero(d), sn = hn::Zero(d), dn = hn::Zero(d);
+      std::uint32_t positive = 0;
+      for (std::uint32_t i = 0; i < nr; ++i) positive += yr[i] > 0.0f;
+      if (positive == nr) {
+        RowSums(d, yr, nr, ex_pos + base * L, L, sp, dp);
+      } else if (positive == 0) {
+        RowSums(d, yr, nr, ex_neg + base * L, L, sn, dn);
+      } else {
+        for (std::uint32_t i = 0; i < nr; ++i) {
+          const float v = yr[i];
+          if (v > 0.0f) {
+            const V e = hn::LoadU(d, ex_pos + (base + i) * L);
+            sp = hn::MulAdd(hn::Set(d, v), e, sp);
+            dp = hn::Add(dp, e);
+          } else {
+            const V e = hn::LoadU(d, ex_neg + (base + i) * L);
+            sn = hn::MulAdd(hn::Set(d, v), e, sn);
+            dn = hn::Add(dn, e);
+          }
+        }
+      }
+      if (any_pos) {
+        const V f = Factor(d, dy, mp);
+        vnum = hn::MulAdd(f, sp, vnum);
+        vden = hn::MulAdd(f, dp, vden);
+      }
+      if (any_neg) {
+        const V f = Factor(d, dy, mn);
+        vnum = hn::MulAdd(f, sn, vnum);
+        vden = hn::MulAdd(f, dn, vden);
+      }
+    }
+    hn::Store(vnum, d, bn);
+    hn::Store(vden, d, bd);
+    for (std::size_t l = 0; l < m; ++l) {
+      num[j + l] = bn[l];
+      den[j + l] = bd[l];
+    }
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace rbfnav::kernels
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace rbfnav::kernels {
+
+HWY_EXPORT(LatticeBatchF32);
+
+std::size_t lattice_gaussian_scratch_floats(std::size_t columns) noexcept {
+  // HWY_MAX_BYTES here is the baseline target's; any target's float vector
+  // holds at most 64 lanes (2048 bits), so this covers whichever runs.
+  constexpr std::size_t kMaxLanes = 64;
+  return 2 * columns * kMaxLanes;
+}
+
+void lattice_gaussian_sums_batch_f32(std::size_t k, const float* qx, const float* qy, float h,
+                                     std::size_t rows, const std::int32_t* row,
+                                     const std::int32_t* col, const std::uint32_t* len,
+                                     const float* y, float w_pos, float w_neg, double* num,
+                                     double* den, float* scratch) noexcept {
+  HWY_DYNAMIC_DISPATCH(LatticeBatchF32)(k, qx, qy, h, rows, row, col, len, y, w_pos, w_neg, num, den, scratch);
+}
+
+}  // namespace rbfnav::kernels
+#endif  // HWY_ONCE
