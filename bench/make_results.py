@@ -92,6 +92,21 @@ for k in sorted(b for b in kernel if b.startswith("kernel_batch32/") and b.endsw
     r256 = kernel[k.replace("/170", "/256")]["contributions/s"]
     p(f"| {v} | {fmt_rate(r170)} | {fmt_rate(r256)} | {r170 / ref:.1f}x |")
 p()
+p("The lattice kernel (`lattice_gaussian_sums.hpp`, what the greedy search runs on lattice gathers): 32 queries "
+  "against a disc of 197 lattice neurons (radius 8 cells, spacing 0.5, widths 2 and 8), one exponential per "
+  "column and row; values all positive (rows take one width) or mixed (one in 25 negative: every row takes "
+  "the two-width path). Contributions per second (neurons x queries, as above):")
+p()
+p("| kernel | positive values | mixed signs | time per search (positive) | against the general batched kernel (n = 256) |")
+p("|---|---|---|---|---|")
+for k in sorted(b for b in kernel if b.startswith("kernel_batch32_lattice/") and b.endswith("/8/0")):
+    v = k[len("kernel_batch32_lattice/"):-len("/8/0")]
+    pos, mixed = kernel[k], kernel.get(k[:-len("/0")] + "/1")
+    general = kernel.get("kernel_batch32/" + v + "/256")
+    p(f"| {v} | {fmt_rate(pos['contributions/s'])} | {fmt_rate(mixed['contributions/s']) if mixed else '-'} | "
+      f"{ns(pos) / 1e3:.2f} us | "
+      + (f"{pos['contributions/s'] / general['contributions/s']:.1f}x" if general else "-") + " |")
+p()
 p("## Network operations at 10^6 neurons (`network_benchmark`)")
 p()
 s6 = scaling[3]
@@ -130,11 +145,14 @@ sp = ns(network["search/per_candidate"])
 ss = ns(network["search/shared"])
 p()
 nb = network["search/shared"]["neighbours"]
-batch = kernel["kernel_batch32/simd_f32/" + target + "/170"]["contributions/s"]
+batch = kernel["kernel_batch32_lattice/simd_f32/" + target + "/8/0"]["contributions/s"]
+general = kernel["kernel_batch32/simd_f32/" + target + "/256"]["contributions/s"]
 kernel_ns = 32 * nb / batch * 1e9
-p(f"The shared search gathers {nb:.0f} neighbours; at the batched kernel's rate ({fmt_rate(batch)}) its 32 x {nb:.0f} "
+p(f"The shared search gathers {nb:.0f} neighbours; at the lattice kernel's rate ({fmt_rate(batch)}) its 32 x {nb:.0f} "
   f"contributions take {kernel_ns / 1e3:.2f} us of the search's {ss / 1e3:.2f} us: **{100 * kernel_ns / ss:.0f}%** of "
-  f"the search is kernel (target at least 50%); the rest is the gather, candidate set-up and the clearance bound.")
+  f"the search is kernel (target at least 50%); the rest is the gather, candidate set-up and the clearance bound. "
+  f"(With the general batched kernel ({fmt_rate(general)}) the same contributions would take "
+  f"{32 * nb / general * 1e6:.2f} us: the lattice kernel took the kernel's share down by making it faster.)")
 p()
 p(f"V(x) truncated against dense with the same kernel: **{vd / vt:.0f}x** faster (target 100x). "
   f"A whole greedy search against 32 dense evaluations: **{32 * vd / ss:.0f}x** (target 1,000x). "

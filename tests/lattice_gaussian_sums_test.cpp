@@ -50,22 +50,31 @@ Rows disc_rows(int cells, Rng& rng, int signs /* 1 positive, -1 negative, 0 mixe
   return w;
 }
 
-struct Bound {
-  double num = 0, den = 0;
-};
-Bound lattice_bound(float qx, float qy, const Rows& w) {
-  Bound b;
+// f(o, e): for each neuron o (in y's order), the exponent e = w |q - c|^2
+// of its term at the query.
+template <class F>
+void for_each_exponent(float qx, float qy, const Rows& w, F f) {
   std::size_t o = 0;
   for (std::size_t r = 0; r < w.row.size(); ++r)
     for (std::uint32_t i = 0; i < w.len[r]; ++i, ++o) {
       const double wr = w.y[o] > 0 ? kWPos : kWNeg;
       const double dx = qx - (w.col[r] + static_cast<double>(i)) * kH, dy = qy - w.row[r] * kH;
-      const double ex = wr * dx * dx, ey = wr * dy * dy;
-      const double g = std::exp(-ex - ey);
-      const double rel = (2 * ex + 2 * ey + 8.0 + static_cast<double>(w.len_max + w.row.size())) * 0x1.0p-24;
-      b.den += g * rel + 2.1e-19;
-      b.num += std::abs(w.y[o]) * (g * rel + 2.1e-19);
+      f(o, wr * (dx * dx + dy * dy));
     }
+}
+
+struct Bound {
+  double num = 0, den = 0;
+};
+// The header's bound on the batched sums.
+Bound lattice_bound(float qx, float qy, const Rows& w) {
+  Bound b;
+  for_each_exponent(qx, qy, w, [&](std::size_t o, double e) {
+    const double g = std::exp(-e);
+    const double rel = (5 * e + 8.0 + static_cast<double>(w.len_max + w.row.size())) * 0x1.0p-24;
+    b.den += g * rel + 2.1e-19;
+    b.num += std::abs(w.y[o]) * (g * rel + 2.1e-19);
+  });
   return b;
 }
 
@@ -114,6 +123,53 @@ TEST_F(LatticeTargets, EveryTargetMatchesTheScalarReference) {
                                             w.len.data(), w.y.data(), kWPos, kWNeg, &n1, &d1, scratch.data());
             EXPECT_EQ(n1, num[j]) << "j=" << j;
             EXPECT_EQ(d1, den[j]) << "j=" << j;
+          }
+        }
+      }
+    }
+  }
+}
+
+// One query's terms: each g within its bound, the sums within theirs, and
+// the same sums without writing g.
+TEST_F(LatticeTargets, TermsMatchTheScalarReference) {
+  Rng rng(13);
+  for (std::int64_t target : simd_targets()) {
+    force_simd_target(target);
+    SCOPED_TRACE(simd_target_name(target));
+    for (int cells : {0, 1, 2, 3, 8, 12}) {
+      for (int signs : {1, -1, 0}) {
+        SCOPED_TRACE("cells=" + std::to_string(cells) + " signs=" + std::to_string(signs));
+        const Rows w = disc_rows(cells, rng, signs);
+        const std::size_t n = w.y.size();
+        std::vector<float> scratch(lattice_gaussian_terms_scratch_floats(w.columns, w.row.size()));
+        for (int q = 0; q < 5; ++q) {
+          const float qx = static_cast<float>(rng.uniform(-1.5, 1.5)), qy = static_cast<float>(rng.uniform(-1.5, 1.5));
+          std::vector<float> g(n + 1, -1.0f), g_ref(n);
+          double num = 0, num_ref = 0, num2 = 0;
+          const double den = lattice_gaussian_terms_f32(qx, qy, kH, w.row.size(), w.row.data(), w.col.data(),
+                                                        w.len.data(), w.y.data(), kWPos, kWNeg, g.data(), &num,
+                                                        scratch.data());
+          const double den_ref = lattice_gaussian_terms_f32_scalar(qx, qy, kH, w.row.size(), w.row.data(),
+                                                                   w.col.data(), w.len.data(), w.y.data(), kWPos,
+                                                                   kWNeg, g_ref.data(), &num_ref);
+          const double den2 = lattice_gaussian_terms_f32(qx, qy, kH, w.row.size(), w.row.data(), w.col.data(),
+                                                         w.len.data(), w.y.data(), kWPos, kWNeg, nullptr, &num2,
+                                                         scratch.data());
+          EXPECT_EQ(g[n], -1.0f);  // nothing written past the n terms
+          EXPECT_EQ(den2, den);
+          EXPECT_EQ(num2, num);
+          Bound b;
+          for_each_exponent(qx, qy, w, [&](std::size_t o, double e) {
+            const double rel = (5 * e + 8.0) * 0x1.0p-24;
+            EXPECT_NEAR(g[o], g_ref[o], g_ref[o] * rel + 2.1e-19) << "o=" << o;
+            b.den += g_ref[o] * (rel + static_cast<double>(n) * 0x1.0p-24) + 2.1e-19;
+            b.num += std::abs(w.y[o]) * (g_ref[o] * (rel + static_cast<double>(n) * 0x1.0p-24) + 2.1e-19);
+          });
+          EXPECT_NEAR(den, den_ref, b.den);
+          EXPECT_NEAR(num, num_ref, b.num);
+          if (cells == 8) {
+            EXPECT_GT(den_ref, 1e-3);
           }
         }
       }

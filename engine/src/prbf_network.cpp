@@ -4,8 +4,10 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "rbfnav/kernels/gaussian_sums.hpp"
+#include "rbfnav/kernels/lattice_gaussian_sums.hpp"
 #include "rbfnav/truncation.hpp"
 
 namespace rbfnav {
@@ -62,8 +64,25 @@ double PrbfNetwork::max_abs_y() const {
 
 void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
   structure_->index().radius_spans(origin, radius * radius, ws.spans);
+  const NeuronLayout& layout = structure_->layout();
+  // Lattice rows: spans in index order (the lattice index gives one per row
+  // segment; the KD-tree, on a pruned layout, runs of consecutive neurons),
+  // then the target's (if near), become rows of consecutive columns, which
+  // need no centre copies. Spans in any other order (the KD-tree on a
+  // complete layout) take the general form. Either way the sums depend only
+  // on the neurons gathered, not on the index (the pruning tests).
+  const std::uint32_t target = layout.target_index();
+  bool rows = true;
   std::size_t n = 0;
-  for (const IndexSpan& s : ws.spans) n += s.count;
+  std::uint32_t next = 0;  // lattice spans must start at or after it
+  bool off_lattice_seen = false;
+  for (const IndexSpan& s : ws.spans) {
+    n += s.count;
+    const bool off = s.first >= target;
+    if (!off && (off_lattice_seen || s.first < next)) rows = false;
+    if (!off) next = s.first + s.count;
+    off_lattice_seen = off_lattice_seen || off;
+  }
   nb.network_id = id_;
   nb.origin = origin;
   nb.radius = radius;
@@ -72,9 +91,26 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   nb.cy.resize(n);
   nb.w.resize(n);
   nb.y.resize(n);
-  const double* __restrict cx = structure_->layout().cx();
-  const double* __restrict cy = structure_->layout().cy();
+  nb.row.clear();
+  nb.col.clear();
+  nb.len.clear();
+  nb.lattice_count = 0;
+  nb.columns = 0;
+  const Lattice& l = layout.lattice();
+  std::int64_t ib = 0, jb = 0, c0 = 0, c1 = 0;
+  if (rows) {
+    const double bi = std::round((origin.x - l.origin.x) / l.spacing), bj = std::round((origin.y - l.origin.y) / l.spacing);
+    nb.lattice_base = {l.origin.x + bi * l.spacing, l.origin.y + bj * l.spacing};
+    ib = static_cast<std::int64_t>(bi);
+    jb = static_cast<std::int64_t>(bj);
+  }
+  const double* __restrict cx = layout.cx();
+  const double* __restrict cy = layout.cy();
   const double* __restrict y = y_.data();
+  // The (column, row) of lattice neuron k of a pruned layout, from its centre.
+  auto lattice_cell = [&](std::uint32_t k) -> std::pair<std::int64_t, std::int64_t> {
+    return {std::llround((cx[k] - l.origin.x) / l.spacing), std::llround((cy[k] - l.origin.y) / l.spacing)};
+  };
   std::uint32_t* __restrict out_index = nb.index.data();
   float* __restrict out_cx = nb.cx.data();
   float* __restrict out_cy = nb.cy.data();
@@ -86,50 +122,51 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   std::size_t k = 0;
   for (const IndexSpan& s : ws.spans) {
     const std::uint32_t f = s.first;
-    for (std::uint32_t t = 0; t < s.count; ++t) {  // contiguous: vectorizes
-      out_index[k + t] = f + t;
-      out_cx[k + t] = static_cast<float>(cx[f + t] - ox);
-      out_cy[k + t] = static_cast<float>(cy[f + t] - oy);
-      out_y[k + t] = static_cast<float>(y[f + t]);
-      out_w[k + t] = y[f + t] > 0.0 ? wp : wn;
+    if (rows && f < target) {  // row runs: values only
+      std::uint32_t start = f, left = s.count;
+      while (left > 0) {
+        // A run: neurons of consecutive columns of one row (a span breaks
+        // where a pruned layout left slots out, or where it crosses rows).
+        std::int64_t i, j;
+        std::uint32_t m = left;
+        if (layout.complete()) {  // one division per span (the lattice index's are rows)
+          j = start / l.nx;
+          i = start - j * l.nx;
+          m = std::min<std::uint32_t>(left, l.nx - static_cast<std::uint32_t>(i));
+        } else {
+          std::tie(i, j) = lattice_cell(start);
+          const auto [il, jl] = lattice_cell(start + left - 1);
+          if (jl != j || il - i + 1 != static_cast<std::int64_t>(left)) {
+            m = 1;
+            while (m < left && lattice_cell(start + m) == std::pair{i + m, j}) ++m;
+          }
+        }
+        nb.row.push_back(static_cast<std::int32_t>(j - jb));
+        nb.col.push_back(static_cast<std::int32_t>(i - ib));
+        nb.len.push_back(m);
+        c0 = nb.lattice_count == 0 ? i - ib : std::min(c0, i - ib);
+        c1 = std::max(nb.lattice_count == 0 ? i - ib : c1, i - ib + static_cast<std::int64_t>(m));
+        nb.lattice_count += m;
+        start += m;
+        left -= m;
+      }
+      for (std::uint32_t t = 0; t < s.count; ++t) {  // contiguous: vectorizes
+        out_index[k + t] = f + t;
+        out_y[k + t] = static_cast<float>(y[f + t]);
+      }
+    } else {
+      for (std::uint32_t t = 0; t < s.count; ++t) {
+        out_index[k + t] = f + t;
+        out_cx[k + t] = static_cast<float>(cx[f + t] - ox);
+        out_cy[k + t] = static_cast<float>(cy[f + t] - oy);
+        out_y[k + t] = static_cast<float>(y[f + t]);
+        out_w[k + t] = y[f + t] > 0.0 ? wp : wn;
+      }
     }
     k += s.count;
   }
-  nb.version = version_;
-  // Lattice rows: the lattice index of a complete layout gives one span per
-  // row segment (then the target's).
-  nb.row.clear();
-  nb.col.clear();
-  nb.len.clear();
-  nb.lattice_count = 0;
-  nb.columns = 0;
-  const NeuronLayout& layout = structure_->layout();
-  if (structure_->index_kind() != IndexKind::Lattice || !layout.complete()) return;
-  const Lattice& l = layout.lattice();
-  const double bi = std::round((origin.x - l.origin.x) / l.spacing), bj = std::round((origin.y - l.origin.y) / l.spacing);
-  nb.lattice_base = {l.origin.x + bi * l.spacing, l.origin.y + bj * l.spacing};
-  const auto ib = static_cast<std::int64_t>(bi), jb = static_cast<std::int64_t>(bj);
-  std::int64_t c0 = 0, c1 = 0;
-  bool off_lattice_seen = false;
-  for (const IndexSpan& s : ws.spans) {
-    if (s.first >= layout.lattice_size()) {  // the target
-      off_lattice_seen = true;
-      continue;
-    }
-    if (off_lattice_seen) {  // the rows must come first: else no row form
-      nb.row.clear(), nb.col.clear(), nb.len.clear();
-      nb.lattice_count = 0;
-      return;
-    }
-    const std::int64_t j = s.first / l.nx, i = s.first % l.nx;
-    nb.row.push_back(static_cast<std::int32_t>(j - jb));
-    nb.col.push_back(static_cast<std::int32_t>(i - ib));
-    nb.len.push_back(s.count);
-    c0 = nb.lattice_count == 0 ? i - ib : std::min(c0, i - ib);
-    c1 = nb.lattice_count == 0 ? i - ib + s.count : std::max(c1, i - ib + static_cast<std::int64_t>(s.count));
-    nb.lattice_count += s.count;
-  }
   nb.columns = static_cast<std::size_t>(c1 - c0);
+  nb.version = version_;
 }
 
 void PrbfNetwork::refresh(Neighbourhood& nb) const {
@@ -141,10 +178,29 @@ void PrbfNetwork::refresh(Neighbourhood& nb) const {
   for (std::size_t k = 0; k < n; ++k) {
     const double v = y_[nb.index[k]];
     nb.y[k] = static_cast<float>(v);
-    nb.w[k] = v > 0.0 ? wp : wn;
+    if (k >= nb.lattice_count) nb.w[k] = v > 0.0 ? wp : wn;  // rows take their width from y
   }
   nb.version = version_;
 }
+
+namespace {
+// Scratch for one query's lattice terms: on the stack unless the rows are
+// unusually wide (huge cutoffs).
+class TermsScratch {
+ public:
+  explicit TermsScratch(const Neighbourhood& nb)
+      : need_(kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size())) {
+    if (need_ > kStack) heap_.resize(need_);
+  }
+  float* data() { return need_ > kStack ? heap_.data() : stack_; }
+
+ private:
+  static constexpr std::size_t kStack = 2048;
+  std::size_t need_;
+  float stack_[kStack];
+  std::vector<float> heap_;
+};
+}  // namespace
 
 double PrbfNetwork::value(Vec2 x, EvalWorkspace& ws) const {
   gather(x, structure_->cutoff(), ws.near, ws);
@@ -157,8 +213,20 @@ bool PrbfNetwork::covers(const Neighbourhood& nb, Vec2 x) const {
 }
 
 double PrbfNetwork::value_in(const Neighbourhood& nb, Vec2 x) const {
-  const auto s = kernels::gaussian_sums_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y),
-                                            nb.size(), nb.cx.data(), nb.cy.data(), nb.w.data(), nb.y.data());
+  const std::size_t lat = nb.lattice_count;
+  auto s = kernels::gaussian_sums_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y),
+                                      nb.size() - lat, nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat,
+                                      nb.y.data() + lat);
+  if (lat > 0) {
+    TermsScratch scratch(nb);
+    double num = 0.0;
+    s.den += kernels::lattice_gaussian_terms_f32(
+        static_cast<float>(x.x - nb.lattice_base.x), static_cast<float>(x.y - nb.lattice_base.y),
+        static_cast<float>(structure_->layout().lattice().spacing), nb.row.size(), nb.row.data(), nb.col.data(),
+        nb.len.data(), nb.y.data(), static_cast<float>(structure_->w_positive()),
+        static_cast<float>(structure_->w_negative()), nullptr, &num, scratch.data());
+    s.num += num;
+  }
   if (!(s.den > 0.0)) return y_[nearest(x)];
   return s.num / s.den;
 }
@@ -200,9 +268,18 @@ double PrbfNetwork::support(Vec2 x, EvalWorkspace& ws) const {
 
 double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws) const {
   const std::size_t n = nb.size();
+  const std::size_t lat = nb.lattice_count;
   ws.g.resize(n);
-  kernels::gaussian_terms_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y), n,
-                              nb.cx.data(), nb.cy.data(), nb.w.data(), ws.g.data());
+  kernels::gaussian_terms_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y), n - lat,
+                              nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat, ws.g.data() + lat);
+  if (lat > 0) {
+    ws.lattice_scratch.resize(kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size()));
+    kernels::lattice_gaussian_terms_f32(
+        static_cast<float>(x.x - nb.lattice_base.x), static_cast<float>(x.y - nb.lattice_base.y),
+        static_cast<float>(structure_->layout().lattice().spacing), nb.row.size(), nb.row.data(), nb.col.data(),
+        nb.len.data(), nb.y.data(), static_cast<float>(structure_->w_positive()),
+        static_cast<float>(structure_->w_negative()), ws.g.data(), nullptr, ws.lattice_scratch.data());
+  }
   double den = 0.0;  // in double, so that the phi sum to 1 to double precision
   for (float g : ws.g) den += g;
   if (!(den > 0.0)) {  // no support: the nearest neuron alone

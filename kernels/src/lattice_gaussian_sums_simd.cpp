@@ -149,6 +149,107 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
   }
 }
 
+// One query: the column factors (L columns per vector), the row factors
+// (L rows per vector), then each row's terms, L cells per vector.
+double LatticeTermsF32(float qx, float qy, float h, std::size_t rows, const std::int32_t* HWY_RESTRICT row,
+                       const std::int32_t* HWY_RESTRICT col, const std::uint32_t* HWY_RESTRICT len,
+                       const float* HWY_RESTRICT y, float w_pos, float w_neg, float* HWY_RESTRICT g,
+                       double* HWY_RESTRICT num, float* HWY_RESTRICT scratch) {
+  const D d;
+  const hn::RebindToSigned<D> di;
+  const std::size_t L = hn::Lanes(d);
+  std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
+  std::size_t n = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    n += len[r];
+    if (len[r] == 0) continue;
+    c0 = std::min(c0, col[r]);
+    c1 = std::max(c1, col[r] + static_cast<std::int32_t>(len[r]));
+  }
+  if (c1 < c0) {
+    if (num) *num = 0.0;
+    return 0.0;
+  }
+  const auto columns = static_cast<std::size_t>(c1 - c0);
+  const std::size_t cpad = columns + L, rpad = rows + L;
+  float* HWY_RESTRICT ex_pos = scratch;
+  float* HWY_RESTRICT ex_neg = ex_pos + cpad;
+  float* HWY_RESTRICT ey_pos = ex_neg + cpad;
+  float* HWY_RESTRICT ey_neg = ey_pos + rpad;
+  float* HWY_RESTRICT row_y = ey_neg + rpad;  // the rows' coordinates
+  const V mp = hn::Set(d, -w_pos * kLog2e), mn = hn::Set(d, -w_neg * kLog2e);
+  const V vh = hn::Set(d, h);
+  for (std::size_t c = 0; c < columns; c += L) {
+    const V x = hn::Mul(hn::ConvertTo(d, hn::Add(hn::Iota(di, 0), hn::Set(di, c0 + static_cast<std::int32_t>(c)))), vh);
+    const V dx = hn::Sub(hn::Set(d, qx), x);
+    hn::StoreU(Factor(d, dx, mp), d, ex_pos + c);
+    hn::StoreU(Factor(d, dx, mn), d, ex_neg + c);
+  }
+  for (std::size_t r = 0; r < rows; ++r) row_y[r] = static_cast<float>(row[r]) * h;
+  for (std::size_t r = rows; r < rows + L; ++r) row_y[r] = 0.0f;
+  for (std::size_t r = 0; r < rows; r += L) {
+    const V dy = hn::Sub(hn::Set(d, qy), hn::LoadU(d, row_y + r));
+    hn::StoreU(Factor(d, dy, mp), d, ey_pos + r);
+    hn::StoreU(Factor(d, dy, mn), d, ey_neg + r);
+  }
+  HWY_ALIGN float tail_y[HWY_MAX_BYTES / sizeof(float)];
+  HWY_ALIGN float tail_g[HWY_MAX_BYTES / sizeof(float)];
+  const V zero = hn::Zero(d);
+  V vnum = zero, vden = zero;
+  std::size_t o = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t base = static_cast<std::size_t>(col[r] - c0);
+    const std::uint32_t nr = len[r];
+    const V eyp = hn::Set(d, ey_pos[r]), eyn = hn::Set(d, ey_neg[r]);
+    std::uint32_t i = 0;
+    for (; i + L <= nr; i += L) {
+      const V vy = hn::LoadU(d, y + o + i);
+      const auto positive = hn::Gt(vy, zero);
+      const V gv = hn::Mul(hn::IfThenElse(positive, hn::LoadU(d, ex_pos + base + i), hn::LoadU(d, ex_neg + base + i)),
+                           hn::IfThenElse(positive, eyp, eyn));
+      if (g) hn::StoreU(gv, d, g + o + i);
+      vnum = hn::MulAdd(vy, gv, vnum);
+      vden = hn::Add(vden, gv);
+    }
+    if (i < nr) {  // the row's last cells
+      const std::size_t m = nr - i;
+      const auto valid = hn::FirstN(d, m);
+      // ex_* hold columns + L entries: loading L from base + i stays inside.
+      if (o + i + L <= n) {
+        // Inside the arrays: the lanes past the row are the next row's
+        // cells, masked out here; the g stored there is rewritten when that
+        // row comes.
+        const V vy = hn::IfThenElseZero(valid, hn::LoadU(d, y + o + i));
+        const auto positive = hn::Gt(vy, zero);
+        const V gv = hn::IfThenElseZero(
+            valid,
+            hn::Mul(hn::IfThenElse(positive, hn::LoadU(d, ex_pos + base + i), hn::LoadU(d, ex_neg + base + i)),
+                    hn::IfThenElse(positive, eyp, eyn)));
+        if (g) hn::StoreU(gv, d, g + o + i);
+        vnum = hn::MulAdd(vy, gv, vnum);
+        vden = hn::Add(vden, gv);
+      } else {  // the last row's end: through zero-padded buffers
+        for (std::size_t l = 0; l < L; ++l) tail_y[l] = l < m ? y[o + i + l] : 0.0f;
+        const V vy = hn::Load(d, tail_y);
+        const auto positive = hn::Gt(vy, zero);
+        const V gv = hn::IfThenElseZero(
+            valid,
+            hn::Mul(hn::IfThenElse(positive, hn::LoadU(d, ex_pos + base + i), hn::LoadU(d, ex_neg + base + i)),
+                    hn::IfThenElse(positive, eyp, eyn)));
+        if (g) {
+          hn::Store(gv, d, tail_g);
+          std::copy_n(tail_g, m, g + o + i);
+        }
+        vnum = hn::MulAdd(vy, gv, vnum);
+        vden = hn::Add(vden, gv);
+      }
+    }
+    o += nr;
+  }
+  if (num) *num = hn::GetLane(hn::SumOfLanes(d, vnum));
+  return hn::GetLane(hn::SumOfLanes(d, vden));
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace rbfnav::kernels
 HWY_AFTER_NAMESPACE();
@@ -157,6 +258,18 @@ HWY_AFTER_NAMESPACE();
 namespace rbfnav::kernels {
 
 HWY_EXPORT(LatticeBatchF32);
+HWY_EXPORT(LatticeTermsF32);
+
+std::size_t lattice_gaussian_terms_scratch_floats(std::size_t columns, std::size_t rows) noexcept {
+  constexpr std::size_t kMaxLanes = 64;  // as below
+  return 2 * (columns + kMaxLanes) + 3 * (rows + kMaxLanes);
+}
+
+double lattice_gaussian_terms_f32(float qx, float qy, float h, std::size_t rows, const std::int32_t* row,
+                                  const std::int32_t* col, const std::uint32_t* len, const float* y,
+                                  float w_pos, float w_neg, float* g, double* num, float* scratch) noexcept {
+  return HWY_DYNAMIC_DISPATCH(LatticeTermsF32)(qx, qy, h, rows, row, col, len, y, w_pos, w_neg, g, num, scratch);
+}
 
 std::size_t lattice_gaussian_scratch_floats(std::size_t columns) noexcept {
   // HWY_MAX_BYTES here is the baseline target's; any target's float vector

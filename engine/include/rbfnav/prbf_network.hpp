@@ -91,8 +91,10 @@ struct Neighbourhood {
   /// lattice index of a complete layout (else lattice_count = 0): the first
   /// lattice_count entries above are rows row[r], from column col[r], len[r]
   /// long, in lattice cells relative to the lattice point lattice_base (map
-  /// units); columns: the span of columns they cover. The rest (the target
-  /// neuron) are off the lattice. Read by lattice_gaussian_sums.hpp's kernel.
+  /// units); columns: the span of columns they cover. Those entries have
+  /// index and y only (their cx, cy and w are not filled: the lattice
+  /// kernels (lattice_gaussian_sums.hpp) take positions from the rows and
+  /// widths from y's sign). The rest (the target neuron) are off the lattice.
   std::vector<std::int32_t> row, col;
   std::vector<std::uint32_t> len;
   Vec2 lattice_base;

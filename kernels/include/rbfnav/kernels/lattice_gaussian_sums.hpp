@@ -21,12 +21,12 @@
 // columns the rows cover (max of col + len minus min of col).
 //
 // Accuracy against the scalar reference (double arithmetic on the same float
-// inputs, exp of the whole exponent): each factor is within (2 |e_f| + 3)
+// inputs, exp of the whole exponent): each factor is within (5 |e_f| + 3)
 // 2^-24 relative (e_f its exponent: the difference rounds once, which its
-// square doubles, then two products; exp about 1 ulp), their product within
-// one ulp more, and a row's float sum and the sum over rows add at most
-// len_max + rows ulp, so
-//   |den - den_ref| <= sum_i g_i (2 |e_x,i| + 2 |e_y,i| + 8 + len_max + rows) 2^-24 + n 2.1e-19,
+// square doubles, then two products and the rounded constant w log2(e);
+// exp about 1 ulp), their product within one ulp more, and a row's float
+// sum and the sum over rows add at most len_max + rows ulp, so
+//   |den - den_ref| <= sum_i g_i (5 |e_x,i| + 5 |e_y,i| + 8 + len_max + rows) 2^-24 + n 2.1e-19,
 // and the same for num with |y_i| g_i (and sum_i |y_i| 2.1e-19): a term is
 // dropped when one of its two factors is below exp(-43) = 2.1e-19, so that
 // their product never falls into float's denormals (slow on x86). With a
@@ -61,5 +61,34 @@ void lattice_gaussian_sums_batch_f32_scalar(std::size_t k, const float* qx, cons
                                             const std::int32_t* col, const std::uint32_t* len,
                                             const float* y, float w_pos, float w_neg,
                                             double* num, double* den) noexcept;
+
+// ---- one query: the terms themselves ----------------------------------------
+//
+// For one query (a V(x), a TD update's support): every neuron's g, in the
+// order of y, and the sums. SIMD over the columns of a row (the factors of
+// 16 columns or rows in one vector), so one query costs a few vector
+// exponentials however many neurons the rows hold. Accuracy of each g as
+// above, (5 |e_x| + 5 |e_y| + 8) 2^-24 relative (and 0 where a factor is
+// below exp(-43)); the sums, in float lanes, add at most n ulp:
+//   |den - den_ref| <= sum_i g_i (5 |e_x,i| + 5 |e_y,i| + 8 + n) 2^-24 + n 2.1e-19,
+// the same for num with |y_i|.
+
+/// Floats of scratch lattice_gaussian_terms_f32 needs for `rows` rows
+/// spanning `columns` columns.
+std::size_t lattice_gaussian_terms_scratch_floats(std::size_t columns, std::size_t rows) noexcept;
+
+/// The terms g[i] of query (qx, qy) (written to g, n = sum of len floats;
+/// g may be nullptr), returning their sum; *num (if num is not nullptr)
+/// gets sum_i y[i] g[i]. SIMD; scratch: at least
+/// lattice_gaussian_terms_scratch_floats(columns, rows) floats.
+double lattice_gaussian_terms_f32(float qx, float qy, float h, std::size_t rows, const std::int32_t* row,
+                                  const std::int32_t* col, const std::uint32_t* len, const float* y,
+                                  float w_pos, float w_neg, float* g, double* num, float* scratch) noexcept;
+
+/// The same, scalar reference (each term in double, stored as float; the
+/// sums in double).
+double lattice_gaussian_terms_f32_scalar(float qx, float qy, float h, std::size_t rows, const std::int32_t* row,
+                                         const std::int32_t* col, const std::uint32_t* len, const float* y,
+                                         float w_pos, float w_neg, float* g, double* num) noexcept;
 
 }  // namespace rbfnav::kernels
