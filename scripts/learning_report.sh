@@ -18,6 +18,9 @@
 #          BIG_SEEDS=$SEEDS           seeds on Berlin_0_256 and maze512-32-9
 #          BIG_PRESETS=paper,default  presets there (paper runs to the step
 #                                     cap on failed epochs: slow on big maps)
+#          COST_MAPS="env1 env2 env3 arena lak303d Berlin_0_256"  maps of the cost
+#                                     sweeps (paper and default, seeds 1-3, one
+#                                     thread, one run at a time: clean timing)
 #          THREADS=(all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,6 +31,7 @@ seeds=${SEEDS:-1-10}
 option_seeds=${OPTION_SEEDS:-$seeds}
 maps=${MAPS-env1 env2 env3 arena lak303d Berlin_0_256 maze512-32-9}
 option_maps=${OPTION_MAPS-env1 env2 env3 arena lak303d}
+cost_maps=${COST_MAPS-env1 env2 env3 arena lak303d Berlin_0_256}
 big_seeds=${BIG_SEEDS:-$seeds}
 big_presets=${BIG_PRESETS:-paper,default}
 threads=${THREADS:-$(nproc)}
@@ -52,9 +56,14 @@ sweep() {  # NAME MAP SEEDS FLAGS...
   shift 3
   echo "learning_report: $name" >&2
   # shellcheck disable=SC2046
-  "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$s" --threads "$threads" --quiet \
-    --out "$out/$name" "$@" >/dev/null
+  "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$s" --threads "${sweep_threads:-$threads}" \
+    --quiet --out "$out/$name" "$@" >/dev/null
 }
+
+# The cost per learning step, first (nothing else runs then): one thread.
+for map in $cost_maps; do
+  sweep_threads=1 sweep "$map-cost" "$map" 1-3 --grid preset=paper,default
+done
 
 for map in $maps; do
   case $map in

@@ -15,6 +15,11 @@ Per variant and map, over every run (seeds x targets):
                "never" if more than half the runs never got there;
   steps/s      learning steps per second of training, median over runs
                (runs shared the cores with one another).
+The cost table (OUT/<map>-cost: the paper and default presets on seeds 1-3,
+one run at a time on one thread) gives each preset's learning steps per
+second, median over its runs, and the default preset's time per learning
+step against the paper preset's (issue 7's target: at most 3x), with the
+training seconds of a whole run (the default preset learns in fewer steps).
 usage: learning_tables.py OUT
 """
 import csv
@@ -110,6 +115,37 @@ OPTIONS = [
 ]
 
 
+def cost_table(out, maps):
+    rows = []
+    for m in maps:
+        d = os.path.join(out, m + "-cost")
+        if not os.path.isdir(d):
+            continue
+        by_preset = {}
+        for params, _, _, metrics, seconds in load_runs(d):
+            steps = sum(int(x["learning_steps"]) for x in metrics)
+            by_preset.setdefault(params.get("preset"), []).append((steps / seconds, seconds))
+        if "paper" not in by_preset or "default" not in by_preset:
+            continue
+        rate = {k: statistics.median(r for r, _ in v) for k, v in by_preset.items()}
+        secs = {k: statistics.median(t for _, t in v) for k, v in by_preset.items()}
+        rows.append("| %s | %d | %s | %s | %.2fx | %.2f s | %.2f s |" % (
+            m, len(by_preset["default"]), format(round(rate["paper"]), ","), format(round(rate["default"]), ","),
+            rate["paper"] / rate["default"], secs["paper"], secs["default"]))
+    if not rows:
+        return
+    print("## What the default preset costs per learning step
+")
+    print("One run at a time, one thread (OUT/<map>-cost); medians over runs.
+")
+    print("| map | runs per preset | paper: learning steps/s | default: learning steps/s | "
+          "default's time per step / paper's | paper: training s per run | default: training s per run |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(r)
+    print()
+
+
 def main():
     out = sys.argv[1]
     names = set(os.listdir(out))
@@ -118,6 +154,7 @@ def main():
     print("<!-- written by scripts/learning_report.sh (scripts/learning_tables.py): do not edit -->")
     print("# Learning on real maps: the measured comparison\n")
     print(__doc__.split("usage:")[0].strip() + "\n")
+    cost_table(out, maps)
     for m in maps:
         runs = load_runs(os.path.join(out, m + "-presets"))
         epochs = len(runs[0][3])
