@@ -134,10 +134,8 @@ def cost_table(out, maps):
             rate["paper"] / rate["default"], secs["paper"], secs["default"]))
     if not rows:
         return
-    print("## What the default preset costs per learning step
-")
-    print("One run at a time, one thread (OUT/<map>-cost); medians over runs.
-")
+    print("## What the default preset costs per learning step\n")
+    print("One run at a time, one thread (OUT/<map>-cost); medians over runs.\n")
     print("| map | runs per preset | paper: learning steps/s | default: learning steps/s | "
           "default's time per step / paper's | paper: training s per run | default: training s per run |")
     print("|---|---|---|---|---|---|---|")

@@ -62,6 +62,20 @@ double PrbfNetwork::max_abs_y() const {
   return m;
 }
 
+namespace {
+// A run of neurons f .. f + count - 1: their indices, and their values as
+// floats. Its own function so that the restrict promises hold (no store can
+// change count) and the loop vectorizes.
+void copy_values(std::uint32_t f, std::uint32_t count, const double* __restrict y, std::uint32_t* __restrict index,
+                 float* __restrict out) {
+  const double* __restrict src = y + f;  // not y[f + t]: 32-bit f + t might wrap, which blocks contiguous loads
+  for (std::size_t t = 0; t < count; ++t) {
+    index[t] = f + static_cast<std::uint32_t>(t);
+    out[t] = static_cast<float>(src[t]);
+  }
+}
+}  // namespace
+
 void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
   structure_->index().radius_spans(origin, radius * radius, ws.spans);
   const NeuronLayout& layout = structure_->layout();
@@ -150,10 +164,7 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
         start += m;
         left -= m;
       }
-      for (std::uint32_t t = 0; t < s.count; ++t) {  // contiguous: vectorizes
-        out_index[k + t] = f + t;
-        out_y[k + t] = static_cast<float>(y[f + t]);
-      }
+      copy_values(f, s.count, y, out_index + k, out_y + k);
     } else {
       for (std::uint32_t t = 0; t < s.count; ++t) {
         out_index[k + t] = f + t;

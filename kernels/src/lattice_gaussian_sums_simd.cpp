@@ -78,6 +78,17 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
   }
   bool any_pos = false, any_neg = false;
   for (std::size_t i = 0; i < n; ++i) (y[i] > 0.0f ? any_pos : any_neg) = true;
+  // Each row's widths, once for every block of queries: 1 all positive,
+  // -1 none positive, 0 mixed (kept for up to kClassRows rows; beyond,
+  // rows are classified again per block).
+  constexpr std::size_t kClassRows = 256;
+  std::int8_t row_class[kClassRows];
+  auto classify = [&](const float* yr, std::uint32_t nr) -> std::int8_t {
+    std::uint32_t positive = 0;
+    for (std::uint32_t i = 0; i < nr; ++i) positive += yr[i] > 0.0f;
+    return positive == nr ? 1 : positive == 0 ? -1 : 0;
+  };
+  for (std::size_t r = 0, o = 0; r < std::min(rows, kClassRows); o += len[r], ++r) row_class[r] = classify(y + o, len[r]);
   const std::size_t columns = n > 0 ? static_cast<std::size_t>(c1 - c0) : 0;
   float* HWY_RESTRICT ex_pos = scratch;                // columns x L
   float* HWY_RESTRICT ex_neg = scratch + columns * L;  // columns x L
@@ -109,11 +120,10 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
       if (nr == 0) continue;
       const V dy = hn::Sub(vy, hn::Set(d, static_cast<float>(row[r]) * h));
       V sp = hn::Zero(d), dp = hn::Zero(d), sn = hn::Zero(d), dn = hn::Zero(d);
-      std::uint32_t positive = 0;
-      for (std::uint32_t i = 0; i < nr; ++i) positive += yr[i] > 0.0f;
-      if (positive == nr) {
+      const std::int8_t widths = r < kClassRows ? row_class[r] : classify(yr, nr);
+      if (widths > 0) {
         RowSums(d, yr, nr, ex_pos + base * L, L, sp, dp);
-      } else if (positive == 0) {
+      } else if (widths < 0) {
         RowSums(d, yr, nr, ex_neg + base * L, L, sn, dn);
       } else {
         for (std::uint32_t i = 0; i < nr; ++i) {

@@ -29,12 +29,16 @@
 // small obstacle: tb3_sandbox 1.00 -> 0.10, random512 0.60 -> 0.03).
 // Neurons of unseen cells are left to the online TD updates.
 //
-// When: a plan costs time in proportion to the nodes (about 0.1-0.2 us each,
-// against 5-10 us per learning step), so the learner plans after an epoch
-// only if it has sensed something new since its last plan and the epochs
-// since made at least learner.replan_steps_per_node learning steps per node
-// (0: after every epoch). With the default 0.1, planning stays within a few
-// percent of the time however large the sensed space grows; once the robot
+// When: a plan costs time in proportion to the nodes (about 0.1-0.2 us each),
+// so the learner plans after an epoch only if it has sensed something new
+// since its last plan and the epochs since made at least
+// learner.replan_steps_per_node learning steps per node (0: after every
+// epoch). With the default 0.1 a plan's cost per learning step stays bounded
+// however large the sensed space grows, but it is not small while the robot
+// keeps finding new space: in bench/RESULTS.md's scaling rooms (10^6
+// neurons, every epoch from a fresh random start) planning takes about 40%
+// of the time (114k learning steps/s against 196k for the online step
+// alone); on the maps of issue 7's comparison much less. Once the robot
 // stops finding new space (a map it has covered) plans stop. Between plans
 // the new cells' neurons are left to the online updates, and the planned
 // ones are set back to their planned values after every epoch.
