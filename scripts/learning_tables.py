@@ -93,11 +93,15 @@ def summarize(runs):
     }
 
 
+def ratio(x):
+    return "-" if math.isnan(x) else "%.3f" % x  # no successful rollout: no ratio
+
+
 def row(label, s):
     half = "" if math.isnan(s["half"]) else " ± %.3f" % s["half"]
-    return "| %s | %d x %d | %.3f%s | %.3f | %.3f | %.2f | %s | %s |" % (
-        label, s["seeds"], s["runs"] // max(s["seeds"], 1), s["success"], half, s["path_ratio"], s["straight"],
-        s["reflexes"], s["e95"], format(round(s["rate"]), ","))
+    return "| %s | %d x %d | %.3f%s | %s | %s | %.2f | %s | %s |" % (
+        label, s["seeds"], s["runs"] // max(s["seeds"], 1), s["success"], half, ratio(s["path_ratio"]),
+        ratio(s["straight"]), s["reflexes"], s["e95"], format(round(s["rate"]), ","))
 
 
 HEADER = ("| variant | seeds x targets | success | path ratio | path / straight | reflexes | "

@@ -8,6 +8,7 @@
 #include "rbfnav/learner.hpp"
 #include "rbfnav/rng.hpp"
 #include "rbfnav/text_map.hpp"
+#include "rbfnav/vector_world.hpp"
 
 namespace rbfnav {
 namespace {
@@ -78,6 +79,45 @@ TEST(CandidateSearch, FastPathsChooseAsPerCandidate) {
       EXPECT_LE(near_ties, 2 * compared / 50) << name << " " << preset;
     }
   }
+}
+
+// A wall 1.1 ahead: the candidate straight ahead (R = 1) is reachable, but
+// the robot's sensor (0.3 ahead, checked every 0.1) would meet the wall on
+// the way there; reflex-free candidates (reach R + 0.3 - 0.1) leave it out,
+// and learning with them meets far fewer reflexes.
+TEST(CandidateSearch, ReflexFreeCandidatesKeepTheSensorClear) {
+  const MapSpec map = env("env3");
+  auto world = std::make_shared<VectorWorld>(Box{{0, 0}, {10, 10}}, std::vector<Obstacle>{RectObstacle{{{6.1, 0}, {7, 10}}}});
+  ExperimentOptions o = preset_options("default");
+  MapSpec wall;
+  wall.name = "wall";
+  wall.world = world;
+  wall.target = {9.5, 5.0};
+  const PrbfNetwork net = make_initial_network(make_network_structure(wall, o), wall, o);  // V grows toward x = 9.5
+  const CandidateSearch reach_r(32, 1.0, true, SearchOptions{}, 1.0);
+  const CandidateSearch reflex_free(32, 1.0, true, SearchOptions{}, 1.2);
+  EXPECT_DOUBLE_EQ(reflex_free.reach(), 1.2);
+  EvalWorkspace ws;
+  const Vec2 pos{5.0, 5.0};
+  const CandidateChoice a = reach_r.choose(net, *world, pos, ws);
+  const CandidateChoice b = reflex_free.choose(net, *world, pos, ws);
+  ASSERT_TRUE(a.found && b.found);
+  EXPECT_EQ(a.candidate, 0);  // straight at the wall: the segment to it is free
+  EXPECT_NE(b.candidate, 0);
+  EXPECT_TRUE(world->segment_free(pos, pos + 1.2 * reflex_free.directions()[b.candidate]));
+  EXPECT_FALSE(world->segment_free(pos, pos + 1.2 * reflex_free.directions()[0]));
+  // Learning on env3 (the cup), 30 epochs: the default preset's training
+  // epochs meet hundreds of reflexes (240 with seed 1), reflex-free
+  // candidates almost none (0).
+  long reflexes[2] = {0, 0};
+  for (int f = 0; f < 2; ++f) {
+    ExperimentOptions lo = preset_options("default");
+    lo.learner.reflex_free_candidates = f == 1;
+    Learner l(map, make_network_structure(map, lo), lo);
+    for (int e = 0; e < 30; ++e) reflexes[f] += l.run_epoch().reflexes;
+  }
+  EXPECT_GT(reflexes[0], 50);
+  EXPECT_LE(reflexes[1], reflexes[0] / 10);
 }
 
 TEST(CandidateSearch, ThreadCountDoesNotChangeARun) {

@@ -45,6 +45,19 @@ TEST(Options, PaperPresetHasThePapersValues) {
 
 TEST(Options, ImpossibleValuesNameTheirKey) {
   EXPECT_EQ(validation_error("learner.eta", "0"), "option 'learner.eta': must be in (0, 1], got 0");
+  {  // reflex-free candidates extend the reachability test: without it, an error
+    ExperimentOptions o = preset_options("paper");
+    set_parameter(o, "learner.reflex_free_candidates", "true");
+    try {
+      validate(o);
+      ADD_FAILURE() << "accepted reflex_free_candidates without reachable_candidates";
+    } catch (const OptionError& e) {
+      EXPECT_EQ(std::string(e.what()), "option 'learner.reflex_free_candidates': needs "
+                                       "learner.reachable_candidates=true (it extends that test)");
+    }
+    EXPECT_EQ(validation_error("learner.reflex_free_candidates", "true"), "valid");  // default: reachable
+    EXPECT_DOUBLE_EQ(o.candidate_reach(), 1.0 + 0.3 - 0.1);  // R + sensor range - speed
+  }
   EXPECT_EQ(validation_error("learner.eta", "1.5"), "option 'learner.eta': must be in (0, 1], got 1.5");
   EXPECT_EQ(validation_error("learner.eta", "1"), "valid");
   EXPECT_EQ(validation_error("learner.gamma", "1"), "option 'learner.gamma': must be in [0, 1), got 1");

@@ -17,8 +17,8 @@ namespace {
 constexpr std::size_t kBlock = 64;
 }  // namespace
 
-CandidateSearch::CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options)
-    : radius_(radius), reachable_only_(reachable_only), options_(options) {
+CandidateSearch::CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options, double reach)
+    : radius_(radius), reach_(std::max(radius, reach)), reachable_only_(reachable_only), options_(options) {
   for (int i = 0; i < k; ++i) {
     const double a = 2.0 * std::numbers::pi * i / k;
     angles_.push_back(a);
@@ -97,13 +97,13 @@ void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWork
 CandidateChoice CandidateSearch::choose(const PrbfNetwork& net, const World& world, Vec2 pos,
                                         EvalWorkspace& ws, double clearance_hint) const {
   const Box bounds = world.bounds();
-  const bool all_clear = clearance_hint > radius_ * (1.0 + 1e-9);
+  const bool all_clear = clearance_hint > reach_ * (1.0 + 1e-9);
   ws.candidate.clear();
   for (std::size_t i = 0; i < directions_.size(); ++i) {
     if (!all_clear) {
       const Vec2 c = pos + radius_ * directions_[i];
       if (!bounds.contains(c)) continue;
-      if (reachable_only_ && !world.segment_free(pos, c)) continue;
+      if (reachable_only_ && !world.segment_free(pos, reach_ == radius_ ? c : pos + reach_ * directions_[i])) continue;
     }
     ws.candidate.push_back(static_cast<int>(i));
   }

@@ -10,7 +10,7 @@ DynaPlanner::DynaPlanner(const MapSpec& map, const ExperimentOptions& options)
     : map_(map),
       options_(options),
       search_(options.learner.candidates, options.search_radius(), options.learner.reachable_candidates,
-              options.search) {}
+              options.search, options.candidate_reach()) {}
 
 void DynaPlanner::remember(const std::vector<Vec2>& positions, const PrbfNetwork& net) {
   for (const Vec2& p : positions)

@@ -90,7 +90,8 @@ class Episode {
         learn_(learn),
         rng_(rng),
         trajectory_(trajectory),
-        search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search),
+        search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search,
+                o.candidate_reach()),
         turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
         update_(o.learner) {}
 
@@ -184,7 +185,7 @@ class Episode {
   void learning_step(bool first) {
     steps_since_learning_ = 0;
     const CandidateChoice choice =
-        search_.choose(net_, world_, pos_, ws_, clearance_at_least(search_.radius()));
+        search_.choose(net_, world_, pos_, ws_, clearance_at_least(search_.reach()));
     if (!first) {
       ++stats_.learning_steps;
       if (previous_) {

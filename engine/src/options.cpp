@@ -91,6 +91,8 @@ void validate(const ExperimentOptions& o) {
   check(l.candidates >= 1, "learner.candidates", "must be >= 1, got " + std::to_string(l.candidates));
   check(l.eta > 0 && l.eta <= 1, "learner.eta", "must be in (0, 1], got " + format_double(l.eta));
   check(l.gamma >= 0 && l.gamma < 1, "learner.gamma", "must be in [0, 1), got " + format_double(l.gamma));
+  check(!l.reflex_free_candidates || l.reachable_candidates, "learner.reflex_free_candidates",
+        "needs learner.reachable_candidates=true (it extends that test)");
   check(l.lambda >= 0 && l.lambda <= 1, "learner.lambda", "must be in [0, 1], got " + format_double(l.lambda));
   check(l.trace_threshold >= 0 && l.trace_threshold < 1, "learner.trace_threshold",
         "must be in [0, 1), got " + format_double(l.trace_threshold));

@@ -44,13 +44,15 @@ class CandidateSearch {
  public:
   /// k candidates at angles 2 pi i / k (i = 0 .. k-1) on a circle of radius r
   /// (map units; the learner's R). reachable_only: skip candidates the
-  /// straight segment to which is not free. Keeps a copy of options.
-  CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options = {});
+  /// straight segment to which is not free; reach (map units, >= radius;
+  /// 0: radius): how far along the candidate's direction that segment
+  /// goes (ExperimentOptions::candidate_reach()). Keeps a copy of options.
+  CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options = {}, double reach = 0.0);
 
   /// The admissible candidate of largest V; ties go to the lowest angle.
   /// Candidates outside the world's bounds are never admissible.
   /// clearance_hint: a known lower bound on world.clearance(pos); where it
-  /// exceeds the radius every candidate is reachable and inside the bounds,
+  /// exceeds reach() every candidate is reachable and inside the bounds,
   /// and the geometric tests are skipped (same result). pos and the hint are
   /// in map units. net and world are only read during the call (nothing is
   /// kept); ws is scratch, and its `search` gather stays there as the cache
@@ -62,6 +64,8 @@ class CandidateSearch {
   const std::vector<Vec2>& directions() const { return directions_; }
   /// R, map units.
   double radius() const { return radius_; }
+  /// The reachability segment's length, map units (>= R).
+  double reach() const { return reach_; }
   const SearchOptions& options() const { return options_; }
 
  private:
@@ -71,6 +75,7 @@ class CandidateSearch {
   std::vector<Vec2> directions_;
   std::vector<double> angles_;
   double radius_;
+  double reach_;
   bool reachable_only_;
   SearchOptions options_;
 };

@@ -8,6 +8,8 @@
 // "learning steps". validate() checks everything, once, at the boundary.
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -99,6 +101,11 @@ struct LearnerOptions {
   int candidates = 32;
   /// Only candidates the robot can reach in a straight line.
   bool reachable_candidates = false;
+  /// With reachable_candidates: only candidates the robot can reach without
+  /// a reflex, its sensor (robot.sensor_range ahead) clear at every
+  /// simulation step on the way: the segment tested reaches
+  /// R + sensor_range - speed, not R (ExperimentOptions::candidate_reach()).
+  bool reflex_free_candidates = false;
   double reward_obstacle = -0.1;  ///< r_n. Paper: -0.1.
   double reward_target = 2.5;     ///< r_p. Paper: 2.5.
   double eta = 0.1;               ///< step size, in (0, 1]. Paper: 0.1.
@@ -228,6 +235,13 @@ struct ExperimentOptions {
 
   /// R: the radius of the greedy search, the distance of one learning step.
   double search_radius() const { return robot.speed * robot.steps_per_learning_step; }
+  /// How far the reachability test of a candidate looks along its direction:
+  /// R, or with learner.reflex_free_candidates as far as the robot's sensor
+  /// reaches on the way there, max(R, R + robot.sensor_range - robot.speed).
+  double candidate_reach() const {
+    const double r = search_radius();
+    return learner.reflex_free_candidates ? std::max(r, r + robot.sensor_range - robot.speed) : r;
+  }
   /// The epoch cap in simulation steps on a map of this diagonal (map
   /// units): max(1, round(learner.max_epoch_length * diagonal / robot.speed)).
   long max_epoch_simulation_steps(double diagonal) const;
