@@ -36,9 +36,9 @@
 // epoch). With the default 0.1 a plan's cost per learning step stays bounded
 // however large the sensed space grows, but it is not small while the robot
 // keeps finding new space: in bench/RESULTS.md's scaling rooms (10^6
-// neurons, every epoch from a fresh random start) planning takes about 40%
-// of the time (114k learning steps/s against 196k for the online step
-// alone); on the maps of issue 7's comparison much less. Once the robot
+// neurons, every epoch from a fresh random start) planning takes a third
+// of the time or more (155k learning steps/s with obstacles, 117k in the
+// open room, against 229k for the online step alone). Once the robot
 // stops finding new space (a map it has covered) plans stop. Between plans
 // the new cells' neurons are left to the online updates, and the planned
 // ones are set back to their planned values after every epoch.
