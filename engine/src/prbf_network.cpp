@@ -213,6 +213,14 @@ class TermsScratch {
 };
 }  // namespace
 
+double PrbfNetwork::lattice_terms(const Neighbourhood& nb, Vec2 x, float* g, double* num, float* scratch) const {
+  return kernels::lattice_gaussian_terms_f32(
+      static_cast<float>(x.x - nb.lattice_base.x), static_cast<float>(x.y - nb.lattice_base.y),
+      static_cast<float>(structure_->layout().lattice().spacing), nb.row.size(), nb.row.data(), nb.col.data(),
+      nb.len.data(), nb.y.data(), static_cast<float>(structure_->w_positive()),
+      static_cast<float>(structure_->w_negative()), g, num, scratch);
+}
+
 double PrbfNetwork::value(Vec2 x, EvalWorkspace& ws) const {
   gather(x, structure_->cutoff(), ws.near, ws);
   return value_in(ws.near, x);
@@ -231,11 +239,7 @@ double PrbfNetwork::value_in(const Neighbourhood& nb, Vec2 x) const {
   if (lat > 0) {
     TermsScratch scratch(nb);
     double num = 0.0;
-    s.den += kernels::lattice_gaussian_terms_f32(
-        static_cast<float>(x.x - nb.lattice_base.x), static_cast<float>(x.y - nb.lattice_base.y),
-        static_cast<float>(structure_->layout().lattice().spacing), nb.row.size(), nb.row.data(), nb.col.data(),
-        nb.len.data(), nb.y.data(), static_cast<float>(structure_->w_positive()),
-        static_cast<float>(structure_->w_negative()), nullptr, &num, scratch.data());
+    s.den += lattice_terms(nb, x, nullptr, &num, scratch.data());
     s.num += num;
   }
   if (!(s.den > 0.0)) return y_[nearest(x)];
@@ -285,11 +289,7 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
                               nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat, ws.g.data() + lat);
   if (lat > 0) {
     ws.lattice_scratch.resize(kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size()));
-    kernels::lattice_gaussian_terms_f32(
-        static_cast<float>(x.x - nb.lattice_base.x), static_cast<float>(x.y - nb.lattice_base.y),
-        static_cast<float>(structure_->layout().lattice().spacing), nb.row.size(), nb.row.data(), nb.col.data(),
-        nb.len.data(), nb.y.data(), static_cast<float>(structure_->w_positive()),
-        static_cast<float>(structure_->w_negative()), ws.g.data(), nullptr, ws.lattice_scratch.data());
+    lattice_terms(nb, x, ws.g.data(), nullptr, ws.lattice_scratch.data());
   }
   double den = 0.0;  // in double, so that the phi sum to 1 to double precision
   for (float g : ws.g) den += g;

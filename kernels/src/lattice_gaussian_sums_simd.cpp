@@ -60,6 +60,24 @@ HWY_INLINE void RowSums(D d, const float* HWY_RESTRICT yr, std::uint32_t nr, con
   dsum = hn::Add(hn::Add(d0, d1), hn::Add(d2, d3));
 }
 
+// The columns the rows cover, [c0, c1), and their neurons n (c1 < c0: none).
+struct Extent {
+  std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
+  std::size_t n = 0;
+  std::size_t columns() const { return n > 0 ? static_cast<std::size_t>(c1 - c0) : 0; }
+};
+HWY_INLINE Extent RowsExtent(std::size_t rows, const std::int32_t* HWY_RESTRICT col,
+                             const std::uint32_t* HWY_RESTRICT len) {
+  Extent e;
+  for (std::size_t r = 0; r < rows; ++r) {
+    e.n += len[r];
+    if (len[r] == 0) continue;
+    e.c0 = std::min(e.c0, col[r]);
+    e.c1 = std::max(e.c1, col[r] + static_cast<std::int32_t>(len[r]));
+  }
+  return e;
+}
+
 void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* HWY_RESTRICT qy, float h,
                      std::size_t rows, const std::int32_t* HWY_RESTRICT row,
                      const std::int32_t* HWY_RESTRICT col, const std::uint32_t* HWY_RESTRICT len,
@@ -68,14 +86,9 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
   const D d;
   const std::size_t L = hn::Lanes(d);
   // The columns the rows cover, and whether any value takes each width.
-  std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
-  std::size_t n = 0;
-  for (std::size_t r = 0; r < rows; ++r) {
-    if (len[r] == 0) continue;
-    c0 = std::min(c0, col[r]);
-    c1 = std::max(c1, col[r] + static_cast<std::int32_t>(len[r]));
-    n += len[r];
-  }
+  const Extent x = RowsExtent(rows, col, len);
+  const std::int32_t c0 = x.c0;
+  const std::size_t n = x.n;
   bool any_pos = false, any_neg = false;
   for (std::size_t i = 0; i < n; ++i) (y[i] > 0.0f ? any_pos : any_neg) = true;
   // Each row's widths, once for every block of queries: 1 all positive,
@@ -89,7 +102,7 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
     return positive == nr ? 1 : positive == 0 ? -1 : 0;
   };
   for (std::size_t r = 0, o = 0; r < std::min(rows, kClassRows); o += len[r], ++r) row_class[r] = classify(y + o, len[r]);
-  const std::size_t columns = n > 0 ? static_cast<std::size_t>(c1 - c0) : 0;
+  const std::size_t columns = x.columns();
   float* HWY_RESTRICT ex_pos = scratch;                // columns x L
   float* HWY_RESTRICT ex_neg = scratch + columns * L;  // columns x L
   const V mp = hn::Set(d, -w_pos * kLog2e), mn = hn::Set(d, -w_neg * kLog2e);
@@ -168,19 +181,14 @@ double LatticeTermsF32(float qx, float qy, float h, std::size_t rows, const std:
   const D d;
   const hn::RebindToSigned<D> di;
   const std::size_t L = hn::Lanes(d);
-  std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
-  std::size_t n = 0;
-  for (std::size_t r = 0; r < rows; ++r) {
-    n += len[r];
-    if (len[r] == 0) continue;
-    c0 = std::min(c0, col[r]);
-    c1 = std::max(c1, col[r] + static_cast<std::int32_t>(len[r]));
-  }
+  const Extent x = RowsExtent(rows, col, len);
+  const std::int32_t c0 = x.c0, c1 = x.c1;
+  const std::size_t n = x.n;
   if (c1 < c0) {
     if (num) *num = 0.0;
     return 0.0;
   }
-  const auto columns = static_cast<std::size_t>(c1 - c0);
+  const std::size_t columns = x.columns();
   const std::size_t cpad = columns + L, rpad = rows + L;
   float* HWY_RESTRICT ex_pos = scratch;
   float* HWY_RESTRICT ex_neg = ex_pos + cpad;

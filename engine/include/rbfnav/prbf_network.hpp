@@ -199,6 +199,11 @@ class PrbfNetwork {
   void refresh(Neighbourhood& nb) const;
 
  private:
+  // One query's terms over nb's lattice rows (lattice_gaussian_terms_f32
+  // with this network's spacing and widths): writes g if not null, *num if
+  // not null, returns their sum. scratch: the kernel's, for nb's rows.
+  double lattice_terms(const Neighbourhood& nb, Vec2 x, float* g, double* num, float* scratch) const;
+
   std::shared_ptr<const NetworkStructure> structure_;
   std::vector<double> y_;
   std::uint64_t version_ = 0;
