@@ -46,7 +46,7 @@ Command add_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--initial", f->initial,
                 "evaluate the network before learning (same map and parameters) instead");
-  cmd->add_flag("--details", f->details, "add every rollout (start, reached, path, reflexes) to the JSON");
+  cmd->add_flag("--details", f->details, "add every rollout (start, reached, path, reflexes, where it escaped) to the JSON");
   cmd->add_option("--set", f->sets,
                   "override a parameter, KEY=VALUE (repeatable): eval.* and potential.* with a model, any without");
   return [f] {
@@ -92,7 +92,9 @@ Command add_eval_command(CLI::App& app) {
                   get_parameter(options, "eval.budget_extra_steps") + " * R";
     if (f->details) {
       nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-      for (const Rollout& r : s.rollouts)
+      for (const Rollout& r : s.rollouts) {
+        nlohmann::ordered_json escaped_at = nlohmann::ordered_json::array();
+        for (const Vec2& p : r.stats.escaped_at) escaped_at.push_back({p.x, p.y});
         rows.push_back({{"start", {r.stats.start.x, r.stats.start.y}},
                         {"success", r.success},
                         {"reached", r.stats.reached},
@@ -102,7 +104,9 @@ Command add_eval_command(CLI::App& app) {
                         {"budget", r.budget},
                         {"reflexes", r.stats.reflexes},
                         {"escapes", r.stats.escapes},
+                        {"escaped_at", escaped_at},
                         {"min_clearance", r.stats.min_clearance}});
+      }
       j["rollouts"] = rows;
     }
     std::printf("%s\n", j.dump(2).c_str());

@@ -5,9 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rbfnav/learner.hpp"
+#include "rbfnav/rng.hpp"
 #include "rbfnav/sensed_graph_planner.hpp"
 #include "rbfnav/shortest_path.hpp"
 #include "rbfnav/text_map.hpp"
@@ -156,18 +160,75 @@ TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   const MapSpec map = testing::shipped_map("env2");
   const ExperimentOptions o = planning_options();
   PrbfNetwork a = make_initial_network(make_network_structure(map, o), map, o);
-  PrbfNetwork b = a;
   SensedGraphPlanner first(map, a.shared_structure(), o);
   first.sense({{2.0, 2.0}, {2.1, 2.05}, {7.0, 2.0}, {9.0, 9.0}});  // two in one cell
   EXPECT_EQ(first.memory().size(), 3u);
+  first.plan(a);
+  first.sense({{18.0, 17.0}});  // sensed after the plan: not in it
+  PrbfNetwork b = a;
   SensedGraphPlanner second(map, b.shared_structure(), o);
   second.sense({{15.0, 15.0}});
-  second.restore(first.memory(), first.clock());
+  second.restore(first.memory(), first.clock(), first.last_plan());
   EXPECT_EQ(second.nodes(), first.nodes());
   EXPECT_EQ(second.walls(), first.walls());
+  EXPECT_LT(first.last_plan().value.size(), first.nodes());
+  // An epoch without a plan sets the planned values back near its path
+  // (from the restored plan), then the next plan starts from it.
+  for (PrbfNetwork* net : {&a, &b})
+    for (std::size_t p = 0; p < net->size(); p += 7) net->set_y(p, net->y(p) - 0.5);  // online updates
+  EXPECT_EQ(first.sense_and_plan({{9.0, 9.0}}, 1, a), 0u);
+  EXPECT_EQ(second.sense_and_plan({{9.0, 9.0}}, 1, b), 0u);
+  for (std::size_t p = 0; p < a.size(); ++p) ASSERT_EQ(a.y(p), b.y(p)) << p;
   first.plan(a);
   second.plan(b);
   for (std::size_t p = 0; p < a.size(); ++p) ASSERT_EQ(a.y(p), b.y(p)) << p;
+  // A plan that does not fit the memory's graph is refused, and changes nothing.
+  SensedGraphPlanner::Plan bad = first.last_plan();
+  bad.root.pop_back();
+  EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
+  EXPECT_EQ(second.nodes(), first.nodes());
+}
+
+TEST(SensedGraphPlanner, ReplansIncrementallyToWhatAFullPlanGives) {
+  // Re-planning starts from the last plan: the nodes whose seed (target or
+  // frontier offer) fell lose their values, the rest keep them. Round by
+  // round, with new sensing and online changes (frontier values falling
+  // and rising), it must give what a plan from nothing gives.
+  const MapSpec map = testing::shipped_map("env3");
+  ExperimentOptions o = preset_options("default");
+  validate(o);
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  Rng rng(11);
+  std::size_t lost = 0, rounds_with_values = 0;
+  double largest_gap = 0.0;
+  for (int round = 0; round < 12; ++round) {
+    std::vector<Vec2> path;
+    for (int k = 0; k < 4; ++k) path.push_back(map.world->sample_free(rng, 0.3, map.target, 0.0));
+    planner.sense(path);
+    for (int k = 0; k < 400; ++k) {  // online changes anywhere, the frontier too
+      const auto p = static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(net.size() - 1)));
+      net.set_y(p, net.y(p) * rng.uniform(0.3, 1.3));
+    }
+    const SensedGraphPlanner::Plan before = planner.last_plan();
+    PrbfNetwork fresh = net;
+    SensedGraphPlanner full(map, fresh.shared_structure(), o);
+    full.restore(planner.memory(), planner.clock());  // no plan: plans from nothing
+    const std::size_t valued = planner.plan(net);
+    EXPECT_EQ(full.plan(fresh), valued) << "round " << round;
+    const SensedGraphPlanner::Plan after = planner.last_plan();
+    for (std::size_t a = 0; a < before.value.size(); ++a)
+      lost += before.value[a] > after.value[a] + 1e-9 * std::abs(before.value[a]);
+    rounds_with_values += valued > 0;
+    for (std::size_t p = 0; p < net.size(); ++p) {
+      const double gap = std::abs(net.y(p) - fresh.y(p)) / std::max(1.0, std::abs(fresh.y(p)));
+      largest_gap = std::max(largest_gap, gap);
+      ASSERT_LE(gap, 1e-12) << "round " << round << " neuron " << p << ": " << net.y(p) << " vs " << fresh.y(p);
+    }
+  }
+  EXPECT_EQ(rounds_with_values, 12u);
+  EXPECT_GT(lost, 0u);  // values fell: the subtrees of fallen seeds were replanned
+  std::printf("largest relative gap to a full plan: %g\n", largest_gap);
 }
 
 }  // namespace

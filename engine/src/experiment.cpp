@@ -121,17 +121,30 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
     j["curriculum"] = {{"radius", c->radius}, {"epochs", c->epochs}, {"successes", c->successes}};
   if (const std::vector<Vec2> memory = learner.planning_memory(); !memory.empty())
     j["planning_memory"] = points_text(memory);
-  if (const auto s = learner.sensing_state())
+  std::string plan_name;
+  if (const auto s = learner.sensing_state()) {
+    // The last graph plan, binary: per node its value and seed (float64),
+    // then its root (int32), little-endian as in memory.
+    const std::size_t n = s->plan_value.size();
+    std::string plan(n * (2 * sizeof(double) + sizeof(std::int32_t)), '\0');
+    std::memcpy(plan.data(), s->plan_value.data(), n * sizeof(double));
+    std::memcpy(plan.data() + n * sizeof(double), s->plan_seed.data(), n * sizeof(double));
+    std::memcpy(plan.data() + 2 * n * sizeof(double), s->plan_root.data(), n * sizeof(std::int32_t));
+    plan_name = "checkpoint-" + std::to_string(st.epochs_done) + "-plan.bin";
+    write_file_atomic((dir / plan_name).string(), plan);
     j["sensing"] = {{"memory", points_text(s->memory)},
                     {"steps_since_plan", s->steps_since_plan},
-                    {"sensed_at_plan", s->sensed_at_plan}};
+                    {"sensed_at_plan", s->sensed_at_plan},
+                    {"plan_file", plan_name},
+                    {"plan_nodes", n}};
+  }
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
   write_file_atomic((dir / "checkpoint.json").string(), j.dump(1) + "\n");
   for (const auto& e : fs::directory_iterator(dir)) {  // older values files: no longer referenced
     const std::string name = e.path().filename().string();
-    if (name.rfind("checkpoint-", 0) == 0 && name != bin_name) fs::remove(e.path());
+    if (name.rfind("checkpoint-", 0) == 0 && name != bin_name && name != plan_name) fs::remove(e.path());
   }
 }
 
@@ -245,8 +258,27 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
       learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
     if (j.contains("sensing")) {
       const auto& s = j.at("sensing");
-      learner.restore_sensing_state({parse_points_text(s.at("memory").get<std::string>()),
-                                     s.at("steps_since_plan").get<long>(), s.at("sensed_at_plan").get<std::size_t>()});
+      SensingState state;
+      state.memory = parse_points_text(s.at("memory").get<std::string>());
+      state.steps_since_plan = s.at("steps_since_plan").get<long>();
+      state.sensed_at_plan = s.at("sensed_at_plan").get<std::size_t>();
+      const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
+      const std::string plan = read_file(plan_path);
+      const std::size_t nodes = s.at("plan_nodes").get<std::size_t>();
+      if (plan.size() != nodes * (2 * sizeof(double) + sizeof(std::int32_t)))
+        throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
+                                           std::to_string(nodes) + " nodes' graph plan the checkpoint names");
+      state.plan_value.resize(nodes);
+      state.plan_seed.resize(nodes);
+      state.plan_root.resize(nodes);
+      std::memcpy(state.plan_value.data(), plan.data(), nodes * sizeof(double));
+      std::memcpy(state.plan_seed.data(), plan.data() + nodes * sizeof(double), nodes * sizeof(double));
+      std::memcpy(state.plan_root.data(), plan.data() + 2 * nodes * sizeof(double), nodes * sizeof(std::int32_t));
+      try {
+        learner.restore_sensing_state(state);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(plan_path, 0, e.what());
+      }
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());

@@ -211,6 +211,7 @@ class Episode {
         set_heading(rng_.uniform(0.0, 2.0 * std::numbers::pi));
         escape_left_ = o_.learner.escape_steps;
         ++stats_.escapes;
+        stats_.escaped_at.push_back(pos_);
         previous_.reset();
         update_.reset();
       }
@@ -323,11 +324,15 @@ void Learner::restore_planning_memory(std::vector<Vec2> memory) {
 std::optional<SensingState> Learner::sensing_state() const {
   if (!graph_planner_) return std::nullopt;
   const SensedGraphPlanner::Clock c = graph_planner_->clock();
-  return SensingState{graph_planner_->memory(), c.steps_since_plan, c.sensed_at_plan};
+  SensedGraphPlanner::Plan plan = graph_planner_->last_plan();
+  return SensingState{graph_planner_->memory(), c.steps_since_plan, c.sensed_at_plan,
+                      std::move(plan.value), std::move(plan.root), std::move(plan.seed)};
 }
 
 void Learner::restore_sensing_state(const SensingState& state) {
-  if (graph_planner_) graph_planner_->restore(state.memory, {state.steps_since_plan, state.sensed_at_plan});
+  if (graph_planner_)
+    graph_planner_->restore(state.memory, {state.steps_since_plan, state.sensed_at_plan},
+                            {state.plan_value, state.plan_root, state.plan_seed});
 }
 
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,

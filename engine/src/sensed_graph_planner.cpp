@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
-#include <queue>
+#include <stdexcept>
+#include <string>
 #include <utility>
+
+#include "indexed_max_heap.hpp"
 
 namespace rbfnav {
 
@@ -35,7 +39,6 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
   for (int k = 0; k < 16; ++k) edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
   const std::size_t slots = structure_->layout().lattice_size();
   g_ = Graph(slots);
-  written_.assign(slots, 0);
 }
 
 std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
@@ -45,9 +48,10 @@ std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   return static_cast<std::int64_t>(v) * l.nx + static_cast<std::int64_t>(u);
 }
 
-std::int64_t SensedGraphPlanner::neighbour(std::uint32_t slot, int k) const {
+inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const {
   const Lattice& l = structure_->layout().lattice();
-  const int i = static_cast<int>(slot % l.nx) + kDi[k], j = static_cast<int>(slot / l.nx) + kDj[k];
+  i += kDi[k];
+  j += kDj[k];
   if (i < 0 || j < 0 || i >= static_cast<int>(l.nx) || j >= static_cast<int>(l.ny)) return -1;
   return static_cast<std::int64_t>(j) * l.nx + i;
 }
@@ -65,29 +69,35 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
   g_.node_of[slot] = id;
   g_.node_pos.push_back(p);
   g_.node_slot.push_back(slot);
-  g_.node_reward.push_back(world.clearance(p) < reward_radius_ ? static_cast<float>(reward_obstacle_) : 0.0f);
-  g_.node_sees_target.push_back(distance(p, map_.target) <= target_reach_ && world.segment_free(p, map_.target));
+  // Within its clearance every straight line from p is free: no segment
+  // test there (kFreeSlack keeps rounding out of that).
+  const double clearance = world.clearance(p), free_radius = clearance - kFreeSlack;
+  auto line_free = [&](Vec2 q) { return distance(p, q) < free_radius || world.segment_free(p, q); };
+  g_.node_reward.push_back(clearance < reward_radius_ ? static_cast<float>(reward_obstacle_) : 0.0f);
+  g_.node_sees_target.push_back(distance(p, map_.target) <= target_reach_ && line_free(map_.target));
   g_.node_edges.push_back(0);
   g_.node_frontier.push_back(0);
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
   for (int k = 0; k < 8; ++k) {
-    const std::int64_t s = neighbour(slot, k);
+    const std::int64_t s = neighbour_of(i, j, k);
     if (s >= 0 && g_.state[static_cast<std::size_t>(s)] == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
       g_.node_frontier.back() |= static_cast<std::uint8_t>(1u << k);
   }
-  mark_known(slot);
+  mark_known(i, j);
   for (int k = 0; k < 16; ++k) {
-    const std::int64_t s = neighbour(slot, k);
+    const std::int64_t s = neighbour_of(i, j, k);
     if (s < 0) continue;
     const std::int32_t other = g_.node_of[static_cast<std::size_t>(s)];
-    if (other == kNone || !world.segment_free(p, g_.node_pos[static_cast<std::size_t>(other)])) continue;
+    if (other == kNone || !line_free(g_.node_pos[static_cast<std::size_t>(other)])) continue;
     g_.node_edges[static_cast<std::size_t>(id)] |= static_cast<std::uint16_t>(1u << k);
     g_.node_edges[static_cast<std::size_t>(other)] |= static_cast<std::uint16_t>(1u << kOpposite[k]);
   }
 }
 
-void SensedGraphPlanner::mark_known(std::uint32_t slot) {
+void SensedGraphPlanner::mark_known(int i, int j) {
   for (int k = 0; k < 8; ++k) {  // the node in direction k sees this slot in direction opposite k
-    const std::int64_t s = neighbour(slot, k);
+    const std::int64_t s = neighbour_of(i, j, k);
     if (s < 0) continue;
     const std::int32_t other = g_.node_of[static_cast<std::size_t>(s)];
     if (other != kNone) g_.node_frontier[static_cast<std::size_t>(other)] &= static_cast<std::uint8_t>(~(1u << kOpposite[k]));
@@ -103,20 +113,39 @@ void SensedGraphPlanner::sense_from(Vec2 x, std::uint32_t slot) {
   if (g_.state[slot] != kNode) add_node(slot, x);
   const int r = static_cast<int>(std::ceil(sensing_radius_ / l.spacing));
   const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
-  for (int jj = std::max(0, j - r); jj <= std::min(static_cast<int>(l.ny) - 1, j + r); ++jj)
-    for (int ii = std::max(0, i - r); ii <= std::min(static_cast<int>(l.nx) - 1, i + r); ++ii) {
-      const std::size_t s = static_cast<std::size_t>(jj) * l.nx + ii;
-      if (g_.state[s] != kUnknown) continue;
+  // Inside x's clearance a centre is free and in sight: no tests there
+  // (the clearance is found at the first unknown centre in reach).
+  double free_radius = 0.0;
+  bool have_clearance = false;
+  const int nx = static_cast<int>(l.nx);
+  for (int jj = std::max(0, j - r); jj <= std::min(static_cast<int>(l.ny) - 1, j + r); ++jj) {
+    // The row's unknown slots (most of a window is known once the robot
+    // has been near: memchr skips those).
+    const std::uint8_t* row = g_.state.data() + static_cast<std::size_t>(jj) * l.nx;
+    const int last = std::min(nx - 1, i + r);
+    for (int ii = std::max(0, i - r); ii <= last; ++ii) {
+      const void* u = std::memchr(row + ii, kUnknown, static_cast<std::size_t>(last + 1 - ii));
+      if (u == nullptr) break;
+      ii = static_cast<int>(static_cast<const std::uint8_t*>(u) - row);
+      const std::size_t s = static_cast<std::size_t>(jj) * l.nx + static_cast<std::size_t>(ii);
       const Vec2 c{l.origin.x + ii * l.spacing, l.origin.y + jj * l.spacing};
-      if (distance(c, x) > sensing_radius_) continue;
-      if (world.blocked(c)) {
+      const double d = distance(c, x);
+      if (d > sensing_radius_) continue;
+      if (!have_clearance) {
+        free_radius = world.clearance(x) - kFreeSlack;
+        have_clearance = true;
+      }
+      if (d < free_radius) {
+        add_node(static_cast<std::uint32_t>(s), c);
+      } else if (world.blocked(c)) {
         g_.state[s] = kWall;
         g_.walls.push_back(static_cast<std::uint32_t>(s));
-        mark_known(static_cast<std::uint32_t>(s));
+        mark_known(ii, jj);
       } else if (world.segment_free(x, c)) {
         add_node(static_cast<std::uint32_t>(s), c);
       }
     }
+  }
 }
 
 void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
@@ -129,10 +158,24 @@ void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
   }
 }
 
-void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock) {
+void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, Plan plan) {
   const std::vector<Vec2> from = memory;  // may be memory() itself
-  g_ = Graph(g_.state.size());
+  Graph g(g_.state.size());
+  std::swap(g, g_);
   sense(from);
+  const std::size_t n = plan.value.size();
+  bool fits = plan.root.size() == n && plan.seed.size() == n && n <= nodes();
+  for (std::size_t a = 0; fits && a < n; ++a)
+    fits = plan.root[a] >= kNone && plan.root[a] < static_cast<std::int32_t>(n) &&
+           (plan.root[a] == kNone) == (plan.value[a] == -std::numeric_limits<double>::infinity());
+  if (!fits) {
+    std::swap(g, g_);  // unchanged
+    throw std::invalid_argument("a graph plan of " + std::to_string(n) + " nodes does not fit the " +
+                                std::to_string(nodes()) + " nodes sensed from the memory");
+  }
+  g_.value = std::move(plan.value);
+  g_.root = std::move(plan.root);
+  g_.seed = std::move(plan.seed);
   clock_ = clock;
 }
 
@@ -166,38 +209,100 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   const double v_target = reward_target_ / (1.0 - gamma_);
   const double target_offer = reward_target_ + gamma_ * v_target;
   net.set_y(structure_->layout().target_index(), v_target);
-  g_.value.assign(n, -std::numeric_limits<double>::infinity());
-  // Max-heap on value; ties by node id, so the order is deterministic.
-  std::priority_queue<std::pair<double, std::int32_t>> open;
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!g_.node_sees_target[a] && g_.node_frontier[a] == 0) continue;
-    double best = g_.node_sees_target[a] ? target_offer : -std::numeric_limits<double>::infinity();
+  constexpr double kNoValue = -std::numeric_limits<double>::infinity();
+  constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
+  // What a node offers on its own: the target in sight, or a step onto the
+  // frontier (the unseen cell keeps its network value).
+  auto seed_of = [&](std::size_t a) {
+    double best = g_.node_sees_target[a] ? target_offer : kNoValue;
     const std::uint32_t slot = g_.node_slot[a];
     for (std::uint32_t open_dirs = g_.node_frontier[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
       const int k = std::countr_zero(open_dirs);
       const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + kDj[k] * static_cast<std::int64_t>(l.nx) + kDi[k]);
       best = std::max(best, edge_factor_[k] * net.y(static_cast<std::size_t>(neuron_of(s))));
     }
-    if (best == -std::numeric_limits<double>::infinity()) continue;
-    g_.value[a] = std::max(floor, g_.node_reward[a] + best);
-    open.emplace(g_.value[a], static_cast<std::int32_t>(a));
+    return best == kNoValue ? kNoValue : std::max(floor, g_.node_reward[a] + best);
+  };
+  // Re-planning starts from the last plan (value, root: the seed node its
+  // best path starts from; seed: what each node offered on its own then).
+  // Nodes whose root now offers less lose their values; the others keep
+  // them (their paths are still there: edges and rewards never change, only
+  // new ones come), and the search below raises what the new nodes, the
+  // seeds that grew and the nodes that lost their values can improve.
+  const std::size_t before = g_.value.size();
+  g_.value.resize(n, kNoValue);
+  g_.root.resize(n, kNone);
+  g_.seed.resize(n, kNoValue);
+  dead_.assign(n, 0);
+  bool any_dead = false;
+  todo_.clear();
+  for (std::size_t a = 0; a < n; ++a) {
+    const double seed = seed_of(a);
+    if (seed == g_.seed[a]) continue;
+    if (seed < g_.seed[a]) {
+      dead_[a] = 1;
+      any_dead = true;
+    } else if (a < before) {
+      todo_.push_back(static_cast<std::uint32_t>(a));  // a seed that grew
+    }
+    g_.seed[a] = seed;
   }
+  for (std::size_t a = 0; a < before; ++a)
+    if (any_dead && g_.root[a] != kNone && dead_[static_cast<std::size_t>(g_.root[a])]) {
+      g_.value[a] = kNoValue;
+      g_.root[a] = kNone;
+    }
+  detail::IndexedMaxHeap heap;
+  heap.reset(g_.value);
+  // Nodes without a value (new, or lost): the best of their own seed and
+  // their neighbours' offers.
+  for (std::size_t a = 0; a < n; ++a) {
+    if (g_.value[a] != kNoValue) continue;
+    double best = g_.seed[a];
+    std::int32_t root = best == kNoValue ? kNone : static_cast<std::int32_t>(a);
+    const std::uint32_t slot = g_.node_slot[a];
+    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+    for (std::uint32_t edges = g_.node_edges[a]; edges != 0; edges &= edges - 1) {
+      const int k = std::countr_zero(edges);
+      const auto b = static_cast<std::size_t>(
+          g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])]);
+      if (g_.value[b] == kNoValue) continue;
+      const double offer = std::max(floor, g_.node_reward[a] + edge_factor_[k] * g_.value[b]);
+      if (best == kNoValue || offer > best + kTolerance * std::abs(offer)) {
+        best = offer;
+        root = g_.root[b];
+      }
+    }
+    if (best == kNoValue) continue;
+    g_.value[a] = best;
+    g_.root[a] = root;
+    heap.add_unordered(static_cast<std::int32_t>(a));
+  }
+  for (const std::uint32_t a : todo_) {  // grown seeds
+    if (g_.seed[a] > g_.value[a] + kTolerance * std::abs(g_.seed[a])) {
+      g_.value[a] = g_.seed[a];
+      g_.root[a] = static_cast<std::int32_t>(a);
+      if (!heap.contains(static_cast<std::int32_t>(a))) heap.add_unordered(static_cast<std::int32_t>(a));
+    }
+  }
+  heap.heapify();
   // Label-correcting best-first search: a node may improve after it was
-  // expanded (values below zero can grow along an edge), so stale entries
-  // are skipped and improved nodes pushed again.
-  while (!open.empty()) {
-    const auto [v, b] = open.top();
-    open.pop();
-    if (v < g_.value[static_cast<std::size_t>(b)]) continue;
+  // expanded (values below zero can grow along an edge), so an improved
+  // node goes back into the heap.
+  while (!heap.empty()) {
+    const std::int32_t b = heap.pop();
+    const double v = g_.value[static_cast<std::size_t>(b)];
+    const std::int32_t root = g_.root[static_cast<std::size_t>(b)];
     const std::uint32_t slot = g_.node_slot[static_cast<std::size_t>(b)];
     const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
     for (std::uint32_t edges = g_.node_edges[static_cast<std::size_t>(b)]; edges != 0; edges &= edges - 1) {
       const int k = std::countr_zero(edges);
       const std::int32_t a = g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])];
       const double offer = std::max(floor, g_.node_reward[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
-      if (offer > g_.value[static_cast<std::size_t>(a)] + 1e-12 * std::abs(offer)) {
+      if (offer > g_.value[static_cast<std::size_t>(a)] + kTolerance * std::abs(offer)) {
         g_.value[static_cast<std::size_t>(a)] = offer;
-        open.emplace(offer, a);
+        g_.root[static_cast<std::size_t>(a)] = root;
+        heap.push_or_raise(a);
       }
     }
   }
@@ -206,23 +311,33 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
 
 void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) {
   // The online updates changed only neurons within the cutoff of the
-  // epoch's positions: the windows around their (distinct) cells.
-  std::vector<std::int64_t> cells;
-  cells.reserve(positions.size());
-  for (const Vec2& p : positions) cells.push_back(slot_of(p));
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  // epoch's positions: the windows around their (distinct) cells, visited
+  // row by row as the union of the windows' spans, each slot once.
   const Lattice& l = structure_->layout().lattice();
+  cells_.clear();
+  for (const Vec2& p : positions)
+    if (const std::int64_t s = slot_of(p); s >= 0) cells_.push_back(static_cast<std::uint32_t>(s));
+  if (cells_.empty()) return;
+  std::sort(cells_.begin(), cells_.end());  // by row, then column
+  cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
   const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing));
-  for (const std::int64_t cell : cells) {
-    if (cell < 0) continue;
-    const int i = static_cast<int>(cell % l.nx), j = static_cast<int>(cell / l.nx);
-    for (int jj = std::max(0, j - r); jj <= std::min(static_cast<int>(l.ny) - 1, j + r); ++jj)
-      for (int ii = std::max(0, i - r); ii <= std::min(static_cast<int>(l.nx) - 1, i + r); ++ii) {
-        const std::size_t s = static_cast<std::size_t>(jj) * l.nx + ii;
-        if (g_.state[s] == kUnknown || written_[s]) continue;  // windows overlap: each slot once
-        written_[s] = 1;
-        written_list_.push_back(static_cast<std::uint32_t>(s));
+  const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
+  auto row = [&](std::uint32_t c) { return static_cast<int>(c / l.nx); };
+  std::size_t lo = 0, hi = 0;  // cells_[lo, hi): the cells within r rows of jj
+  for (int jj = std::max(0, row(cells_.front()) - r); jj <= std::min(ny - 1, row(cells_.back()) + r); ++jj) {
+    while (hi < cells_.size() && row(cells_[hi]) <= jj + r) ++hi;
+    while (lo < hi && row(cells_[lo]) < jj - r) ++lo;
+    spans_.clear();
+    for (std::size_t c = lo; c < hi; ++c) {
+      const int i = static_cast<int>(cells_[c] % l.nx);
+      spans_.emplace_back(std::max(0, i - r), std::min(nx - 1, i + r));
+    }
+    std::sort(spans_.begin(), spans_.end());
+    int next = 0;  // the first column of this row not yet visited
+    for (const auto& [from, to] : spans_) {
+      for (int ii = std::max(from, next); ii <= to; ++ii) {
+        const std::size_t s = static_cast<std::size_t>(jj) * l.nx + static_cast<std::size_t>(ii);
+        if (g_.state[s] == kUnknown) continue;
         const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
         if (p == kNone) continue;
         if (g_.state[s] == kWall) {
@@ -233,9 +348,9 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
         if (a < g_.value.size() && g_.value[a] != -std::numeric_limits<double>::infinity())
           net.set_y(static_cast<std::size_t>(p), g_.value[a]);
       }
+      next = std::max(next, to + 1);
+    }
   }
-  for (const std::uint32_t s : written_list_) written_[s] = 0;
-  written_list_.clear();
 }
 
 std::size_t SensedGraphPlanner::write(PrbfNetwork& net) const {
@@ -257,8 +372,10 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) const {
 
 double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
   double low = std::numeric_limits<double>::infinity();
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
   for (int k = 0; k < 8; ++k) {
-    const std::int64_t s = neighbour(slot, k);
+    const std::int64_t s = neighbour_of(i, j, k);
     if (s < 0) continue;
     const std::int32_t a = g_.node_of[static_cast<std::size_t>(s)];
     if (a == kNone || static_cast<std::size_t>(a) >= g_.value.size()) continue;

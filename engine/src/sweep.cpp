@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -236,6 +237,11 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
   std::vector<const SweepRun*> todo;
   for (const SweepRun* r : mine)
     if (!finished(dir, *r)) todo.push_back(r);
+  // Seed-major: seed 1 of every combination, then seed 2, ... A drift in the
+  // machine's speed while the sweep runs (shared machines) then falls on
+  // every combination alike, so their learning steps per second compare.
+  std::stable_sort(todo.begin(), todo.end(),
+                   [](const SweepRun* a, const SweepRun* b) { return a->seed < b->seed; });
   // Maps, shortest-path fields and structures, built once (before the
   // threads start) and shared.
   MapCache maps(spec.map);

@@ -30,23 +30,28 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
   if (!std::is_sorted(features_.begin(), features_.end()))
     std::sort(features_.begin(), features_.end());  // a KD-tree support comes unsorted
   // Merge decayed traces with the features, dropping what falls below the
-  // threshold, then move every traced neuron.
+  // threshold, and move every traced neuron in the same pass.
+  const double step = o_.eta * delta;
   merged_.clear();
+  merged_.reserve(traces_.size() + features_.size());
   auto f = features_.begin();
+  const auto f_end = features_.end();
   const bool accumulate = o_.traces == TraceRule::Accumulating;
+  auto keep = [&](std::uint32_t p, double e) {
+    merged_.emplace_back(p, e);
+    net.set_y(p, net.y(p) + step * e);
+  };
   for (const Trace& t : traces_) {
-    for (; f != features_.end() && f->first < t.first; ++f) merged_.push_back(*f);
+    for (; f != f_end && f->first < t.first; ++f) keep(f->first, f->second);
     double e = t.second * decay;
-    if (f != features_.end() && f->first == t.first) {
+    if (f != f_end && f->first == t.first) {
       e = accumulate ? e + f->second : std::max(e, f->second);
       ++f;
     }
-    if (std::abs(e) >= threshold) merged_.emplace_back(t.first, e);
+    if (std::abs(e) >= threshold) keep(t.first, e);
   }
-  merged_.insert(merged_.end(), f, features_.end());
+  for (; f != f_end; ++f) keep(f->first, f->second);
   std::swap(traces_, merged_);
-  const double step = o_.eta * delta;
-  for (const Trace& t : traces_) net.set_y(t.first, net.y(t.first) + step * t.second);
   return delta;
 }
 

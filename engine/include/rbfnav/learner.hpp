@@ -13,6 +13,7 @@
 // concurrently and share their NetworkStructure.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -36,6 +37,7 @@ struct EpisodeStats {
   double path_length = 0.0;
   int reflexes = 0;
   int escapes = 0;                ///< stuck-detector escapes
+  std::vector<Vec2> escaped_at;   ///< where each escape began (the robot was stuck there)
   bool reached = false;
   /// Tracked in greedy and potential field rollouts only: 0 in learning epochs.
   double min_clearance = 0.0;     ///< smallest clearance along the path
@@ -89,6 +91,10 @@ struct SensingState {
   std::vector<Vec2> memory;        ///< the positions sensed from, in order (map units)
   long steps_since_plan = 0;       ///< learning steps since the last plan
   std::size_t sensed_at_plan = 0;  ///< cells sensed at the last plan
+  /// The last plan, per node (SensedGraphPlanner::Plan).
+  std::vector<double> plan_value;
+  std::vector<std::int32_t> plan_root;
+  std::vector<double> plan_seed;
 };
 
 class StartCurriculum;

@@ -29,19 +29,26 @@
 // small obstacle: tb3_sandbox 1.00 -> 0.10, random512 0.60 -> 0.03).
 // Neurons of unseen cells are left to the online TD updates.
 //
-// When: a plan costs time in proportion to the nodes (about 0.1-0.2 us each),
-// so the learner plans after an epoch only if it has sensed something new
+// Re-planning starts from the last plan: each node keeps the seed (the
+// node whose own offer, the target in sight or a frontier step, its best
+// path starts from) and the offer itself. Nodes whose seed now offers less
+// (the frontier moved on, or the network's value there fell) lose their
+// values; every other value is still a path's (edges and rewards never
+// change, only new ones come) and the search starts only from the new
+// nodes, the nodes that lost their values and the seeds that grew. It
+// gives what a plan from nothing gives (a test: within 1e-12 relative,
+// env1's runs byte for byte), at a fraction of the nodes expanded: 0.37 of
+// them over a 200-epoch lak303d run (seed 1), 0.40 over env1's.
+//
+// When: a plan still reads every node (seeds, values, writing them), so
+// the learner plans after an epoch only if it has sensed something new
 // since its last plan and the epochs since made at least
 // learner.replan_steps_per_node learning steps per node (0: after every
-// epoch). With the default 0.1 a plan's cost per learning step stays bounded
-// however large the sensed space grows, but it is not small while the robot
-// keeps finding new space: in bench/RESULTS.md's scaling rooms (10^6
-// neurons, every epoch from a fresh random start) planning takes a third
-// of the time or more (155k learning steps/s with obstacles, 117k in the
-// open room, against 229k for the online step alone). Once the robot
-// stops finding new space (a map it has covered) plans stop. Between plans
-// the new cells' neurons are left to the online updates, and the planned
-// ones are set back to their planned values after every epoch.
+// epoch). With the default 0.1 a plan's cost per learning step stays
+// bounded however large the sensed space grows. Once the robot stops
+// finding new space (a map it has covered) plans stop. Between plans the
+// new cells' neurons are left to the online updates, and the planned ones
+// are set back to their planned values after every epoch.
 //
 // Why: the online updates lower the values of a dead end one visit at a
 // time, and max backups over the network's smooth interpolation drift
@@ -54,6 +61,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "rbfnav/options.hpp"
@@ -90,12 +98,25 @@ class SensedGraphPlanner {
   };
   Clock clock() const { return clock_; }
 
-  /// The positions sensed from, in order: with the options, the planner's
-  /// whole state (checkpoints save it).
+  /// The last plan, per node (nodes are numbered in the order they were
+  /// sensed; nodes sensed since are not in it): what the next plan starts
+  /// from. value -inf: no value; root: the node whose own offer (the target
+  /// in sight, or the frontier) the best path starts from, -1 with no value;
+  /// seed: each node's own offer then (-inf: none).
+  struct Plan {
+    std::vector<double> value;
+    std::vector<std::int32_t> root;
+    std::vector<double> seed;
+  };
+  Plan last_plan() const { return {g_.value, g_.root, g_.seed}; }
+
+  /// The positions sensed from, in order: with the clock, the last plan and
+  /// the options, the planner's whole state (checkpoints save them).
   const std::vector<Vec2>& memory() const { return g_.memory; }
-  /// Rebuilds the planner from a checkpoint's memory and clock, as sense()
-  /// and sense_and_plan() built them.
-  void restore(const std::vector<Vec2>& memory, const Clock& clock);
+  /// Rebuilds the planner from a checkpoint's memory, clock and last plan,
+  /// as sense() and sense_and_plan() built them. Throws
+  /// std::invalid_argument if the plan does not fit the memory's graph.
+  void restore(const std::vector<Vec2>& memory, const Clock& clock, Plan plan = {});
 
   std::size_t nodes() const { return g_.node_pos.size(); }
   /// Cells sensed: nodes plus walls.
@@ -104,14 +125,16 @@ class SensedGraphPlanner {
 
  private:
   static constexpr std::int32_t kNone = -1;
+  static constexpr double kFreeSlack = 1e-9;  // map units: rounding of clearance tests
   enum : std::uint8_t { kUnknown = 0, kNode = 1, kWall = 2 };
 
   std::int64_t slot_of(Vec2 p) const;  // lattice cell of p, or -1 outside
   std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
-  std::int64_t neighbour(std::uint32_t slot, int k) const;  // the slot in direction k, or -1 off the lattice
+  // The slot in direction k from the slot in column i, row j; -1 off the lattice.
+  std::int64_t neighbour_of(int i, int j, int k) const;
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
-  void mark_known(std::uint32_t slot);  // no longer frontier for its neighbours
+  void mark_known(int i, int j);  // the slot in column i, row j: no longer frontier for its neighbours
   std::size_t write(PrbfNetwork& net) const;  // the last plan's values, and the walls'
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
   void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);  // the same, near positions
@@ -145,13 +168,18 @@ class SensedGraphPlanner {
     std::vector<std::uint16_t> node_edges;     // bit k: an edge in direction k
     std::vector<std::uint8_t> node_frontier;   // bit k < 8: the neighbour in direction k is unknown
     std::vector<std::uint32_t> walls;          // wall slots
-    std::vector<double> value;                 // plan(): per node
+    // The last plan, per node (plan() extends them to new nodes):
+    std::vector<double> value;                 // its value (-inf: none)
+    std::vector<std::int32_t> root;            // the seed node its best path starts from
+    std::vector<double> seed;                  // what it offered on its own (target, frontier)
   };
   Graph g_;
-  // write_near() scratch: the slots it has written this call (one byte per
-  // slot, cleared through the list), so overlapping windows cost once.
-  std::vector<std::uint8_t> written_;
-  std::vector<std::uint32_t> written_list_;
+  // plan() scratch: nodes whose seed fell, seeds that grew.
+  std::vector<std::uint8_t> dead_;
+  std::vector<std::uint32_t> todo_;
+  // write_near() scratch: the epoch's cells, a row's window spans.
+  std::vector<std::uint32_t> cells_;
+  std::vector<std::pair<int, int>> spans_;
 };
 
 }  // namespace rbfnav

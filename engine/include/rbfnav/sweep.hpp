@@ -88,7 +88,9 @@ struct SweepShare {
 };
 
 /// Runs every run of `spec` in `share` not yet finished under dir/runs/
-/// with `threads` threads (1: inline, in order). Writes dir/sweep.json
+/// with `threads` threads (1: inline), seed by seed (seed 1 of every
+/// combination, then seed 2, ...: a drift in the machine's speed during the
+/// sweep falls on every combination alike). Writes dir/sweep.json
 /// first (part 0). When *stop becomes true, running runs stop at their next
 /// epoch and leave nothing; returns false then (true when every run of the
 /// share is finished). stop is not owned and must stay valid for the call.
