@@ -206,9 +206,13 @@ TEST(SensedGraphPlanner, ReplansIncrementallyToWhatAFullPlanGives) {
     std::vector<Vec2> path;
     for (int k = 0; k < 4; ++k) path.push_back(map.world->sample_free(rng, 0.3, map.target, 0.0));
     planner.sense(path);
-    for (int k = 0; k < 400; ++k) {  // online changes anywhere, the frontier too
-      const auto p = static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(net.size() - 1)));
-      net.set_y(p, net.y(p) * rng.uniform(0.3, 1.3));
+    // Online changes of the unseen cells' values (the frontier's among
+    // them), as updates reaching past the sensed space would make (the
+    // planned values the learner sets back after every epoch).
+    const NeuronLayout& layout = net.structure().layout();
+    for (int k = 0; k < 400; ++k) {
+      const auto s = static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(layout.lattice_size() - 1)));
+      if (planner.cell(s) == SensedGraphPlanner::Cell::Unknown) net.set_y(s, net.y(s) * rng.uniform(0.3, 1.3));
     }
     const SensedGraphPlanner::Plan before = planner.last_plan();
     PrbfNetwork fresh = net;

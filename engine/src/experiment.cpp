@@ -136,7 +136,8 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
                     {"steps_since_plan", s->steps_since_plan},
                     {"sensed_at_plan", s->sensed_at_plan},
                     {"plan_file", plan_name},
-                    {"plan_nodes", n}};
+                    {"plan_nodes", n},
+                    {"plan_walls", s->plan_walls}};
   }
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
@@ -265,6 +266,7 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
       const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
       const std::string plan = read_file(plan_path);
       const std::size_t nodes = s.at("plan_nodes").get<std::size_t>();
+      state.plan_walls = s.at("plan_walls").get<std::size_t>();
       if (plan.size() != nodes * (2 * sizeof(double) + sizeof(std::int32_t)))
         throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
                                            std::to_string(nodes) + " nodes' graph plan the checkpoint names");

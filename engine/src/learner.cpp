@@ -326,13 +326,13 @@ std::optional<SensingState> Learner::sensing_state() const {
   const SensedGraphPlanner::Clock c = graph_planner_->clock();
   SensedGraphPlanner::Plan plan = graph_planner_->last_plan();
   return SensingState{graph_planner_->memory(), c.steps_since_plan, c.sensed_at_plan,
-                      std::move(plan.value), std::move(plan.root), std::move(plan.seed)};
+                      std::move(plan.value), std::move(plan.root), std::move(plan.seed), plan.walls};
 }
 
 void Learner::restore_sensing_state(const SensingState& state) {
   if (graph_planner_)
     graph_planner_->restore(state.memory, {state.steps_since_plan, state.sensed_at_plan},
-                            {state.plan_value, state.plan_root, state.plan_seed});
+                            {state.plan_value, state.plan_root, state.plan_seed, state.plan_walls});
 }
 
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,

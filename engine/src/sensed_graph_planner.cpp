@@ -84,6 +84,8 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
     if (s >= 0 && g_.state[static_cast<std::size_t>(s)] == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
       g_.node_frontier.back() |= static_cast<std::uint8_t>(1u << k);
   }
+  if (g_.node_frontier.back() != 0 || g_.node_sees_target.back())
+    g_.seed_nodes.push_back(static_cast<std::uint32_t>(id));  // it may offer something on its own
   mark_known(i, j);
   for (int k = 0; k < 16; ++k) {
     const std::int64_t s = neighbour_of(i, j, k);
@@ -158,24 +160,35 @@ void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
   }
 }
 
+void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock) {
+  restore(memory, clock, Plan{});
+}
+
 void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, Plan plan) {
   const std::vector<Vec2> from = memory;  // may be memory() itself
   Graph g(g_.state.size());
   std::swap(g, g_);
   sense(from);
   const std::size_t n = plan.value.size();
-  bool fits = plan.root.size() == n && plan.seed.size() == n && n <= nodes();
+  bool fits = plan.root.size() == n && plan.seed.size() == n && n <= nodes() && plan.walls <= walls();
   for (std::size_t a = 0; fits && a < n; ++a)
     fits = plan.root[a] >= kNone && plan.root[a] < static_cast<std::int32_t>(n) &&
            (plan.root[a] == kNone) == (plan.value[a] == -std::numeric_limits<double>::infinity());
   if (!fits) {
     std::swap(g, g_);  // unchanged
-    throw std::invalid_argument("a graph plan of " + std::to_string(n) + " nodes does not fit the " +
-                                std::to_string(nodes()) + " nodes sensed from the memory");
+    throw std::invalid_argument("a graph plan of " + std::to_string(n) + " nodes and " + std::to_string(plan.walls) +
+                                " walls does not fit the " + std::to_string(nodes()) + " nodes and " +
+                                std::to_string(walls()) + " walls sensed from the memory");
   }
   g_.value = std::move(plan.value);
   g_.root = std::move(plan.root);
   g_.seed = std::move(plan.seed);
+  g_.walls_at_plan = plan.walls;
+  g_.valued = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    g_.valued += g_.value[a] != -std::numeric_limits<double>::infinity() && neuron_of(g_.node_slot[a]) != kNone;
+  // (seed_nodes, from sense(): every node that had a frontier or the target
+  // in sight, a superset of the run's list, which drops what offers nothing.)
   clock_ = clock;
 }
 
@@ -190,6 +203,7 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
     write_near(positions, net);  // undoes the epoch's online updates of the planned values
     return 0;
   }
+  write_near(positions, net);  // plan() writes only what it changes
   clock_ = Clock{0, sensed()};
   return plan(net);
 }
@@ -228,36 +242,51 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // Nodes whose root now offers less lose their values; the others keep
   // them (their paths are still there: edges and rewards never change, only
   // new ones come), and the search below raises what the new nodes, the
-  // seeds that grew and the nodes that lost their values can improve.
+  // seeds that grew and the nodes that lost their values can improve. Only
+  // nodes that can offer anything on their own are read (seed_nodes), and
+  // only what changed is written.
   const std::size_t before = g_.value.size();
   g_.value.resize(n, kNoValue);
   g_.root.resize(n, kNone);
   g_.seed.resize(n, kNoValue);
-  dead_.assign(n, 0);
-  bool any_dead = false;
+  dead_.resize(n, 0);
+  changed_flag_.resize(n, 0);
+  dead_list_.clear();
   todo_.clear();
-  for (std::size_t a = 0; a < n; ++a) {
+  std::size_t kept = 0;
+  for (const std::uint32_t a : g_.seed_nodes) {
     const double seed = seed_of(a);
-    if (seed == g_.seed[a]) continue;
-    if (seed < g_.seed[a]) {
-      dead_[a] = 1;
-      any_dead = true;
-    } else if (a < before) {
-      todo_.push_back(static_cast<std::uint32_t>(a));  // a seed that grew
+    if (seed != g_.seed[a]) {
+      if (seed < g_.seed[a]) {
+        dead_[a] = 1;
+        dead_list_.push_back(a);
+      } else if (a < before) {
+        todo_.push_back(a);  // a seed that grew
+      }
+      g_.seed[a] = seed;
     }
-    g_.seed[a] = seed;
+    // A node that offers nothing now never will again (frontier cells only
+    // become known; sight of the target is fixed).
+    if (seed != kNoValue || g_.node_frontier[a] != 0 || g_.node_sees_target[a]) g_.seed_nodes[kept++] = a;
   }
-  for (std::size_t a = 0; a < before; ++a)
-    if (any_dead && g_.root[a] != kNone && dead_[static_cast<std::size_t>(g_.root[a])]) {
-      g_.value[a] = kNoValue;
-      g_.root[a] = kNone;
-    }
+  g_.seed_nodes.resize(kept);
+  lost_.clear();
+  if (!dead_list_.empty()) {
+    for (std::size_t a = 0; a < before; ++a)
+      if (g_.root[a] != kNone && dead_[static_cast<std::size_t>(g_.root[a])]) {
+        mark_changed(a);
+        g_.value[a] = kNoValue;
+        g_.root[a] = kNone;
+        lost_.push_back(static_cast<std::uint32_t>(a));
+      }
+    for (const std::uint32_t a : dead_list_) dead_[a] = 0;
+  }
+  for (std::size_t a = before; a < n; ++a) lost_.push_back(static_cast<std::uint32_t>(a));  // new: no value yet
   detail::IndexedMaxHeap heap;
   heap.reset(g_.value);
-  // Nodes without a value (new, or lost): the best of their own seed and
-  // their neighbours' offers.
-  for (std::size_t a = 0; a < n; ++a) {
-    if (g_.value[a] != kNoValue) continue;
+  // Nodes without a value (lost, or new; by id): the best of their own
+  // seed and their neighbours' offers.
+  for (const std::uint32_t a : lost_) {
     double best = g_.seed[a];
     std::int32_t root = best == kNoValue ? kNone : static_cast<std::int32_t>(a);
     const std::uint32_t slot = g_.node_slot[a];
@@ -274,12 +303,14 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
       }
     }
     if (best == kNoValue) continue;
+    mark_changed(a);
     g_.value[a] = best;
     g_.root[a] = root;
     heap.add_unordered(static_cast<std::int32_t>(a));
   }
   for (const std::uint32_t a : todo_) {  // grown seeds
     if (g_.seed[a] > g_.value[a] + kTolerance * std::abs(g_.seed[a])) {
+      mark_changed(a);
       g_.value[a] = g_.seed[a];
       g_.root[a] = static_cast<std::int32_t>(a);
       if (!heap.contains(static_cast<std::int32_t>(a))) heap.add_unordered(static_cast<std::int32_t>(a));
@@ -300,6 +331,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
       const std::int32_t a = g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])];
       const double offer = std::max(floor, g_.node_reward[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
       if (offer > g_.value[static_cast<std::size_t>(a)] + kTolerance * std::abs(offer)) {
+        mark_changed(static_cast<std::size_t>(a));
         g_.value[static_cast<std::size_t>(a)] = offer;
         g_.root[static_cast<std::size_t>(a)] = root;
         heap.push_or_raise(a);
@@ -320,7 +352,9 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
   if (cells_.empty()) return;
   std::sort(cells_.begin(), cells_.end());  // by row, then column
   cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
-  const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing));
+  // A neuron within the cutoff of p is within cutoff + spacing / 2 of the
+  // centre of p's cell along each axis.
+  const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing + 0.5));
   const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
   auto row = [&](std::uint32_t c) { return static_cast<int>(c / l.nx); };
   std::size_t lo = 0, hi = 0;  // cells_[lo, hi): the cells within r rows of jj
@@ -353,21 +387,38 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
   }
 }
 
-std::size_t SensedGraphPlanner::write(PrbfNetwork& net) const {
-  std::size_t valued = 0;
-  for (std::size_t a = 0; a < g_.value.size(); ++a) {  // the nodes of the last plan
-    if (g_.value[a] == -std::numeric_limits<double>::infinity()) continue;
-    const std::int32_t p = neuron_of(g_.node_slot[a]);
-    if (p == kNone) continue;
-    net.set_y(static_cast<std::size_t>(p), g_.value[a]);
-    ++valued;
-  }
-  for (const std::uint32_t s : g_.walls) {
-    if (g_.state[s] != kWall) continue;  // since stood in
+void SensedGraphPlanner::mark_changed(std::size_t a) {
+  if (changed_flag_[a]) return;
+  changed_flag_[a] = 1;
+  changed_.push_back(static_cast<std::uint32_t>(a));
+  if (g_.value[a] != -std::numeric_limits<double>::infinity() && neuron_of(g_.node_slot[a]) != kNone) --g_.valued;
+}
+
+std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
+  // The network holds the last plan's values (and the walls' beside them):
+  // what changed, the walls beside it and the walls sensed since.
+  const Lattice& l = structure_->layout().lattice();
+  auto write_wall = [&](std::uint32_t s) {
+    if (g_.state[s] != kWall) return;  // since stood in
     const std::int32_t p = neuron_of(s);
     if (p != kNone) net.set_y(static_cast<std::size_t>(p), wall_value(s));
+  };
+  for (const std::uint32_t a : changed_) {
+    changed_flag_[a] = 0;
+    const std::uint32_t slot = g_.node_slot[a];
+    const std::int32_t p = neuron_of(slot);
+    if (g_.value[a] != -std::numeric_limits<double>::infinity() && p != kNone) {
+      net.set_y(static_cast<std::size_t>(p), g_.value[a]);
+      ++g_.valued;
+    }
+    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+    for (int k = 0; k < 8; ++k)
+      if (const std::int64_t s = neighbour_of(i, j, k); s >= 0) write_wall(static_cast<std::uint32_t>(s));
   }
-  return valued;
+  changed_.clear();
+  for (std::size_t w = g_.walls_at_plan; w < g_.walls.size(); ++w) write_wall(g_.walls[w]);
+  g_.walls_at_plan = g_.walls.size();
+  return g_.valued;
 }
 
 double SensedGraphPlanner::wall_value(std::uint32_t slot) const {

@@ -60,6 +60,35 @@ HWY_INLINE void RowSums(D d, const float* HWY_RESTRICT yr, std::uint32_t nr, con
   dsum = hn::Add(hn::Add(d0, d1), hn::Add(d2, d3));
 }
 
+// A row of both widths: each neuron adds to the positive sums with its
+// value and weight 1 if its value is > 0, else to the negative ones (the
+// other side gets 0 times its factor): no branch on the sign, and two
+// accumulators per sum so that the additions overlap.
+HWY_INLINE void MixedRowSums(D d, const float* HWY_RESTRICT yr, std::uint32_t nr, const float* HWY_RESTRICT exp_,
+                             const float* HWY_RESTRICT exn, std::size_t L, V& sp, V& dp, V& sn, V& dn) {
+  V sp0 = hn::Zero(d), sp1 = hn::Zero(d), dp0 = hn::Zero(d), dp1 = hn::Zero(d);
+  V sn0 = hn::Zero(d), sn1 = hn::Zero(d), dn0 = hn::Zero(d), dn1 = hn::Zero(d);
+  auto add = [&](std::uint32_t i, V& s_p, V& d_p, V& s_n, V& d_n) {
+    const float v = yr[i];
+    const bool pos = v > 0.0f;
+    const V ep = hn::LoadU(d, exp_ + i * L), en = hn::LoadU(d, exn + i * L);
+    s_p = hn::MulAdd(hn::Set(d, pos ? v : 0.0f), ep, s_p);
+    d_p = hn::MulAdd(hn::Set(d, pos ? 1.0f : 0.0f), ep, d_p);
+    s_n = hn::MulAdd(hn::Set(d, pos ? 0.0f : v), en, s_n);
+    d_n = hn::MulAdd(hn::Set(d, pos ? 0.0f : 1.0f), en, d_n);
+  };
+  std::uint32_t i = 0;
+  for (; i + 2 <= nr; i += 2) {
+    add(i, sp0, dp0, sn0, dn0);
+    add(i + 1, sp1, dp1, sn1, dn1);
+  }
+  if (i < nr) add(i, sp0, dp0, sn0, dn0);
+  sp = hn::Add(sp0, sp1);
+  dp = hn::Add(dp0, dp1);
+  sn = hn::Add(sn0, sn1);
+  dn = hn::Add(dn0, dn1);
+}
+
 // The columns the rows cover, [c0, c1), and their neurons n (c1 < c0: none).
 struct Extent {
   std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
@@ -139,18 +168,7 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
       } else if (widths < 0) {
         RowSums(d, yr, nr, ex_neg + base * L, L, sn, dn);
       } else {
-        for (std::uint32_t i = 0; i < nr; ++i) {
-          const float v = yr[i];
-          if (v > 0.0f) {
-            const V e = hn::LoadU(d, ex_pos + (base + i) * L);
-            sp = hn::MulAdd(hn::Set(d, v), e, sp);
-            dp = hn::Add(dp, e);
-          } else {
-            const V e = hn::LoadU(d, ex_neg + (base + i) * L);
-            sn = hn::MulAdd(hn::Set(d, v), e, sn);
-            dn = hn::Add(dn, e);
-          }
-        }
+        MixedRowSums(d, yr, nr, ex_pos + base * L, ex_neg + base * L, L, sp, dp, sn, dn);
       }
       if (any_pos) {
         const V f = Factor(d, dy, mp);

@@ -95,6 +95,7 @@ struct SensingState {
   std::vector<double> plan_value;
   std::vector<std::int32_t> plan_root;
   std::vector<double> plan_seed;
+  std::size_t plan_walls = 0;
 };
 
 class StartCurriculum;

@@ -82,7 +82,8 @@ class SensedGraphPlanner {
   /// Senses from the positions of an epoch (map units): the first position
   /// in each lattice cell not visited before is remembered and sensed from.
   void sense(const std::vector<Vec2>& positions);
-  /// Solves the graph and writes it into net (of the planner's structure);
+  /// Solves the graph and writes it into net (of the planner's structure,
+  /// holding the last plan's values: only what changed since is written);
   /// returns the nodes valued.
   std::size_t plan(PrbfNetwork& net);
   /// After an epoch of `learning_steps`: sense(positions), then plan(net)
@@ -103,12 +104,14 @@ class SensedGraphPlanner {
   /// from. value -inf: no value; root: the node whose own offer (the target
   /// in sight, or the frontier) the best path starts from, -1 with no value;
   /// seed: each node's own offer then (-inf: none).
+  /// walls: the walls sensed then (the first ones of walls-in-order).
   struct Plan {
     std::vector<double> value;
     std::vector<std::int32_t> root;
     std::vector<double> seed;
+    std::size_t walls = 0;
   };
-  Plan last_plan() const { return {g_.value, g_.root, g_.seed}; }
+  Plan last_plan() const { return {g_.value, g_.root, g_.seed, g_.walls_at_plan}; }
 
   /// The positions sensed from, in order: with the clock, the last plan and
   /// the options, the planner's whole state (checkpoints save them).
@@ -116,7 +119,15 @@ class SensedGraphPlanner {
   /// Rebuilds the planner from a checkpoint's memory, clock and last plan,
   /// as sense() and sense_and_plan() built them. Throws
   /// std::invalid_argument if the plan does not fit the memory's graph.
-  void restore(const std::vector<Vec2>& memory, const Clock& clock, Plan plan = {});
+  void restore(const std::vector<Vec2>& memory, const Clock& clock, Plan plan);
+  /// The same without a plan: the next plan starts from nothing.
+  void restore(const std::vector<Vec2>& memory, const Clock& clock);
+
+  /// What the robot knows of lattice slot s (row-major, the layout's lattice).
+  enum class Cell : std::uint8_t { Unknown, Free, Wall };
+  Cell cell(std::size_t s) const {
+    return g_.state[s] == kNode ? Cell::Free : g_.state[s] == kWall ? Cell::Wall : Cell::Unknown;
+  }
 
   std::size_t nodes() const { return g_.node_pos.size(); }
   /// Cells sensed: nodes plus walls.
@@ -135,7 +146,8 @@ class SensedGraphPlanner {
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
   void mark_known(int i, int j);  // the slot in column i, row j: no longer frontier for its neighbours
-  std::size_t write(PrbfNetwork& net) const;  // the last plan's values, and the walls'
+  std::size_t write(PrbfNetwork& net);  // what the plan changed, and the walls beside and new
+  void mark_changed(std::size_t node);   // before its value changes
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
   void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);  // the same, near positions
 
@@ -172,11 +184,18 @@ class SensedGraphPlanner {
     std::vector<double> value;                 // its value (-inf: none)
     std::vector<std::int32_t> root;            // the seed node its best path starts from
     std::vector<double> seed;                  // what it offered on its own (target, frontier)
+    std::vector<std::uint32_t> seed_nodes;     // the nodes that may offer something on their own, by id
+    std::size_t walls_at_plan = 0;             // walls written by the last plan
+    std::size_t valued = 0;                    // nodes (with neurons) valued by it
   };
   Graph g_;
   // plan() scratch: nodes whose seed fell, seeds that grew.
-  std::vector<std::uint8_t> dead_;
+  std::vector<std::uint8_t> dead_;           // per node, cleared through dead_list_
+  std::vector<std::uint32_t> dead_list_;
   std::vector<std::uint32_t> todo_;
+  std::vector<std::uint32_t> lost_;          // nodes without a value: lost, then new
+  std::vector<std::uint8_t> changed_flag_;   // per node, cleared by write()
+  std::vector<std::uint32_t> changed_;
   // write_near() scratch: the epoch's cells, a row's window spans.
   std::vector<std::uint32_t> cells_;
   std::vector<std::pair<int, int>> spans_;
