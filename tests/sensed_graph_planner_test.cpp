@@ -187,6 +187,12 @@ TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   bad.root.pop_back();
   EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
   EXPECT_EQ(second.nodes(), first.nodes());
+  bad = first.last_plan();
+  bad.value[0] = std::nan("");
+  EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
+  bad = first.last_plan();
+  bad.walls = first.walls() + 1;
+  EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
 }
 
 TEST(SensedGraphPlanner, ReplansIncrementallyToWhatAFullPlanGives) {

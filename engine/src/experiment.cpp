@@ -257,6 +257,8 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     learner.restore(std::move(y), rng, curriculum);
     if (j.contains("planning_memory"))
       learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
+    if (j.contains("sensing") != config.options.learner.graph_planning)
+      throw InputError(json_path, 0, "the checkpoint's sensing state does not fit the run's learner.graph_planning");
     if (j.contains("sensing")) {
       const auto& s = j.at("sensing");
       SensingState state;
@@ -267,7 +269,8 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
       const std::string plan = read_file(plan_path);
       const std::size_t nodes = s.at("plan_nodes").get<std::size_t>();
       state.plan_walls = s.at("plan_walls").get<std::size_t>();
-      if (plan.size() != nodes * (2 * sizeof(double) + sizeof(std::int32_t)))
+      constexpr std::size_t kNodeBytes = 2 * sizeof(double) + sizeof(std::int32_t);
+      if (plan.size() % kNodeBytes != 0 || plan.size() / kNodeBytes != nodes)
         throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
                                            std::to_string(nodes) + " nodes' graph plan the checkpoint names");
       state.plan_value.resize(nodes);

@@ -28,6 +28,10 @@ ExperimentOptions preset_options(const std::string& name) {
   o.learner.graph_planning = true;
   o.network.lattice_spacing = 0.5;
   o.network.sigma_negative = 0.25;
+  // A stuck robot (at a ridge of values leaking through a thin wall, say)
+  // escapes after 20 learning steps in place, not 500 (docs/learning.md:
+  // Berlin_0_256 0.89 -> 1.00, lak303d 0.93 -> 0.99 success).
+  o.learner.stuck_check_interval = 20;
   return o;
 }
 

@@ -34,7 +34,8 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
       reward_target_(options.learner.reward_target),
       reward_radius_(options.robot.reward_radius),
       target_reach_(options.search_radius() + options.robot.target_radius),
-      replan_steps_per_node_(options.learner.replan_steps_per_node) {
+      replan_steps_per_node_(options.learner.replan_steps_per_node),
+      full_writes_(options.learner.planning_sweeps > 0) {
   const double h = structure_->layout().lattice().spacing;
   for (int k = 0; k < 16; ++k) edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
   const std::size_t slots = structure_->layout().lattice_size();
@@ -171,9 +172,19 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   sense(from);
   const std::size_t n = plan.value.size();
   bool fits = plan.root.size() == n && plan.seed.size() == n && n <= nodes() && plan.walls <= walls();
-  for (std::size_t a = 0; fits && a < n; ++a)
-    fits = plan.root[a] >= kNone && plan.root[a] < static_cast<std::int32_t>(n) &&
-           (plan.root[a] == kNone) == (plan.value[a] == -std::numeric_limits<double>::infinity());
+  // Values and seeds finite or -inf (none); a node valued iff it has a
+  // root; a root offers something on its own; a seed only where the node
+  // can offer one (a frontier or the target in sight, as seed_nodes holds).
+  constexpr double kNoValue = -std::numeric_limits<double>::infinity();
+  auto finite_or_none = [](double v) { return std::isfinite(v) || v == kNoValue; };
+  for (std::size_t a = 0; fits && a < n; ++a) {
+    const std::int32_t r = plan.root[a];
+    fits = finite_or_none(plan.value[a]) && finite_or_none(plan.seed[a]) && r >= kNone &&
+           r < static_cast<std::int32_t>(n) && (r == kNone) == (plan.value[a] == kNoValue) &&
+           (r == kNone || plan.seed[static_cast<std::size_t>(r)] != kNoValue) &&
+           (plan.seed[a] == kNoValue ||
+            std::binary_search(g_.seed_nodes.begin(), g_.seed_nodes.end(), static_cast<std::uint32_t>(a)));
+  }
   if (!fits) {
     std::swap(g, g_);  // unchanged
     throw std::invalid_argument("a graph plan of " + std::to_string(n) + " nodes and " + std::to_string(plan.walls) +
@@ -396,8 +407,13 @@ void SensedGraphPlanner::mark_changed(std::size_t a) {
 
 std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
   // The network holds the last plan's values (and the walls' beside them):
-  // what changed, the walls beside it and the walls sensed since.
+  // what changed, the walls beside it and the walls sensed since. Unless
+  // Dyna sweeps also move values anywhere in the run's memory: then all.
   const Lattice& l = structure_->layout().lattice();
+  if (full_writes_) {
+    for (std::size_t a = 0; a < g_.value.size(); ++a) mark_changed(a);
+    g_.walls_at_plan = 0;
+  }
   auto write_wall = [&](std::uint32_t s) {
     if (g_.state[s] != kWall) return;  // since stood in
     const std::int32_t p = neuron_of(s);

@@ -83,7 +83,9 @@ class SensedGraphPlanner {
   /// in each lattice cell not visited before is remembered and sensed from.
   void sense(const std::vector<Vec2>& positions);
   /// Solves the graph and writes it into net (of the planner's structure,
-  /// holding the last plan's values: only what changed since is written);
+  /// holding the last plan's values: only what changed since is written,
+  /// or everything with learner.planning_sweeps > 0, whose Dyna sweeps move
+  /// values anywhere);
   /// returns the nodes valued.
   std::size_t plan(PrbfNetwork& net);
   /// After an epoch of `learning_steps`: sense(positions), then plan(net)
@@ -161,6 +163,7 @@ class SensedGraphPlanner {
   double reward_radius_;
   double target_reach_;  // R + target radius
   double replan_steps_per_node_;
+  bool full_writes_;  // learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
   Clock clock_;
   double edge_factor_[16];  // gamma^(length / R) per direction
 
