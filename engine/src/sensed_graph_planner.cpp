@@ -49,6 +49,11 @@ std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   return static_cast<std::int64_t>(v) * l.nx + static_cast<std::int64_t>(u);
 }
 
+inline std::int32_t SensedGraphPlanner::node_across(int i, int j, int k) const {
+  const Lattice& l = structure_->layout().lattice();
+  return g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])];
+}
+
 inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const {
   const Lattice& l = structure_->layout().lattice();
   i += kDi[k];
@@ -175,7 +180,6 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   // Values and seeds finite or -inf (none); a node valued iff it has a
   // root; a root offers something on its own; a seed only where the node
   // can offer one (a frontier or the target in sight, as seed_nodes holds).
-  constexpr double kNoValue = -std::numeric_limits<double>::infinity();
   auto finite_or_none = [](double v) { return std::isfinite(v) || v == kNoValue; };
   for (std::size_t a = 0; fits && a < n; ++a) {
     const std::int32_t r = plan.root[a];
@@ -197,7 +201,7 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   g_.walls_at_plan = plan.walls;
   g_.valued = 0;
   for (std::size_t a = 0; a < n; ++a)
-    g_.valued += g_.value[a] != -std::numeric_limits<double>::infinity() && neuron_of(g_.node_slot[a]) != kNone;
+    g_.valued += g_.value[a] != kNoValue && neuron_of(g_.node_slot[a]) != kNone;
   // (seed_nodes, from sense(): every node that had a frontier or the target
   // in sight, a superset of the run's list, which drops what offers nothing.)
   clock_ = clock;
@@ -210,11 +214,10 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
   const bool news = sensed() > clock_.sensed_at_plan;
   const bool paid = static_cast<double>(clock_.steps_since_plan) >=
                     replan_steps_per_node_ * static_cast<double>(nodes());
-  if (!news || !paid) {
-    write_near(positions, net);  // undoes the epoch's online updates of the planned values
-    return 0;
-  }
-  write_near(positions, net);  // plan() writes only what it changes
+  // Undo the epoch's online updates of the planned values (a plan writes
+  // only what it changes).
+  write_near(positions, net);
+  if (!news || !paid) return 0;
   clock_ = Clock{0, sensed()};
   return plan(net);
 }
@@ -234,7 +237,6 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   const double v_target = reward_target_ / (1.0 - gamma_);
   const double target_offer = reward_target_ + gamma_ * v_target;
   net.set_y(structure_->layout().target_index(), v_target);
-  constexpr double kNoValue = -std::numeric_limits<double>::infinity();
   constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
   // What a node offers on its own: the target in sight, or a step onto the
   // frontier (the unseen cell keeps its network value).
@@ -304,8 +306,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
     for (std::uint32_t edges = g_.node_edges[a]; edges != 0; edges &= edges - 1) {
       const int k = std::countr_zero(edges);
-      const auto b = static_cast<std::size_t>(
-          g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])]);
+      const auto b = static_cast<std::size_t>(node_across(i, j, k));
       if (g_.value[b] == kNoValue) continue;
       const double offer = std::max(floor, g_.node_reward[a] + edge_factor_[k] * g_.value[b]);
       if (best == kNoValue || offer > best + kTolerance * std::abs(offer)) {
@@ -339,7 +340,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
     for (std::uint32_t edges = g_.node_edges[static_cast<std::size_t>(b)]; edges != 0; edges &= edges - 1) {
       const int k = std::countr_zero(edges);
-      const std::int32_t a = g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])];
+      const std::int32_t a = node_across(i, j, k);
       const double offer = std::max(floor, g_.node_reward[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
       if (offer > g_.value[static_cast<std::size_t>(a)] + kTolerance * std::abs(offer)) {
         mark_changed(static_cast<std::size_t>(a));
@@ -390,7 +391,7 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
           continue;
         }
         const auto a = static_cast<std::size_t>(g_.node_of[s]);
-        if (a < g_.value.size() && g_.value[a] != -std::numeric_limits<double>::infinity())
+        if (a < g_.value.size() && g_.value[a] != kNoValue)
           net.set_y(static_cast<std::size_t>(p), g_.value[a]);
       }
       next = std::max(next, to + 1);
@@ -402,7 +403,7 @@ void SensedGraphPlanner::mark_changed(std::size_t a) {
   if (changed_flag_[a]) return;
   changed_flag_[a] = 1;
   changed_.push_back(static_cast<std::uint32_t>(a));
-  if (g_.value[a] != -std::numeric_limits<double>::infinity() && neuron_of(g_.node_slot[a]) != kNone) --g_.valued;
+  if (g_.value[a] != kNoValue && neuron_of(g_.node_slot[a]) != kNone) --g_.valued;
 }
 
 std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
@@ -423,7 +424,7 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
     changed_flag_[a] = 0;
     const std::uint32_t slot = g_.node_slot[a];
     const std::int32_t p = neuron_of(slot);
-    if (g_.value[a] != -std::numeric_limits<double>::infinity() && p != kNone) {
+    if (g_.value[a] != kNoValue && p != kNone) {
       net.set_y(static_cast<std::size_t>(p), g_.value[a]);
       ++g_.valued;
     }
@@ -446,7 +447,7 @@ double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
     if (s < 0) continue;
     const std::int32_t a = g_.node_of[static_cast<std::size_t>(s)];
     if (a == kNone || static_cast<std::size_t>(a) >= g_.value.size()) continue;
-    if (g_.value[static_cast<std::size_t>(a)] != -std::numeric_limits<double>::infinity())
+    if (g_.value[static_cast<std::size_t>(a)] != kNoValue)
       low = std::min(low, g_.value[static_cast<std::size_t>(a)]);
   }
   return low == std::numeric_limits<double>::infinity() ? 0.0 : low;

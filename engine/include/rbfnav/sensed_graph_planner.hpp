@@ -61,6 +61,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -138,6 +139,7 @@ class SensedGraphPlanner {
 
  private:
   static constexpr std::int32_t kNone = -1;
+  static constexpr double kNoValue = -std::numeric_limits<double>::infinity();  // a node without a value
   static constexpr double kFreeSlack = 1e-9;  // map units: rounding of clearance tests
   enum : std::uint8_t { kUnknown = 0, kNode = 1, kWall = 2 };
 
@@ -145,6 +147,8 @@ class SensedGraphPlanner {
   std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
   // The slot in direction k from the slot in column i, row j; -1 off the lattice.
   std::int64_t neighbour_of(int i, int j, int k) const;
+  // The node across edge k of the node in column i, row j (the edge exists).
+  std::int32_t node_across(int i, int j, int k) const;
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
   void mark_known(int i, int j);  // the slot in column i, row j: no longer frontier for its neighbours
