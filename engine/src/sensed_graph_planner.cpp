@@ -190,10 +190,12 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
             std::binary_search(g_.seed_nodes.begin(), g_.seed_nodes.end(), static_cast<std::uint32_t>(a)));
   }
   if (!fits) {
-    std::swap(g, g_);  // unchanged
-    throw std::invalid_argument("a graph plan of " + std::to_string(n) + " nodes and " + std::to_string(plan.walls) +
+    const std::string message = "a graph plan of " + std::to_string(n) + " nodes and " + std::to_string(plan.walls) +
                                 " walls does not fit the " + std::to_string(nodes()) + " nodes and " +
-                                std::to_string(walls()) + " walls sensed from the memory");
+                                std::to_string(walls()) +
+                                " walls sensed from the memory (or holds a value, root or seed that cannot be)";
+    std::swap(g, g_);  // unchanged
+    throw std::invalid_argument(message);
   }
   g_.value = std::move(plan.value);
   g_.root = std::move(plan.root);
