@@ -88,6 +88,38 @@ TEST(PrbfNetwork, SupportWeightsAreNormalizedAndGiveV) {
   EXPECT_NEAR(v, net.value(x, ws), kFloatSlack * net.max_abs_y());
 }
 
+TEST(PrbfNetwork, SupportAboveAThresholdKeepsExactlyThoseEntries) {
+  // A TD update with traces asks only for phi >= min_phi: the same entries,
+  // bit for bit, in the same order, as the whole support filtered, and the
+  // same V.
+  const auto s = small_structure();
+  Rng rng(5);
+  std::vector<double> y(s->layout().size());
+  for (double& v : y) v = rng.uniform(-3, 3);
+  PrbfNetwork net(s, y);
+  EvalWorkspace ws;
+  for (int q = 0; q < 50; ++q) {
+    const Vec2 x{rng.uniform(1, 8), rng.uniform(1, 5)};
+    const double v_all = net.support(x, ws);
+    const std::vector<std::uint32_t> index = ws.index;
+    const std::vector<double> phi = ws.phi;
+    for (double min_phi : {1e-3, 0.02, 0.1}) {
+      std::vector<std::uint32_t> want_index;
+      std::vector<double> want_phi;
+      for (std::size_t k = 0; k < index.size(); ++k)
+        if (phi[k] >= min_phi) {
+          want_index.push_back(index[k]);
+          want_phi.push_back(phi[k]);
+        }
+      ASSERT_FALSE(want_index.empty());
+      ASSERT_LT(want_index.size(), index.size());
+      EXPECT_EQ(net.support(x, ws, min_phi), v_all);
+      EXPECT_EQ(ws.index, want_index);
+      EXPECT_EQ(ws.phi, want_phi);
+    }
+  }
+}
+
 TEST(Truncation, TailBoundHoldsOnALattice) {
   // Sum the tail of a large lattice by brute force from points in one cell.
   // The bound must hold, and be tight: the radius at which the bound falls to

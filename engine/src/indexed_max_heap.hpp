@@ -20,19 +20,27 @@ class IndexedMaxHeap {
  public:
   /// Ids 0 .. n-1 keyed by value (kept by pointer: it must outlive the
   /// heap's use and not be reallocated while ids are in it); empties it.
+  /// Costs what it empties, not n (the heap's storage is kept for reuse).
   void reset(const std::vector<double>& value) {
     value_ = value.data();
+    for (const Entry& e : heap_) pos_[static_cast<std::size_t>(e.id)] = kAbsent;
     heap_.clear();
-    pos_.assign(value.size(), kAbsent);
+    pos_.resize(value.size(), kAbsent);
   }
   bool empty() const { return heap_.empty(); }
   bool contains(std::int32_t id) const { return pos_[static_cast<std::size_t>(id)] != kAbsent; }
 
-  /// Adds ids without ordering them; heapify() orders them all at once
-  /// (O(n), against O(n log n) for n pushes).
+  /// Adds id without ordering (or, if in, takes its value again); then
+  /// heapify() orders them all at once (O(n), against O(n log n) for n
+  /// pushes).
   void add_unordered(std::int32_t id) {
-    pos_[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(heap_.size());
-    heap_.push_back(id);
+    std::int32_t& p = pos_[static_cast<std::size_t>(id)];
+    if (p != kAbsent) {
+      heap_[static_cast<std::size_t>(p)].value = value_[id];
+      return;
+    }
+    p = static_cast<std::int32_t>(heap_.size());
+    heap_.push_back({value_[id], id});
   }
   void heapify() {
     if (heap_.size() < 2) return;
@@ -44,21 +52,23 @@ class IndexedMaxHeap {
     std::int32_t p = pos_[static_cast<std::size_t>(id)];
     if (p == kAbsent) {
       p = static_cast<std::int32_t>(heap_.size());
-      heap_.push_back(id);
+      heap_.push_back({value_[id], id});
       pos_[static_cast<std::size_t>(id)] = p;
+    } else {
+      heap_[static_cast<std::size_t>(p)].value = value_[id];
     }
     sift_up(static_cast<std::size_t>(p));
   }
 
   /// Removes and returns the id with the largest (value, id).
   std::int32_t pop() {
-    const std::int32_t top = heap_.front();
+    const std::int32_t top = heap_.front().id;
     pos_[static_cast<std::size_t>(top)] = kAbsent;
-    const std::int32_t last = heap_.back();
+    const Entry last = heap_.back();
     heap_.pop_back();
     if (!heap_.empty()) {
       heap_.front() = last;
-      pos_[static_cast<std::size_t>(last)] = 0;
+      pos_[static_cast<std::size_t>(last.id)] = 0;
       sift_down(0);
     }
     return top;
@@ -68,26 +78,31 @@ class IndexedMaxHeap {
   static constexpr std::int32_t kAbsent = -1;
   static constexpr std::size_t kArity = 4;
 
-  bool above(std::int32_t a, std::int32_t b) const {  // (value[a], a) > (value[b], b)
-    const double va = value_[a], vb = value_[b];
-    return va > vb || (va == vb && a > b);
+  // The key travels with the id (value_[id] as of its last push or raise):
+  // comparisons read no other memory.
+  struct Entry {
+    double value;
+    std::int32_t id;
+  };
+  static bool above(const Entry& a, const Entry& b) {  // (value[a], a) > (value[b], b)
+    return a.value > b.value || (a.value == b.value && a.id > b.id);
   }
-  void place(std::size_t i, std::int32_t id) {
-    heap_[i] = id;
-    pos_[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(i);
+  void place(std::size_t i, const Entry& e) {
+    heap_[i] = e;
+    pos_[static_cast<std::size_t>(e.id)] = static_cast<std::int32_t>(i);
   }
   void sift_up(std::size_t i) {
-    const std::int32_t id = heap_[i];
+    const Entry e = heap_[i];
     while (i > 0) {
       const std::size_t parent = (i - 1) / kArity;
-      if (!above(id, heap_[parent])) break;
+      if (!above(e, heap_[parent])) break;
       place(i, heap_[parent]);
       i = parent;
     }
-    place(i, id);
+    place(i, e);
   }
   void sift_down(std::size_t i) {
-    const std::int32_t id = heap_[i];
+    const Entry e = heap_[i];
     const std::size_t n = heap_.size();
     for (;;) {
       const std::size_t first = kArity * i + 1;
@@ -96,15 +111,15 @@ class IndexedMaxHeap {
       const std::size_t end = first + kArity < n ? first + kArity : n;
       for (std::size_t c = first + 1; c < end; ++c)
         if (above(heap_[c], heap_[best])) best = c;
-      if (!above(heap_[best], id)) break;
+      if (!above(heap_[best], e)) break;
       place(i, heap_[best]);
       i = best;
     }
-    place(i, id);
+    place(i, e);
   }
 
   const double* value_ = nullptr;
-  std::vector<std::int32_t> heap_;
+  std::vector<Entry> heap_;
   std::vector<std::int32_t> pos_;  // per id: its place in heap_, or kAbsent
 };
 

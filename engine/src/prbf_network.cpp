@@ -276,12 +276,12 @@ double PrbfNetwork::value_dense(Vec2 x) const {
   return num / den;
 }
 
-double PrbfNetwork::support(Vec2 x, EvalWorkspace& ws) const {
+double PrbfNetwork::support(Vec2 x, EvalWorkspace& ws, double min_phi) const {
   gather(x, structure_->cutoff(), ws.near, ws);
-  return support_in(ws.near, x, ws);
+  return support_in(ws.near, x, ws, min_phi);
 }
 
-double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws) const {
+double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi) const {
   const std::size_t n = nb.size();
   const std::size_t lat = nb.lattice_count;
   ws.g.resize(n);
@@ -291,19 +291,37 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
     ws.lattice_scratch.resize(kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size()));
     lattice_terms(nb, x, ws.g.data(), nullptr, ws.lattice_scratch.data());
   }
-  double den = 0.0;  // in double, so that the phi sum to 1 to double precision
-  for (float g : ws.g) den += g;
+  // In double, so that the phi sum to 1 to double precision.
+  const float* __restrict g = ws.g.data();
+  const std::uint32_t* __restrict index = nb.index.data();
+  const double* __restrict y = y_.data();
+  double den = 0.0, num = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    den += g[k];
+    num += y[index[k]] * g[k];
+  }
   if (!(den > 0.0)) {  // no support: the nearest neuron alone
     ws.index.assign(1, nearest(x));
     ws.phi.assign(1, 1.0);
     return y_[ws.index[0]];
   }
-  ws.index.assign(nb.index.begin(), nb.index.end());
-  ws.phi.resize(n);
-  double num = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    ws.phi[k] = ws.g[k] / den;
-    num += y_[nb.index[k]] * ws.g[k];
+  if (min_phi > 0.0) {
+    // g < min_phi den (1 - 1e-9) gives phi = g / den < min_phi however it
+    // rounds: only the rest take the division and the exact test.
+    const double g_min = min_phi * den * (1.0 - 1e-9);
+    ws.index.clear();
+    ws.phi.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (g[k] < g_min) continue;
+      const double phi = g[k] / den;
+      if (phi < min_phi) continue;
+      ws.index.push_back(index[k]);
+      ws.phi.push_back(phi);
+    }
+  } else {
+    ws.index.assign(nb.index.begin(), nb.index.end());
+    ws.phi.resize(n);
+    for (std::size_t k = 0; k < n; ++k) ws.phi[k] = g[k] / den;
   }
   return num / den;
 }

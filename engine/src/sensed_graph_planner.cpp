@@ -327,7 +327,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
       mark_changed(a);
       g_.value[a] = g_.seed[a];
       g_.root[a] = static_cast<std::int32_t>(a);
-      if (!heap.contains(static_cast<std::int32_t>(a))) heap.add_unordered(static_cast<std::int32_t>(a));
+      heap.add_unordered(static_cast<std::int32_t>(a));  // (or takes its new value)
     }
   }
   heap.heapify();

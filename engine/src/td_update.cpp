@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace rbfnav {
 
@@ -14,7 +15,11 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     ws.index.assign(1, prev_nearest);
     ws.phi.assign(1, 1.0);
   } else {
-    prediction = covering && net.covers(*covering, prev) ? net.support_in(*covering, prev, ws) : net.support(prev, ws);
+    // With traces, only the entries with phi >= trace_threshold are kept
+    // (the rest would be dropped before entering).
+    const double min_phi = o_.lambda == 0.0 ? 0.0 : o_.trace_threshold;
+    prediction = covering && net.covers(*covering, prev) ? net.support_in(*covering, prev, ws, min_phi)
+                                                         : net.support(prev, ws, min_phi);
   }
   const double delta = target - prediction;
   if (o_.lambda == 0.0) {
@@ -24,34 +29,58 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
   }
   const double decay = o_.gamma * o_.lambda;
   const double threshold = o_.trace_threshold;
-  features_.clear();
-  for (std::size_t k = 0; k < ws.index.size(); ++k)
-    if (std::abs(ws.phi[k]) >= threshold) features_.emplace_back(ws.index[k], ws.phi[k]);
-  if (!std::is_sorted(features_.begin(), features_.end()))
-    std::sort(features_.begin(), features_.end());  // a KD-tree support comes unsorted
-  // Merge decayed traces with the features, dropping what falls below the
-  // threshold, and move every traced neuron in the same pass.
-  const double step = o_.eta * delta;
-  merged_.clear();
-  merged_.reserve(traces_.size() + features_.size());
-  auto f = features_.begin();
-  const auto f_end = features_.end();
+  // The features: the entries with |phi| >= threshold (support_in left
+  // out the rest of a gradient support), sorted by neuron (a KD-tree
+  // support comes unsorted).
+  std::uint32_t* f_index = ws.index.data();
+  double* f_phi = ws.phi.data();
+  std::size_t nf = 0;
+  for (std::size_t k = 0; k < ws.index.size(); ++k) {
+    f_index[nf] = f_index[k];
+    f_phi[nf] = f_phi[k];
+    nf += std::abs(f_phi[k]) >= threshold;
+  }
+  if (!std::is_sorted(f_index, f_index + nf)) {
+    sorted_features_.clear();
+    for (std::size_t k = 0; k < nf; ++k) sorted_features_.emplace_back(f_index[k], f_phi[k]);
+    std::sort(sorted_features_.begin(), sorted_features_.end());
+    for (std::size_t k = 0; k < nf; ++k) std::tie(ws.index[k], ws.phi[k]) = sorted_features_[k];
+  }
+  // Merge the decayed traces with the features, dropping what falls below
+  // the threshold; then move every traced neuron.
+  const std::size_t nt = trace_index_.size();
+  next_index_.resize(nt + nf);
+  next_e_.resize(nt + nf);
+  const std::uint32_t* __restrict t_index = trace_index_.data();
+  const double* __restrict t_e = trace_e_.data();
+  std::uint32_t* __restrict out_index = next_index_.data();
+  double* __restrict out_e = next_e_.data();
   const bool accumulate = o_.traces == TraceRule::Accumulating;
-  auto keep = [&](std::uint32_t p, double e) {
-    merged_.emplace_back(p, e);
-    net.set_y(p, net.y(p) + step * e);
-  };
-  for (const Trace& t : traces_) {
-    for (; f != f_end && f->first < t.first; ++f) keep(f->first, f->second);
-    double e = t.second * decay;
-    if (f != f_end && f->first == t.first) {
-      e = accumulate ? e + f->second : std::max(e, f->second);
+  std::size_t m = 0, f = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t p = t_index[t];
+    for (; f < nf && f_index[f] < p; ++f, ++m) {
+      out_index[m] = f_index[f];
+      out_e[m] = f_phi[f];
+    }
+    double e = t_e[t] * decay;
+    if (f < nf && f_index[f] == p) {
+      e = accumulate ? e + f_phi[f] : std::max(e, f_phi[f]);
       ++f;
     }
-    if (std::abs(e) >= threshold) keep(t.first, e);
+    out_index[m] = p;
+    out_e[m] = e;
+    m += std::abs(e) >= threshold;
   }
-  for (; f != f_end; ++f) keep(f->first, f->second);
-  std::swap(traces_, merged_);
+  for (; f < nf; ++f, ++m) {
+    out_index[m] = f_index[f];
+    out_e[m] = f_phi[f];
+  }
+  next_index_.resize(m);
+  next_e_.resize(m);
+  std::swap(trace_index_, next_index_);
+  std::swap(trace_e_, next_e_);
+  net.add_scaled(trace_index_, trace_e_, o_.eta * delta);
   return delta;
 }
 

@@ -155,6 +155,14 @@ class PrbfNetwork {
     y_[i] = value;
     ++version_;
   }
+  /// y_p += step * e[k] for p = index[k], k < index.size() (e.size() the
+  /// same; indices distinct): a TD update's moves in one call, one version
+  /// bump.
+  void add_scaled(std::span<const std::uint32_t> index, std::span<const double> e, double step) {
+    double* __restrict y = y_.data();
+    for (std::size_t k = 0; k < index.size(); ++k) y[index[k]] += step * e[k];
+    ++version_;
+  }
   /// Changes with every set_y: gathered copies of y older than it are stale.
   std::uint64_t version() const { return version_; }
   double max_abs_y() const;
@@ -177,7 +185,7 @@ class PrbfNetwork {
   /// The truncated support of x into ws.index, with the normalized weights
   /// phi_p = g_p / sum g in ws.phi (the gradient of V in y); returns V(x).
   /// ws.index and ws.phi have the same length, and hold until ws is used again.
-  double support(Vec2 x, EvalWorkspace& ws) const;
+  double support(Vec2 x, EvalWorkspace& ws, double min_phi = 0.0) const;
 
   /// True if nb was gathered from this network, is current (no set_y
   /// since) and holds x's whole cutoff ball: then value_in and support_in
@@ -188,8 +196,10 @@ class PrbfNetwork {
   /// greedy search's, serves several evaluations.
   double value_in(const Neighbourhood& nb, Vec2 x) const;
   /// support(x) over the neurons of nb, which covers(nb, x); ws.index and
-  /// ws.phi as support() leaves them (nb.size() entries).
-  double support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws) const;
+  /// ws.phi as support() leaves them (nb.size() entries), or with
+  /// min_phi > 0 only the entries with phi >= min_phi, in nb's order (a TD
+  /// update's features: the rest would be dropped; V(x) is over all).
+  double support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi = 0.0) const;
 
   /// Gathers every neuron within `radius` (map units) of `origin` into nb,
   /// replacing its contents. nb holds copies (no reference to the network);

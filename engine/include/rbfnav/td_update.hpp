@@ -12,8 +12,9 @@
 // would be dropped at the next step anyway); every traced neuron moves by
 // eta * delta * e_p.
 //
-// The traces are a vector sorted by neuron index, merged with the (sorted)
-// features each step: linear, no hashing, no allocation once warm.
+// The traces are arrays sorted by neuron index, merged with the (sorted)
+// features each step: linear, no hashing, no allocation once warm; the
+// neurons move in one pass after the merge (PrbfNetwork::add_scaled).
 //
 // Thread safety: a TdUpdate holds one run's traces: one per run, not shared.
 #pragma once
@@ -33,7 +34,10 @@ class TdUpdate {
   explicit TdUpdate(const LearnerOptions& options) : o_(options) {}
 
   /// Forgets the traces (the greedy chain broke: epoch start, stuck escape).
-  void reset() { traces_.clear(); }
+  void reset() {
+    trace_index_.clear();
+    trace_e_.clear();
+  }
 
   /// Applies one update for the transition from `prev` (whose nearest neuron
   /// is `prev_nearest`) with `reward` and bootstrap value `v_next`; returns
@@ -46,14 +50,16 @@ class TdUpdate {
                double v_next, EvalWorkspace& ws, const Neighbourhood* covering = nullptr);
 
   /// Number of neurons with a live trace.
-  std::size_t live_traces() const { return traces_.size(); }
+  std::size_t live_traces() const { return trace_index_.size(); }
 
  private:
-  using Trace = std::pair<std::uint32_t, double>;  // neuron, e
   const LearnerOptions& o_;
-  std::vector<Trace> traces_;   // sorted by neuron
-  std::vector<Trace> merged_;   // the next traces_, swapped in
-  std::vector<Trace> features_; // this step's, sorted
+  // The traces, sorted by neuron: neuron and e (and the next step's, built
+  // by the merge and swapped in).
+  std::vector<std::uint32_t> trace_index_, next_index_;
+  std::vector<double> trace_e_, next_e_;
+  // This step's features when they come unsorted (a KD-tree support).
+  std::vector<std::pair<std::uint32_t, double>> sorted_features_;
 };
 
 }  // namespace rbfnav
