@@ -90,7 +90,9 @@ TEST_F(LatticeTargets, EveryTargetMatchesTheScalarReference) {
   for (std::int64_t target : targets) {
     force_simd_target(target);
     SCOPED_TRACE(simd_target_name(target));
-    for (int cells : {0, 1, 3, 8}) {
+    // (30: more mixed neurons than the kernel splits by width per call;
+    // the rest take its other path.)
+    for (int cells : {0, 1, 3, 8, 30}) {
       for (int signs : {1, -1, 0}) {
         const Rows w = disc_rows(cells, rng, signs);
         std::vector<float> scratch(lattice_gaussian_scratch_floats(w.columns));

@@ -89,6 +89,55 @@ HWY_INLINE void MixedRowSums(D d, const float* HWY_RESTRICT yr, std::uint32_t nr
   dn = hn::Add(dn0, dn1);
 }
 
+// A row of both widths from its neurons split by width and by the parity
+// of their place i in the row (even[], odd[]: the i of one width, in
+// order): MixedRowSums' sums of that width bit for bit (each term reaches
+// the accumulator of its parity in the same order; the terms MixedRowSums
+// adds for the other width are +0, which leave a sum unchanged), at two
+// vector operations per neuron instead of four.
+HWY_INLINE void SplitRowSums(D d, const float* HWY_RESTRICT yr, const std::uint16_t* HWY_RESTRICT even,
+                             std::size_t n_even, const std::uint16_t* HWY_RESTRICT odd, std::size_t n_odd,
+                             const float* HWY_RESTRICT ex, std::size_t L, V& s, V& dsum) {
+  V s0 = hn::Zero(d), s1 = hn::Zero(d), d0 = hn::Zero(d), d1 = hn::Zero(d);
+  const std::size_t both = std::min(n_even, n_odd);
+  std::size_t t = 0;
+  for (; t < both; ++t) {
+    const V e0 = hn::LoadU(d, ex + even[t] * L), e1 = hn::LoadU(d, ex + odd[t] * L);
+    s0 = hn::MulAdd(hn::Set(d, yr[even[t]]), e0, s0);
+    s1 = hn::MulAdd(hn::Set(d, yr[odd[t]]), e1, s1);
+    d0 = hn::Add(d0, e0);
+    d1 = hn::Add(d1, e1);
+  }
+  for (std::size_t u = t; u < n_even; ++u) {
+    const V e = hn::LoadU(d, ex + even[u] * L);
+    s0 = hn::MulAdd(hn::Set(d, yr[even[u]]), e, s0);
+    d0 = hn::Add(d0, e);
+  }
+  for (std::size_t u = t; u < n_odd; ++u) {
+    const V e = hn::LoadU(d, ex + odd[u] * L);
+    s1 = hn::MulAdd(hn::Set(d, yr[odd[u]]), e, s1);
+    d1 = hn::Add(d1, e);
+  }
+  s = hn::Add(s0, s1);
+  dsum = hn::Add(d0, d1);
+}
+
+// The mixed rows' neurons split as SplitRowSums takes them, built once per
+// call for every block of queries: per row, where its lists start in
+// `place` and their lengths (positive even, positive odd, negative even,
+// negative odd). Rows past kRows, rows longer than 2^16 and rows past
+// kPlaces entries in all keep MixedRowSums (split[r].begin = kNotSplit).
+struct MixedRowSplit {
+  static constexpr std::size_t kRows = 256, kPlaces = 2048;
+  static constexpr std::uint16_t kNotSplit = 0xffff;
+  struct Row {
+    std::uint16_t begin;
+    std::uint16_t count[4];
+  };
+  Row row[kRows];
+  std::uint16_t place[kPlaces];
+};
+
 // The columns the rows cover, [c0, c1), and their neurons n (c1 < c0: none).
 struct Extent {
   std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
@@ -131,6 +180,24 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
     return positive == nr ? 1 : positive == 0 ? -1 : 0;
   };
   for (std::size_t r = 0, o = 0; r < std::min(rows, kClassRows); o += len[r], ++r) row_class[r] = classify(y + o, len[r]);
+  static_assert(MixedRowSplit::kRows == kClassRows);
+  MixedRowSplit split;  // (rows not mixed: never read)
+  std::size_t used = 0;
+  for (std::size_t r = 0, o = 0; r < std::min(rows, kClassRows); o += len[r], ++r) {
+    const std::uint32_t nr = len[r];
+    if (row_class[r] != 0) continue;
+    MixedRowSplit::Row& sr = split.row[r];
+    sr.begin = MixedRowSplit::kNotSplit;
+    if (nr > 0xffff || used + nr > MixedRowSplit::kPlaces) continue;
+    sr.begin = static_cast<std::uint16_t>(used);
+    for (int list = 0; list < 4; ++list) {  // positive even, positive odd, negative even, negative odd
+      const bool positive = list < 2;
+      const std::size_t start = used;
+      for (std::uint32_t i = static_cast<std::uint32_t>(list & 1); i < nr; i += 2)
+        if ((y[o + i] > 0.0f) == positive) split.place[used++] = static_cast<std::uint16_t>(i);
+      sr.count[list] = static_cast<std::uint16_t>(used - start);
+    }
+  }
   const std::size_t columns = x.columns();
   float* HWY_RESTRICT ex_pos = scratch;                // columns x L
   float* HWY_RESTRICT ex_neg = scratch + columns * L;  // columns x L
@@ -167,6 +234,14 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
         RowSums(d, yr, nr, ex_pos + base * L, L, sp, dp);
       } else if (widths < 0) {
         RowSums(d, yr, nr, ex_neg + base * L, L, sn, dn);
+      } else if (r < kClassRows && split.row[r].begin != MixedRowSplit::kNotSplit) {  // (widths == 0: mixed)
+        const MixedRowSplit::Row& sr = split.row[r];
+        const std::uint16_t* pe = split.place + sr.begin;
+        const std::uint16_t* po = pe + sr.count[0];
+        const std::uint16_t* ne = po + sr.count[1];
+        const std::uint16_t* no = ne + sr.count[2];
+        SplitRowSums(d, yr, pe, sr.count[0], po, sr.count[1], ex_pos + base * L, L, sp, dp);
+        SplitRowSums(d, yr, ne, sr.count[2], no, sr.count[3], ex_neg + base * L, L, sn, dn);
       } else {
         MixedRowSums(d, yr, nr, ex_pos + base * L, ex_neg + base * L, L, sp, dp, sn, dn);
       }
