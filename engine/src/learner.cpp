@@ -82,8 +82,9 @@ namespace {
 class Episode {
  public:
   Episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& o, bool learn, Rng& rng,
-          Trajectory* trajectory)
-      : net_(net),
+          Trajectory* trajectory, EvalWorkspace* scratch)
+      : ws_(scratch ? *scratch : own_ws_),
+        net_(net),
         world_(*map.world),
         target_(map.target),
         o_(o),
@@ -93,7 +94,9 @@ class Episode {
         search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search,
                 o.candidate_reach()),
         turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
-        update_(o.learner) {}
+        update_(o.learner) {
+    ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
+  }
 
   EpisodeStats run(Vec2 start, const EpisodeLimits& limits) {
     pos_ = start;
@@ -225,6 +228,8 @@ class Episode {
     if (learn_) update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
   }
 
+  EvalWorkspace own_ws_;  // unless given one (declared first: ws_ may refer to it)
+  EvalWorkspace& ws_;
   PrbfNetwork& net_;
   const World& world_;
   Vec2 target_;
@@ -234,7 +239,6 @@ class Episode {
   Trajectory* trajectory_;
   CandidateSearch search_;
   double turn_;
-  EvalWorkspace ws_;
   TdUpdate update_;
   EpisodeStats stats_;
   Vec2 pos_;
@@ -254,8 +258,8 @@ class Episode {
 
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
-                         Trajectory* trajectory) {
-  return Episode(net, map, options, learn, rng, trajectory).run(start, limits);
+                         Trajectory* trajectory, EvalWorkspace* scratch) {
+  return Episode(net, map, options, learn, rng, trajectory, scratch).run(start, limits);
 }
 
 Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
@@ -299,10 +303,10 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const Box b = map_.world->bounds();
   const EpisodeLimits limits{options_.max_epoch_simulation_steps(std::hypot(b.width(), b.height())),
                              std::numeric_limits<double>::infinity()};
-  Trajectory own;
-  Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &own : nullptr;
+  path_.clear();
+  Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
   const std::size_t first = path ? path->size() : 0;
-  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path);
+  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, scratch_.get());
   if (curriculum_) curriculum_->record(s);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);

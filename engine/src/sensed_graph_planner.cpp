@@ -371,6 +371,7 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
   const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing + 0.5));
   const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
   auto row = [&](std::uint32_t c) { return static_cast<int>(c / l.nx); };
+  double* const y = net.ys_for_writing().data();
   std::size_t lo = 0, hi = 0;  // cells_[lo, hi): the cells within r rows of jj
   for (int jj = std::max(0, row(cells_.front()) - r); jj <= std::min(ny - 1, row(cells_.back()) + r); ++jj) {
     while (hi < cells_.size() && row(cells_[hi]) <= jj + r) ++hi;
@@ -389,12 +390,11 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
         const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
         if (p == kNone) continue;
         if (g_.state[s] == kWall) {
-          net.set_y(static_cast<std::size_t>(p), wall_value(static_cast<std::uint32_t>(s)));
+          y[p] = wall_value(static_cast<std::uint32_t>(s));
           continue;
         }
         const auto a = static_cast<std::size_t>(g_.node_of[s]);
-        if (a < g_.value.size() && g_.value[a] != kNoValue)
-          net.set_y(static_cast<std::size_t>(p), g_.value[a]);
+        if (a < g_.value.size() && g_.value[a] != kNoValue) y[p] = g_.value[a];
       }
       next = std::max(next, to + 1);
     }
@@ -417,17 +417,18 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
     for (std::size_t a = 0; a < g_.value.size(); ++a) mark_changed(a);
     g_.walls_at_plan = 0;
   }
+  double* const y = net.ys_for_writing().data();
   auto write_wall = [&](std::uint32_t s) {
     if (g_.state[s] != kWall) return;  // since stood in
     const std::int32_t p = neuron_of(s);
-    if (p != kNone) net.set_y(static_cast<std::size_t>(p), wall_value(s));
+    if (p != kNone) y[p] = wall_value(s);
   };
   for (const std::uint32_t a : changed_) {
     changed_flag_[a] = 0;
     const std::uint32_t slot = g_.node_slot[a];
     const std::int32_t p = neuron_of(slot);
     if (g_.value[a] != kNoValue && p != kNone) {
-      net.set_y(static_cast<std::size_t>(p), g_.value[a]);
+      y[p] = g_.value[a];
       ++g_.valued;
     }
     const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);

@@ -74,10 +74,12 @@ struct EpisodeLimits {
 /// Runs one episode from `start` in `map` with `net`. learn: TD updates as
 /// the paper's section 3 (net changes); otherwise a pure greedy rollout.
 /// rng draws the reflex turns and escape directions. trajectory: appended to
-/// (not cleared) if not null. Nothing is kept after the call.
+/// (not cleared) if not null. Nothing is kept after the call. scratch: a
+/// workspace to evaluate in (reused across calls, it saves their
+/// allocations; the outcome is the same), else the call's own.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
-                         Trajectory* trajectory);
+                         Trajectory* trajectory, EvalWorkspace* scratch = nullptr);
 
 /// A start curriculum's state between epochs (start_curriculum.hpp).
 struct CurriculumState {
@@ -158,6 +160,9 @@ class Learner {
   std::unique_ptr<StartCurriculum> curriculum_;  // null unless curriculum.enabled
   std::unique_ptr<DynaPlanner> planner_;         // null unless learner.planning_sweeps > 0
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
+  // Reused by every epoch (no state carries over: their allocations only).
+  std::unique_ptr<EvalWorkspace> scratch_ = std::make_unique<EvalWorkspace>();
+  Trajectory path_;
 };
 
 /// `count` seeded random free starts, as epochs draw them. Throws

@@ -163,6 +163,13 @@ class PrbfNetwork {
     for (std::size_t k = 0; k < index.size(); ++k) y[index[k]] += step * e[k];
     ++version_;
   }
+  /// The values for many writes at once (a planner's): bumps version()
+  /// once, now, so that gathers made before are stale; gather nothing
+  /// before the writes are done. Valid as ys() is.
+  std::span<double> ys_for_writing() {
+    ++version_;
+    return y_;
+  }
   /// Changes with every set_y: gathered copies of y older than it are stale.
   std::uint64_t version() const { return version_; }
   double max_abs_y() const;
