@@ -109,8 +109,8 @@ class IndexedMaxHeap {
       if (first >= n) break;
       std::size_t best = first;
       const std::size_t end = first + kArity < n ? first + kArity : n;
-      for (std::size_t c = first + 1; c < end; ++c)
-        if (above(heap_[c], heap_[best])) best = c;
+      for (std::size_t c = first + 1; c < end; ++c)  // a select, not a branch: the outcome is a coin toss
+        best = above(heap_[c], heap_[best]) ? c : best;
       if (!above(heap_[best], e)) break;
       place(i, heap_[best]);
       i = best;

@@ -37,7 +37,11 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
       replan_steps_per_node_(options.learner.replan_steps_per_node),
       full_writes_(options.learner.planning_sweeps > 0) {
   const double h = structure_->layout().lattice().spacing;
-  for (int k = 0; k < 16; ++k) edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
+  const auto nx = static_cast<std::int64_t>(structure_->layout().lattice().nx);
+  for (int k = 0; k < 16; ++k) {
+    edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
+    slot_step_[k] = kDj[k] * nx + kDi[k];
+  }
   const std::size_t slots = structure_->layout().lattice_size();
   g_ = Graph(slots);
 }
@@ -49,9 +53,8 @@ std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   return static_cast<std::int64_t>(v) * l.nx + static_cast<std::int64_t>(u);
 }
 
-inline std::int32_t SensedGraphPlanner::node_across(int i, int j, int k) const {
-  const Lattice& l = structure_->layout().lattice();
-  return g_.node_of[static_cast<std::size_t>(j + kDj[k]) * l.nx + static_cast<std::size_t>(i + kDi[k])];
+inline std::int32_t SensedGraphPlanner::node_across(std::uint32_t slot, int k) const {
+  return g_.node_of[static_cast<std::size_t>(static_cast<std::int64_t>(slot) + slot_step_[k])];
 }
 
 inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const {
@@ -225,7 +228,6 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
 }
 
 std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
-  const Lattice& l = structure_->layout().lattice();
   const std::size_t n = g_.node_pos.size();
   // No path returns less than circling near obstacles forever, r_n / (1 -
   // gamma): offers are clamped there, so the search ends even where the
@@ -247,7 +249,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     const std::uint32_t slot = g_.node_slot[a];
     for (std::uint32_t open_dirs = g_.node_frontier[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
       const int k = std::countr_zero(open_dirs);
-      const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + kDj[k] * static_cast<std::int64_t>(l.nx) + kDi[k]);
+      const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + slot_step_[k]);
       best = std::max(best, edge_factor_[k] * net.y(static_cast<std::size_t>(neuron_of(s))));
     }
     return best == kNoValue ? kNoValue : std::max(floor, g_.node_reward[a] + best);
@@ -305,10 +307,9 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     double best = g_.seed[a];
     std::int32_t root = best == kNoValue ? kNone : static_cast<std::int32_t>(a);
     const std::uint32_t slot = g_.node_slot[a];
-    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
     for (std::uint32_t edges = g_.node_edges[a]; edges != 0; edges &= edges - 1) {
       const int k = std::countr_zero(edges);
-      const auto b = static_cast<std::size_t>(node_across(i, j, k));
+      const auto b = static_cast<std::size_t>(node_across(slot, k));
       if (g_.value[b] == kNoValue) continue;
       const double offer = std::max(floor, g_.node_reward[a] + edge_factor_[k] * g_.value[b]);
       if (best == kNoValue || offer > best + kTolerance * std::abs(offer)) {
@@ -339,10 +340,9 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     const double v = g_.value[static_cast<std::size_t>(b)];
     const std::int32_t root = g_.root[static_cast<std::size_t>(b)];
     const std::uint32_t slot = g_.node_slot[static_cast<std::size_t>(b)];
-    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
     for (std::uint32_t edges = g_.node_edges[static_cast<std::size_t>(b)]; edges != 0; edges &= edges - 1) {
       const int k = std::countr_zero(edges);
-      const std::int32_t a = node_across(i, j, k);
+      const std::int32_t a = node_across(slot, k);
       const double offer = std::max(floor, g_.node_reward[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
       if (offer > g_.value[static_cast<std::size_t>(a)] + kTolerance * std::abs(offer)) {
         mark_changed(static_cast<std::size_t>(a));

@@ -138,6 +138,23 @@ struct MixedRowSplit {
   std::uint16_t place[kPlaces];
 };
 
+// How many of yr[0 .. nr) are > 0, reading nothing past the row: the last
+// nr mod L by a masked load on AVX2 and AVX3 (which do not touch masked-off
+// memory), one by one below them (Highway 1.0's MaskedLoad is a whole
+// aligned load there).
+HWY_INLINE std::size_t CountPositive(D d, const float* HWY_RESTRICT yr, std::uint32_t nr) {
+  const std::size_t L = hn::Lanes(d);
+  const V zero = hn::Zero(d);
+  std::size_t count = 0, i = 0;
+  for (; i + L <= nr; i += L) count += hn::CountTrue(d, hn::Gt(hn::LoadU(d, yr + i), zero));
+#if HWY_TARGET <= HWY_AVX2
+  if (i < nr) count += hn::CountTrue(d, hn::Gt(hn::MaskedLoad(hn::FirstN(d, nr - i), d, yr + i), zero));
+#else
+  for (; i < nr; ++i) count += yr[i] > 0.0f;
+#endif
+  return count;
+}
+
 // The columns the rows cover, [c0, c1), and their neurons n (c1 < c0: none).
 struct Extent {
   std::int32_t c0 = std::numeric_limits<std::int32_t>::max(), c1 = std::numeric_limits<std::int32_t>::min();
@@ -166,20 +183,27 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
   // The columns the rows cover, and whether any value takes each width.
   const Extent x = RowsExtent(rows, col, len);
   const std::int32_t c0 = x.c0;
-  const std::size_t n = x.n;
-  bool any_pos = false, any_neg = false;
-  for (std::size_t i = 0; i < n; ++i) (y[i] > 0.0f ? any_pos : any_neg) = true;
   // Each row's widths, once for every block of queries: 1 all positive,
   // -1 none positive, 0 mixed (kept for up to kClassRows rows; beyond,
-  // rows are classified again per block).
+  // rows are classified again per block); and whether any value takes
+  // each width.
   constexpr std::size_t kClassRows = 256;
   std::int8_t row_class[kClassRows];
   auto classify = [&](const float* yr, std::uint32_t nr) -> std::int8_t {
-    std::uint32_t positive = 0;
-    for (std::uint32_t i = 0; i < nr; ++i) positive += yr[i] > 0.0f;
+    const std::size_t positive = CountPositive(d, yr, nr);
     return positive == nr ? 1 : positive == 0 ? -1 : 0;
   };
-  for (std::size_t r = 0, o = 0; r < std::min(rows, kClassRows); o += len[r], ++r) row_class[r] = classify(y + o, len[r]);
+  bool any_pos = false, any_neg = false;
+  for (std::size_t r = 0, o = 0; r < rows; o += len[r], ++r) {
+    if (len[r] == 0) {
+      if (r < kClassRows) row_class[r] = 1;  // (nothing to add either way)
+      continue;
+    }
+    const std::int8_t c = classify(y + o, len[r]);
+    if (r < kClassRows) row_class[r] = c;
+    any_pos = any_pos || c >= 0;
+    any_neg = any_neg || c <= 0;
+  }
   static_assert(MixedRowSplit::kRows == kClassRows);
   MixedRowSplit split;  // (rows not mixed: never read)
   std::size_t used = 0;

@@ -147,8 +147,8 @@ class SensedGraphPlanner {
   std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
   // The slot in direction k from the slot in column i, row j; -1 off the lattice.
   std::int64_t neighbour_of(int i, int j, int k) const;
-  // The node across edge k of the node in column i, row j (the edge exists).
-  std::int32_t node_across(int i, int j, int k) const;
+  // The node across edge k of the node in `slot` (the edge exists).
+  std::int32_t node_across(std::uint32_t slot, int k) const;
   void sense_from(Vec2 x, std::uint32_t slot);
   void add_node(std::uint32_t slot, Vec2 p);
   void mark_known(int i, int j);  // the slot in column i, row j: no longer frontier for its neighbours
@@ -170,6 +170,7 @@ class SensedGraphPlanner {
   bool full_writes_;  // learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
   Clock clock_;
   double edge_factor_[16];  // gamma^(length / R) per direction
+  std::int64_t slot_step_[16];  // the slot across direction k: slot + slot_step_[k]
 
   // What the robot has sensed, and the last plan: everything restore()
   // rebuilds, reset at once by assigning a fresh Graph.
