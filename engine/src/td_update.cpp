@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 namespace rbfnav {
@@ -47,7 +48,11 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     for (std::size_t k = 0; k < nf; ++k) std::tie(ws.index[k], ws.phi[k]) = sorted_features_[k];
   }
   // Merge the decayed traces with the features, dropping what falls below
-  // the threshold; then move every traced neuron.
+  // the threshold, and move every traced neuron by step e in the same pass
+  // (each neuron once). Between two features, the traces only decay: a
+  // tight loop.
+  const double step = o_.eta * delta;
+  double* const y = net.ys_for_writing().data();
   const std::size_t nt = trace_index_.size();
   next_index_.resize(nt + nf);
   next_e_.resize(nt + nf);
@@ -56,31 +61,34 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
   std::uint32_t* __restrict out_index = next_index_.data();
   double* __restrict out_e = next_e_.data();
   const bool accumulate = o_.traces == TraceRule::Accumulating;
-  std::size_t m = 0, f = 0;
-  for (std::size_t t = 0; t < nt; ++t) {
-    const std::uint32_t p = t_index[t];
-    for (; f < nf && f_index[f] < p; ++f, ++m) {
-      out_index[m] = f_index[f];
-      out_e[m] = f_phi[f];
-    }
-    double e = t_e[t] * decay;
-    if (f < nf && f_index[f] == p) {
-      e = accumulate ? e + f_phi[f] : std::max(e, f_phi[f]);
-      ++f;
-    }
+  std::size_t m = 0, t = 0;
+  auto emit = [&](std::uint32_t p, double e, bool keep) {
     out_index[m] = p;
     out_e[m] = e;
-    m += std::abs(e) >= threshold;
-  }
-  for (; f < nf; ++f, ++m) {
-    out_index[m] = f_index[f];
-    out_e[m] = f_phi[f];
+    const double moved = y[p] + step * e;
+    y[p] = keep ? moved : y[p];
+    m += keep;
+  };
+  for (std::size_t f = 0;; ++f) {
+    const std::uint32_t bound = f < nf ? f_index[f] : std::numeric_limits<std::uint32_t>::max();
+    for (; t < nt && t_index[t] < bound; ++t) {
+      const double e = t_e[t] * decay;
+      emit(t_index[t], e, std::abs(e) >= threshold);
+    }
+    if (f == nf) break;
+    if (t < nt && t_index[t] == bound) {
+      const double decayed = t_e[t] * decay;
+      const double e = accumulate ? decayed + f_phi[f] : std::max(decayed, f_phi[f]);
+      emit(bound, e, std::abs(e) >= threshold);
+      ++t;
+    } else {
+      emit(bound, f_phi[f], true);
+    }
   }
   next_index_.resize(m);
   next_e_.resize(m);
   std::swap(trace_index_, next_index_);
   std::swap(trace_e_, next_e_);
-  net.add_scaled(trace_index_, trace_e_, o_.eta * delta);
   return delta;
 }
 

@@ -135,7 +135,7 @@ struct MixedRowSplit {
     std::uint16_t count[4];
   };
   Row row[kRows];
-  std::uint16_t place[kPlaces];
+  std::uint16_t place[kPlaces + 1];  // (+1: the last list building may write one past its end)
 };
 
 // How many of yr[0 .. nr) are > 0, reading nothing past the row: the last
@@ -217,8 +217,10 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
     for (int list = 0; list < 4; ++list) {  // positive even, positive odd, negative even, negative odd
       const bool positive = list < 2;
       const std::size_t start = used;
-      for (std::uint32_t i = static_cast<std::uint32_t>(list & 1); i < nr; i += 2)
-        if ((y[o + i] > 0.0f) == positive) split.place[used++] = static_cast<std::uint16_t>(i);
+      for (std::uint32_t i = static_cast<std::uint32_t>(list & 1); i < nr; i += 2) {  // (no branch: signs mix)
+        split.place[used] = static_cast<std::uint16_t>(i);
+        used += (y[o + i] > 0.0f) == positive;
+      }
       sr.count[list] = static_cast<std::uint16_t>(used - start);
     }
   }

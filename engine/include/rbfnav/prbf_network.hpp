@@ -155,14 +155,6 @@ class PrbfNetwork {
     y_[i] = value;
     ++version_;
   }
-  /// y_p += step * e[k] for p = index[k], k < index.size() (e.size() the
-  /// same; indices distinct): a TD update's moves in one call, one version
-  /// bump.
-  void add_scaled(std::span<const std::uint32_t> index, std::span<const double> e, double step) {
-    double* __restrict y = y_.data();
-    for (std::size_t k = 0; k < index.size(); ++k) y[index[k]] += step * e[k];
-    ++version_;
-  }
   /// The values for many writes at once (a planner's): bumps version()
   /// once, now, so that gathers made before are stale; gather nothing
   /// before the writes are done. Valid as ys() is.

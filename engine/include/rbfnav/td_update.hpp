@@ -13,8 +13,8 @@
 // eta * delta * e_p.
 //
 // The traces are arrays sorted by neuron index, merged with the (sorted)
-// features each step: linear, no hashing, no allocation once warm; the
-// neurons move in one pass after the merge (PrbfNetwork::add_scaled).
+// features each step: linear, no hashing, no allocation once warm; each
+// traced neuron moves as the merge passes it.
 //
 // Thread safety: a TdUpdate holds one run's traces: one per run, not shared.
 #pragma once
