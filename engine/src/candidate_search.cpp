@@ -89,7 +89,9 @@ void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWork
       block(r.begin(), r.end(), own);
     });
   } else {
-    ws.lattice_scratch.resize(scratch);
+    // Grown, never shrunk: support_in shares it (a resize each way would
+    // zero the difference every step).
+    if (ws.lattice_scratch.size() < scratch) ws.lattice_scratch.resize(scratch);
     block(0, k, ws.lattice_scratch);
   }
 }

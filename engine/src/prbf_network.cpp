@@ -134,6 +134,7 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   const float wn = static_cast<float>(structure_->w_negative());
   const double ox = origin.x, oy = origin.y;
   std::size_t k = 0;
+  std::int64_t last_row = -2;  // the row of the last run (complete layouts)
   for (const IndexSpan& s : ws.spans) {
     const std::uint32_t f = s.first;
     if (rows && f < target) {  // row runs: values only
@@ -143,9 +144,16 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
         // where a pruned layout left slots out, or where it crosses rows).
         std::int64_t i, j;
         std::uint32_t m = left;
-        if (layout.complete()) {  // one division per span (the lattice index's are rows)
-          j = start / l.nx;
-          i = start - j * l.nx;
+        if (layout.complete()) {
+          // The lattice index's spans are rows, in order: the row after
+          // the last run's, most often (else one division).
+          j = last_row + 1;
+          i = static_cast<std::int64_t>(start) - j * l.nx;
+          if (i < 0 || i >= static_cast<std::int64_t>(l.nx)) {
+            j = start / l.nx;
+            i = start - j * l.nx;
+          }
+          last_row = j;
           m = std::min<std::uint32_t>(left, l.nx - static_cast<std::uint32_t>(i));
         } else {
           std::tie(i, j) = lattice_cell(start);
@@ -288,7 +296,8 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
   kernels::gaussian_terms_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y), n - lat,
                               nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat, ws.g.data() + lat);
   if (lat > 0) {
-    ws.lattice_scratch.resize(kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size()));
+    const std::size_t need = kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size());
+    if (ws.lattice_scratch.size() < need) ws.lattice_scratch.resize(need);  // (shared with the search: grown only)
     lattice_terms(nb, x, ws.g.data(), nullptr, ws.lattice_scratch.data());
   }
   // In double, so that the phi sum to 1 to double precision.

@@ -117,7 +117,7 @@ struct EvalWorkspace {
   std::vector<float> qx, qy;   ///< CandidateSearch: admissible candidates, local coordinates
   std::vector<double> num, den;
   std::vector<double> extra_num, extra_den;  ///< CandidateSearch: the off-lattice neurons' part
-  std::vector<float> lattice_scratch;        ///< CandidateSearch: the lattice kernel's scratch
+  std::vector<float> lattice_scratch;        ///< the lattice kernels' scratch (the search's, support's; at least what each needs)
   std::vector<int> candidate;
 };
 
