@@ -37,6 +37,9 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
       replan_steps_per_node_(options.learner.replan_steps_per_node),
       full_writes_(options.learner.planning_sweeps > 0) {
   const double h = structure_->layout().lattice().spacing;
+  // An edge joins two nodes' positions, each within h / sqrt(2) of its cell's
+  // centre, the centres at most sqrt(5) h apart.
+  line_reach_ = std::max((std::sqrt(5.0) + std::sqrt(2.0)) * h, target_reach_) * (1.0 + 1e-9);
   const auto nx = static_cast<std::int64_t>(structure_->layout().lattice().nx);
   for (int k = 0; k < 16; ++k) {
     edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
@@ -79,8 +82,13 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
   g_.node_pos.push_back(p);
   g_.node_slot.push_back(slot);
   // Within its clearance every straight line from p is free: no segment
-  // test there (kFreeSlack keeps rounding out of that).
-  const double clearance = world.clearance(p), free_radius = clearance - kFreeSlack;
+  // test there (kFreeSlack keeps rounding out of that). The exact
+  // clearance only where it can matter: a lower bound past every line this
+  // tests (line_reach_) and the reward radius gives the same reward and the
+  // same answers.
+  const double bound = world.clearance_lower_bound(p);
+  const double clearance = bound - kFreeSlack > line_reach_ && bound >= reward_radius_ ? bound : world.clearance(p);
+  const double free_radius = clearance - kFreeSlack;
   auto line_free = [&](Vec2 q) { return distance(p, q) < free_radius || world.segment_free(p, q); };
   g_.node_reward.push_back(clearance < reward_radius_ ? static_cast<float>(reward_obstacle_) : 0.0f);
   g_.node_sees_target.push_back(distance(p, map_.target) <= target_reach_ && line_free(map_.target));

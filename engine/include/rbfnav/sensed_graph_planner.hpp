@@ -166,6 +166,7 @@ class SensedGraphPlanner {
   double reward_target_;
   double reward_radius_;
   double target_reach_;  // R + target radius
+  double line_reach_;    // the longest straight line add_node tests (an edge, the target in sight)
   double replan_steps_per_node_;
   bool full_writes_;  // learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
   Clock clock_;
