@@ -19,8 +19,10 @@
 #          BIG_PRESETS=paper,default  presets there (paper runs to the step
 #                                     cap on failed epochs: slow on big maps)
 #          COST_MAPS="env1 env2 env3 arena lak303d Berlin_0_256"  maps of the cost
-#                                     sweeps (paper and default, seeds 1-3, one
-#                                     thread, one run at a time: clean timing)
+#                                     sweeps (paper and default, one thread,
+#                                     one run at a time: clean timing)
+#          COST_SEEDS=1-3             their seeds (more: a steadier median on a
+#                                     noisy machine)
 #          THREADS=(all cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,6 +34,7 @@ option_seeds=${OPTION_SEEDS:-$seeds}
 maps=${MAPS-env1 env2 env3 arena lak303d Berlin_0_256 maze512-32-9}
 option_maps=${OPTION_MAPS-env1 env2 env3 arena lak303d}
 cost_maps=${COST_MAPS-env1 env2 env3 arena lak303d Berlin_0_256}
+cost_seeds=${COST_SEEDS:-1-3}
 big_seeds=${BIG_SEEDS:-$seeds}
 big_presets=${BIG_PRESETS:-paper,default}
 threads=${THREADS:-$(nproc)}
@@ -62,7 +65,7 @@ sweep() {  # NAME MAP SEEDS FLAGS...
 
 # The cost per learning step, first (nothing else runs then): one thread.
 for map in $cost_maps; do
-  sweep_threads=1 sweep "$map-cost" "$map" 1-3 --grid preset=paper,default
+  sweep_threads=1 sweep "$map-cost" "$map" "$cost_seeds" --grid preset=paper,default
 done
 
 for map in $maps; do

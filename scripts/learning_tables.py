@@ -15,7 +15,7 @@ Per variant and map, over every run (seeds x targets):
                "never" if more than half the runs never got there;
   steps/s      learning steps per second of training, median over runs
                (runs shared the cores with one another).
-The cost table (OUT/<map>-cost: the paper and default presets on seeds 1-3,
+The cost table (OUT/<map>-cost: the paper and default presets on COST_SEEDS,
 one run at a time on one thread) gives each preset's learning steps per
 second, median over its runs, and the default preset's time per learning
 step against the paper preset's (issue 7's target: at most 3x), with the

@@ -180,20 +180,22 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
                      double* HWY_RESTRICT den, float* HWY_RESTRICT scratch) {
   const D d;
   const std::size_t L = hn::Lanes(d);
-  // The columns the rows cover, and whether any value takes each width.
+  // The columns the rows cover.
   const Extent x = RowsExtent(rows, col, len);
   const std::int32_t c0 = x.c0;
   // Each row's widths, once for every block of queries: 1 all positive,
   // -1 none positive, 0 mixed (kept for up to kClassRows rows; beyond,
-  // rows are classified again per block); and whether any value takes
-  // each width.
+  // rows are classified again per block).
   constexpr std::size_t kClassRows = 256;
   std::int8_t row_class[kClassRows];
   auto classify = [&](const float* yr, std::uint32_t nr) -> std::int8_t {
     const std::size_t positive = CountPositive(d, yr, nr);
     return positive == nr ? 1 : positive == 0 ? -1 : 0;
   };
-  bool any_pos = false, any_neg = false;
+  // The columns each width's factors are needed over: those of the rows
+  // holding it ([lo, hi) relative to c0; empty: lo >= hi).
+  std::int32_t pos_lo = std::numeric_limits<std::int32_t>::max(), pos_hi = 0;
+  std::int32_t neg_lo = pos_lo, neg_hi = 0;
   for (std::size_t r = 0, o = 0; r < rows; o += len[r], ++r) {
     if (len[r] == 0) {
       if (r < kClassRows) row_class[r] = 1;  // (nothing to add either way)
@@ -201,8 +203,15 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
     }
     const std::int8_t c = classify(y + o, len[r]);
     if (r < kClassRows) row_class[r] = c;
-    any_pos = any_pos || c >= 0;
-    any_neg = any_neg || c <= 0;
+    const std::int32_t from = col[r] - c0, to = from + static_cast<std::int32_t>(len[r]);
+    if (c >= 0) {
+      pos_lo = std::min(pos_lo, from);
+      pos_hi = std::max(pos_hi, to);
+    }
+    if (c <= 0) {
+      neg_lo = std::min(neg_lo, from);
+      neg_hi = std::max(neg_hi, to);
+    }
   }
   static_assert(MixedRowSplit::kRows == kClassRows);
   MixedRowSplit split;  // (rows not mixed: never read)
@@ -240,10 +249,13 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
       by[l] = qy[j + (l < m ? l : 0)];
     }
     const V vx = hn::Load(d, bx), vy = hn::Load(d, by);
-    for (std::size_t c = 0; c < columns; ++c) {
-      const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + static_cast<std::int32_t>(c)) * h));
-      if (any_pos) hn::StoreU(Factor(d, dx, mp), d, ex_pos + c * L);
-      if (any_neg) hn::StoreU(Factor(d, dx, mn), d, ex_neg + c * L);
+    for (std::int32_t c = pos_lo; c < pos_hi; ++c) {
+      const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + c) * h));
+      hn::StoreU(Factor(d, dx, mp), d, ex_pos + static_cast<std::size_t>(c) * L);
+    }
+    for (std::int32_t c = neg_lo; c < neg_hi; ++c) {
+      const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + c) * h));
+      hn::StoreU(Factor(d, dx, mn), d, ex_neg + static_cast<std::size_t>(c) * L);
     }
     V vnum = hn::Zero(d), vden = hn::Zero(d);
     std::size_t o = 0;
@@ -271,12 +283,14 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
       } else {
         MixedRowSums(d, yr, nr, ex_pos + base * L, ex_neg + base * L, L, sp, dp, sn, dn);
       }
-      if (any_pos) {
+      // Only the widths this row holds (the other's sums are 0: adding
+      // f * 0 = +0 would leave the totals as they are).
+      if (widths >= 0) {
         const V f = Factor(d, dy, mp);
         vnum = hn::MulAdd(f, sp, vnum);
         vden = hn::MulAdd(f, dp, vden);
       }
-      if (any_neg) {
+      if (widths <= 0) {
         const V f = Factor(d, dy, mn);
         vnum = hn::MulAdd(f, sn, vnum);
         vden = hn::MulAdd(f, dn, vden);
