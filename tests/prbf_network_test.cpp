@@ -69,12 +69,17 @@ TEST(PrbfNetwork, ValueByHand) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(out[i], net.value(xs[i], ws));
 }
 
-TEST(PrbfNetwork, SupportWeightsAreNormalizedAndGiveV) {
+// A network of the small structure with values uniform in [-3, 3] from rng.
+PrbfNetwork random_sign_network(Rng& rng) {
   const auto s = small_structure();
-  Rng rng(2);
   std::vector<double> y(s->layout().size());
   for (double& v : y) v = rng.uniform(-3, 3);
-  PrbfNetwork net(s, y);
+  return PrbfNetwork(s, std::move(y));
+}
+
+TEST(PrbfNetwork, SupportWeightsAreNormalizedAndGiveV) {
+  Rng rng(2);
+  const PrbfNetwork net = random_sign_network(rng);
   EvalWorkspace ws;
   const Vec2 x{3.7, 2.2};
   const double v = net.support(x, ws);
@@ -92,11 +97,8 @@ TEST(PrbfNetwork, SupportAboveAThresholdKeepsExactlyThoseEntries) {
   // A TD update with traces asks only for phi >= min_phi: the same entries,
   // bit for bit, in the same order, as the whole support filtered, and the
   // same V.
-  const auto s = small_structure();
   Rng rng(5);
-  std::vector<double> y(s->layout().size());
-  for (double& v : y) v = rng.uniform(-3, 3);
-  PrbfNetwork net(s, y);
+  const PrbfNetwork net = random_sign_network(rng);
   EvalWorkspace ws;
   for (int q = 0; q < 50; ++q) {
     const Vec2 x{rng.uniform(1, 8), rng.uniform(1, 5)};

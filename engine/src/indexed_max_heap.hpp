@@ -28,7 +28,6 @@ class IndexedMaxHeap {
     pos_.resize(value.size(), kAbsent);
   }
   bool empty() const { return heap_.empty(); }
-  bool contains(std::int32_t id) const { return pos_[static_cast<std::size_t>(id)] != kAbsent; }
 
   /// Adds id without ordering (or, if in, takes its value again); then
   /// heapify() orders them all at once (O(n), against O(n log n) for n

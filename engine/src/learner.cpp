@@ -306,7 +306,7 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   path_.clear();
   Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
   const std::size_t first = path ? path->size() : 0;
-  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, scratch_.get());
+  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_);
   if (curriculum_) curriculum_->record(s);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);

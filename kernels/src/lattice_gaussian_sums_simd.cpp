@@ -249,14 +249,14 @@ void LatticeBatchF32(std::size_t k, const float* HWY_RESTRICT qx, const float* H
       by[l] = qy[j + (l < m ? l : 0)];
     }
     const V vx = hn::Load(d, bx), vy = hn::Load(d, by);
-    for (std::int32_t c = pos_lo; c < pos_hi; ++c) {
-      const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + c) * h));
-      hn::StoreU(Factor(d, dx, mp), d, ex_pos + static_cast<std::size_t>(c) * L);
-    }
-    for (std::int32_t c = neg_lo; c < neg_hi; ++c) {
-      const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + c) * h));
-      hn::StoreU(Factor(d, dx, mn), d, ex_neg + static_cast<std::size_t>(c) * L);
-    }
+    auto column_factors = [&](std::int32_t lo, std::int32_t hi, V minus_w_log2e, float* HWY_RESTRICT ex) {
+      for (std::int32_t c = lo; c < hi; ++c) {
+        const V dx = hn::Sub(vx, hn::Set(d, static_cast<float>(c0 + c) * h));
+        hn::StoreU(Factor(d, dx, minus_w_log2e), d, ex + static_cast<std::size_t>(c) * L);
+      }
+    };
+    column_factors(pos_lo, pos_hi, mp, ex_pos);
+    column_factors(neg_lo, neg_hi, mn, ex_neg);
     V vnum = hn::Zero(d), vden = hn::Zero(d);
     std::size_t o = 0;
     for (std::size_t r = 0; r < rows; ++r) {

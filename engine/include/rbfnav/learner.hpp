@@ -161,7 +161,7 @@ class Learner {
   std::unique_ptr<DynaPlanner> planner_;         // null unless learner.planning_sweeps > 0
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
   // Reused by every epoch (no state carries over: their allocations only).
-  std::unique_ptr<EvalWorkspace> scratch_ = std::make_unique<EvalWorkspace>();
+  EvalWorkspace scratch_;
   Trajectory path_;
 };
 
