@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -193,6 +194,50 @@ TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   bad = first.last_plan();
   bad.walls = first.walls() + 1;
   EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
+}
+
+TEST(SensedGraphPlanner, SettingBackTheMovedNeuronsEqualsScanningTheWindows) {
+  // After an epoch the planner sets the planned values back: either over
+  // the whole cutoff windows around the epoch's positions, or only for the
+  // neurons the TD updates moved (and the walls sensed since the last plan
+  // that a window reaches). Learning epochs on twin networks, one each way:
+  // the networks must stay equal bit for bit, on a complete and on a pruned
+  // layout (the sensing radius reaches past the windows, so walls wait).
+  for (const bool prune : {false, true}) {
+    const MapSpec map = testing::shipped_map("env1");
+    ExperimentOptions o = preset_options("default");
+    o.network.prune_deep_obstacles = prune;
+    o.learner.replan_steps_per_node = 0.03;  // plans now and then
+    validate(o);
+    PrbfNetwork scanned = make_initial_network(make_network_structure(map, o), map, o);
+    PrbfNetwork tracked = scanned;
+    ASSERT_EQ(scanned.structure().layout().complete(), !prune);
+    SensedGraphPlanner scanning(map, scanned.shared_structure(), o), tracking(map, tracked.shared_structure(), o);
+    MovedNeurons moved;
+    moved.reset(tracked.size());
+    Rng starts(5), rng_scanned(9), rng_tracked(9);
+    const EpisodeLimits limits{400, std::numeric_limits<double>::infinity()};
+    std::size_t plans = 0, epochs_without_plan = 0, moved_total = 0;
+    for (int epoch = 0; epoch < 40; ++epoch) {
+      const Vec2 start = map.world->sample_free(starts, 0.3, map.target, 1.0);
+      Trajectory a, b;
+      const EpisodeStats sa = run_episode(scanned, map, o, start, true, limits, rng_scanned, &a);
+      const EpisodeStats sb = run_episode(tracked, map, o, start, true, limits, rng_tracked, &b, nullptr, &moved);
+      ASSERT_EQ(a, b) << "epoch " << epoch;
+      moved_total += moved.list().size();
+      const std::size_t planned = scanning.sense_and_plan(a, sa.learning_steps, scanned);
+      EXPECT_EQ(tracking.sense_and_plan(b, sb.learning_steps, tracked, &moved.list()), planned);
+      moved.clear();
+      (planned > 0 ? plans : epochs_without_plan) += 1;
+      for (std::size_t p = 0; p < scanned.size(); ++p)
+        ASSERT_EQ(scanned.y(p), tracked.y(p)) << "prune " << prune << " epoch " << epoch << " neuron " << p;
+    }
+    std::printf("prune %d: %zu plans, %zu epochs set back without one, %zu neurons moved\n", prune, plans,
+                epochs_without_plan, moved_total);
+    EXPECT_GT(plans, 5u);
+    EXPECT_GT(epochs_without_plan, 5u);  // set back without a plan after them
+    EXPECT_GT(moved_total, 40u * 10u);
+  }
 }
 
 TEST(SensedGraphPlanner, ReplansIncrementallyToWhatAFullPlanGives) {

@@ -82,7 +82,7 @@ namespace {
 class Episode {
  public:
   Episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& o, bool learn, Rng& rng,
-          Trajectory* trajectory, EvalWorkspace* scratch)
+          Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
         world_(*map.world),
@@ -94,7 +94,7 @@ class Episode {
         search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search,
                 o.candidate_reach()),
         turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
-        update_(o.learner) {
+        update_(o.learner, moved) {
     ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
   }
 
@@ -258,8 +258,8 @@ class Episode {
 
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
-                         Trajectory* trajectory, EvalWorkspace* scratch) {
-  return Episode(net, map, options, learn, rng, trajectory, scratch).run(start, limits);
+                         Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved) {
+  return Episode(net, map, options, learn, rng, trajectory, scratch, moved).run(start, limits);
 }
 
 Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
@@ -273,8 +273,10 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
     curriculum_ = std::make_unique<StartCurriculum>(map_, options_, std::move(field));
   }
   if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(map_, options_);
-  if (options_.learner.graph_planning)
+  if (options_.learner.graph_planning) {
     graph_planner_ = std::make_unique<SensedGraphPlanner>(map_, net_.shared_structure(), options_);
+    moved_.reset(net_.size());
+  }
 }
 
 Learner::~Learner() = default;
@@ -306,7 +308,8 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   path_.clear();
   Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
   const std::size_t first = path ? path->size() : 0;
-  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_);
+  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_,
+                                     graph_planner_ ? &moved_ : nullptr);
   if (curriculum_) curriculum_->record(s);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
@@ -314,7 +317,8 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   }
   if (graph_planner_) {
     graph_planner_->sense_and_plan({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()},
-                                   s.learning_steps, net_);
+                                   s.learning_steps, net_, &moved_.list());
+    moved_.clear();
   }
   return s;
 }

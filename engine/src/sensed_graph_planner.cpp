@@ -159,6 +159,7 @@ void SensedGraphPlanner::sense_from(Vec2 x, std::uint32_t slot) {
       } else if (world.blocked(c)) {
         g_.state[s] = kWall;
         g_.walls.push_back(static_cast<std::uint32_t>(s));
+        g_.unwritten.push_back(static_cast<std::uint32_t>(s));
         mark_known(ii, jj);
       } else if (world.segment_free(x, c)) {
         add_node(static_cast<std::uint32_t>(s), c);
@@ -212,6 +213,7 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   g_.root = std::move(plan.root);
   g_.seed = std::move(plan.seed);
   g_.walls_at_plan = plan.walls;
+  g_.unwritten.assign(g_.walls.begin() + static_cast<std::ptrdiff_t>(plan.walls), g_.walls.end());
   g_.valued = 0;
   for (std::size_t a = 0; a < n; ++a)
     g_.valued += g_.value[a] != kNoValue && neuron_of(g_.node_slot[a]) != kNone;
@@ -221,7 +223,7 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
 }
 
 std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& positions, long learning_steps,
-                                               PrbfNetwork& net) {
+                                               PrbfNetwork& net, const std::vector<std::uint32_t>* moved) {
   sense(positions);
   clock_.steps_since_plan += learning_steps;
   const bool news = sensed() > clock_.sensed_at_plan;
@@ -229,7 +231,10 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
                     replan_steps_per_node_ * static_cast<double>(nodes());
   // Undo the epoch's online updates of the planned values (a plan writes
   // only what it changes).
-  write_near(positions, net);
+  if (moved && !full_writes_)
+    write_moved(positions, *moved, net);
+  else
+    write_near(positions, net);
   if (!news || !paid) return 0;
   clock_ = Clock{0, sensed()};
   return plan(net);
@@ -363,20 +368,37 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   return write(net);
 }
 
+void SensedGraphPlanner::epoch_cells(const std::vector<Vec2>& positions) {
+  cells_.clear();
+  for (const Vec2& p : positions)
+    if (const std::int64_t s = slot_of(p); s >= 0) cells_.push_back(static_cast<std::uint32_t>(s));
+  std::sort(cells_.begin(), cells_.end());  // by row, then column
+  cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
+}
+
+int SensedGraphPlanner::window_radius() const {
+  // A neuron within the cutoff of p is within cutoff + spacing / 2 of the
+  // centre of p's cell along each axis.
+  return static_cast<int>(std::ceil(structure_->cutoff() / structure_->layout().lattice().spacing + 0.5));
+}
+
+inline void SensedGraphPlanner::restore_slot(std::size_t s, std::int32_t p, double* y) const {
+  if (g_.state[s] == kWall) {
+    y[p] = wall_value(static_cast<std::uint32_t>(s));
+    return;
+  }
+  const auto a = static_cast<std::size_t>(g_.node_of[s]);
+  if (a < g_.value.size() && g_.value[a] != kNoValue) y[p] = g_.value[a];
+}
+
 void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) {
   // The online updates changed only neurons within the cutoff of the
   // epoch's positions: the windows around their (distinct) cells, visited
   // row by row as the union of the windows' spans, each slot once.
   const Lattice& l = structure_->layout().lattice();
-  cells_.clear();
-  for (const Vec2& p : positions)
-    if (const std::int64_t s = slot_of(p); s >= 0) cells_.push_back(static_cast<std::uint32_t>(s));
+  epoch_cells(positions);
   if (cells_.empty()) return;
-  std::sort(cells_.begin(), cells_.end());  // by row, then column
-  cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
-  // A neuron within the cutoff of p is within cutoff + spacing / 2 of the
-  // centre of p's cell along each axis.
-  const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing + 0.5));
+  const int r = window_radius();
   const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
   auto row = [&](std::uint32_t c) { return static_cast<int>(c / l.nx); };
   double* const y = net.ys_for_writing().data();
@@ -396,17 +418,58 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
         const std::size_t s = static_cast<std::size_t>(jj) * l.nx + static_cast<std::size_t>(ii);
         if (g_.state[s] == kUnknown) continue;
         const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
-        if (p == kNone) continue;
-        if (g_.state[s] == kWall) {
-          y[p] = wall_value(static_cast<std::uint32_t>(s));
-          continue;
-        }
-        const auto a = static_cast<std::size_t>(g_.node_of[s]);
-        if (a < g_.value.size() && g_.value[a] != kNoValue) y[p] = g_.value[a];
+        if (p != kNone) restore_slot(s, p, y);
       }
       next = std::max(next, to + 1);
     }
   }
+  // (The walls sensed since the last plan are all written now, or stay
+  // unwritten, as write_moved() keeps them.)
+  g_.unwritten.erase(std::remove_if(g_.unwritten.begin(), g_.unwritten.end(),
+                                    [&](std::uint32_t s) { return near_epoch_cells(s, r); }),
+                     g_.unwritten.end());
+}
+
+bool SensedGraphPlanner::near_epoch_cells(std::uint32_t slot, int r) const {
+  const std::uint32_t nx = structure_->layout().lattice().nx;
+  const int i = static_cast<int>(slot % nx), j = static_cast<int>(slot / nx);
+  // cells_ is sorted by slot: the cells of rows j - r .. j + r are one range.
+  const auto from = static_cast<std::uint32_t>(std::max(0, j - r)) * nx;
+  const auto to = static_cast<std::uint32_t>(j + r + 1) * nx;  // past the last row (may pass the lattice)
+  for (auto c = std::lower_bound(cells_.begin(), cells_.end(), from); c != cells_.end() && *c < to; ++c)
+    if (std::abs(static_cast<int>(*c % nx) - i) <= r) return true;
+  return false;
+}
+
+void SensedGraphPlanner::write_moved(const std::vector<Vec2>& positions, const std::vector<std::uint32_t>& moved,
+                                     PrbfNetwork& net) {
+  // What write_near() writes: the known slots of the windows around the
+  // positions. Outside the moved neurons, the network still holds those
+  // values (a plan wrote them, or an earlier epoch set them back), except
+  // walls sensed since the last plan that no window has reached yet. Every
+  // neuron moved is in a window (its phi >= trace_threshold puts it within
+  // the cutoff of an update's position, truncation.hpp).
+  const NeuronLayout& layout = structure_->layout();
+  const std::uint32_t target = layout.target_index();
+  double* const y = net.ys_for_writing().data();
+  for (const std::uint32_t p : moved) {
+    if (p == target) continue;
+    const std::int64_t s = layout.complete() ? static_cast<std::int64_t>(p) : slot_of(layout.centre(p));
+    if (s < 0 || g_.state[static_cast<std::size_t>(s)] == kUnknown) continue;
+    restore_slot(static_cast<std::size_t>(s), static_cast<std::int32_t>(p), y);
+  }
+  if (g_.unwritten.empty()) return;
+  epoch_cells(positions);
+  const int r = window_radius();
+  std::size_t kept = 0;
+  for (const std::uint32_t s : g_.unwritten) {
+    if (!near_epoch_cells(s, r)) {
+      g_.unwritten[kept++] = s;
+    } else if (g_.state[s] == kWall) {  // (else since stood in: a node without a value yet)
+      if (const std::int32_t p = neuron_of(s); p != kNone) y[p] = wall_value(s);
+    }
+  }
+  g_.unwritten.resize(kept);
 }
 
 void SensedGraphPlanner::mark_changed(std::size_t a) {
@@ -446,6 +509,7 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
   changed_.clear();
   for (std::size_t w = g_.walls_at_plan; w < g_.walls.size(); ++w) write_wall(g_.walls[w]);
   g_.walls_at_plan = g_.walls.size();
+  g_.unwritten.clear();
   return g_.valued;
 }
 

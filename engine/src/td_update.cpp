@@ -24,8 +24,10 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
   }
   const double delta = target - prediction;
   if (o_.lambda == 0.0) {
-    for (std::size_t k = 0; k < ws.index.size(); ++k)
+    for (std::size_t k = 0; k < ws.index.size(); ++k) {
       net.set_y(ws.index[k], net.y(ws.index[k]) + o_.eta * delta * ws.phi[k]);
+      if (moved_) moved_->add(ws.index[k]);
+    }
     return delta;
   }
   const double decay = o_.gamma * o_.lambda;
@@ -47,6 +49,10 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     std::sort(sorted_features_.begin(), sorted_features_.end());
     for (std::size_t k = 0; k < nf; ++k) std::tie(ws.index[k], ws.phi[k]) = sorted_features_[k];
   }
+  // Every neuron the merge below moves is a feature now or was one earlier
+  // in the chain (traces start empty).
+  if (moved_)
+    for (std::size_t k = 0; k < nf; ++k) moved_->add(f_index[k]);
   // Merge the decayed traces with the features, dropping what falls below
   // the threshold, and move every traced neuron by step e in the same pass
   // (each neuron once). Between two features, the traces only decay: a

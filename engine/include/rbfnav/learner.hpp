@@ -23,6 +23,7 @@
 #include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
 #include "rbfnav/rng.hpp"
+#include "rbfnav/td_update.hpp"
 #include "rbfnav/text_map.hpp"
 
 namespace rbfnav {
@@ -76,10 +77,12 @@ struct EpisodeLimits {
 /// rng draws the reflex turns and escape directions. trajectory: appended to
 /// (not cleared) if not null. Nothing is kept after the call. scratch: a
 /// workspace to evaluate in (reused across calls, it saves their
-/// allocations; the outcome is the same), else the call's own.
+/// allocations; the outcome is the same), else the call's own. moved: if
+/// not null, the neurons the TD updates move are added to it.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
-                         Trajectory* trajectory, EvalWorkspace* scratch = nullptr);
+                         Trajectory* trajectory, EvalWorkspace* scratch = nullptr,
+                         MovedNeurons* moved = nullptr);
 
 /// A start curriculum's state between epochs (start_curriculum.hpp).
 struct CurriculumState {
@@ -163,6 +166,7 @@ class Learner {
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;
+  MovedNeurons moved_;  // by an epoch's TD updates (with graph planning)
 };
 
 /// `count` seeded random free starts, as epochs draw them. Throws

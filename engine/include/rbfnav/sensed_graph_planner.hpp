@@ -91,9 +91,15 @@ class SensedGraphPlanner {
   std::size_t plan(PrbfNetwork& net);
   /// After an epoch of `learning_steps`: sense(positions), then plan(net)
   /// if it is due (above); if not, the last plan's values are written again
-  /// (the epoch's online updates moved them). Returns the nodes valued by a
-  /// new plan (0: none).
-  std::size_t sense_and_plan(const std::vector<Vec2>& positions, long learning_steps, PrbfNetwork& net);
+  /// (the epoch's online updates moved them). moved: the neurons the epoch's
+  /// updates moved (MovedNeurons), if known: only those are set back (and
+  /// the walls sensed since the last plan near the positions), the same
+  /// network as without, where the whole cutoff windows around the
+  /// positions are scanned (always with learner.planning_sweeps > 0: Dyna
+  /// sweeps move values elsewhere too). Returns the nodes valued by a new
+  /// plan (0: none).
+  std::size_t sense_and_plan(const std::vector<Vec2>& positions, long learning_steps, PrbfNetwork& net,
+                             const std::vector<std::uint32_t>* moved = nullptr);
 
   /// When the last plan was: with the memory, the planner's state.
   struct Clock {
@@ -156,6 +162,13 @@ class SensedGraphPlanner {
   void mark_changed(std::size_t node);   // before its value changes
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
   void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);  // the same, near positions
+  // The same for the `moved` neurons and the unwritten walls near positions.
+  void write_moved(const std::vector<Vec2>& positions, const std::vector<std::uint32_t>& moved, PrbfNetwork& net);
+  void epoch_cells(const std::vector<Vec2>& positions);  // cells_: the positions' cells, sorted, distinct
+  int window_radius() const;  // lattice cells: a neuron within the cutoff of p is that near p's cell
+  bool near_epoch_cells(std::uint32_t slot, int r) const;  // within r cells of one of cells_ (each axis)
+  // Slot s (known, with a neuron p) set back to its planned value.
+  void restore_slot(std::size_t s, std::int32_t p, double* y) const;
 
   MapSpec map_;
   std::shared_ptr<const NetworkStructure> structure_;
@@ -189,6 +202,7 @@ class SensedGraphPlanner {
     std::vector<std::uint16_t> node_edges;     // bit k: an edge in direction k
     std::vector<std::uint8_t> node_frontier;   // bit k < 8: the neighbour in direction k is unknown
     std::vector<std::uint32_t> walls;          // wall slots
+    std::vector<std::uint32_t> unwritten;      // wall slots sensed since the last plan, not yet written
     // The last plan, per node (plan() extends them to new nodes):
     std::vector<double> value;                 // its value (-inf: none)
     std::vector<std::int32_t> root;            // the seed node its best path starts from

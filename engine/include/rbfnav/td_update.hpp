@@ -28,10 +28,38 @@
 
 namespace rbfnav {
 
+/// The neurons TD updates moved since the last clear(), each listed once,
+/// in the order first moved (a flag per neuron: one byte each). The graph
+/// planner sets exactly these back to their planned values after an epoch.
+class MovedNeurons {
+ public:
+  /// Ready for a network of `neurons`; clears.
+  void reset(std::size_t neurons) {
+    flag_.assign(neurons, 0);
+    list_.clear();
+  }
+  void add(std::uint32_t p) {
+    if (flag_[p]) return;
+    flag_[p] = 1;
+    list_.push_back(p);
+  }
+  const std::vector<std::uint32_t>& list() const { return list_; }
+  void clear() {
+    for (const std::uint32_t p : list_) flag_[p] = 0;
+    list_.clear();
+  }
+
+ private:
+  std::vector<std::uint8_t> flag_;
+  std::vector<std::uint32_t> list_;
+};
+
 class TdUpdate {
  public:
-  /// Keeps a reference to options: they must outlive the TdUpdate.
-  explicit TdUpdate(const LearnerOptions& options) : o_(options) {}
+  /// Keeps a reference to options: they must outlive the TdUpdate. moved:
+  /// if not null, every neuron an update moves is added to it (it must be
+  /// reset() for the network's size).
+  explicit TdUpdate(const LearnerOptions& options, MovedNeurons* moved = nullptr) : o_(options), moved_(moved) {}
 
   /// Forgets the traces (the greedy chain broke: epoch start, stuck escape).
   void reset() {
@@ -54,6 +82,7 @@ class TdUpdate {
 
  private:
   const LearnerOptions& o_;
+  MovedNeurons* moved_;
   // The traces, sorted by neuron: neuron and e (and the next step's, built
   // by the merge and swapped in).
   std::vector<std::uint32_t> trace_index_, next_index_;
