@@ -317,16 +317,27 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
   if (min_phi > 0.0) {
     // g < min_phi den (1 - 1e-9) gives phi = g / den < min_phi however it
     // rounds: only the rest take the division and the exact test.
+    // Both passes without branches (which entries pass is a coin toss).
     const double g_min = min_phi * den * (1.0 - 1e-9);
-    ws.index.clear();
-    ws.phi.clear();
-    for (std::size_t k = 0; k < n; ++k) {
-      if (g[k] < g_min) continue;
-      const double phi = g[k] / den;
-      if (phi < min_phi) continue;
-      ws.index.push_back(index[k]);
-      ws.phi.push_back(phi);
+    ws.index.resize(n);
+    ws.phi.resize(n);
+    std::uint32_t* __restrict out_index = ws.index.data();
+    double* __restrict out_phi = ws.phi.data();
+    std::size_t m = 0;
+    for (std::size_t k = 0; k < n; ++k) {  // the candidates, their g in out_phi
+      out_index[m] = index[k];
+      out_phi[m] = g[k];
+      m += g[k] >= g_min;
     }
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double phi = out_phi[k] / den;
+      out_index[kept] = out_index[k];
+      out_phi[kept] = phi;
+      kept += phi >= min_phi;
+    }
+    ws.index.resize(kept);
+    ws.phi.resize(kept);
   } else {
     ws.index.assign(nb.index.begin(), nb.index.end());
     ws.phi.resize(n);

@@ -49,10 +49,6 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     std::sort(sorted_features_.begin(), sorted_features_.end());
     for (std::size_t k = 0; k < nf; ++k) std::tie(ws.index[k], ws.phi[k]) = sorted_features_[k];
   }
-  // Every neuron the merge below moves is a feature now or was one earlier
-  // in the chain (traces start empty).
-  if (moved_)
-    for (std::size_t k = 0; k < nf; ++k) moved_->add(f_index[k]);
   // Merge the decayed traces with the features, dropping what falls below
   // the threshold, and move every traced neuron by step e in the same pass
   // (each neuron once). Between two features, the traces only decay: a
@@ -87,8 +83,9 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
       const double e = accumulate ? decayed + f_phi[f] : std::max(decayed, f_phi[f]);
       emit(bound, e, std::abs(e) >= threshold);
       ++t;
-    } else {
+    } else {  // a new trace (every neuron the merge moves entered as one: traces start empty)
       emit(bound, f_phi[f], true);
+      if (moved_) moved_->add(bound);
     }
   }
   next_index_.resize(m);
