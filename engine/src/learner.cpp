@@ -275,7 +275,13 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
   if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(map_, options_);
   if (options_.learner.graph_planning) {
     graph_planner_ = std::make_unique<SensedGraphPlanner>(map_, net_.shared_structure(), options_);
-    moved_.reset(net_.size());
+    // The planner sets back only the neurons the updates moved where every
+    // one of them is within the cutoff of an update's position (as its
+    // windows assume): the nearest rule, or supports cut at trace_threshold
+    // (lambda > 0). Without traces a gradient update moves the whole shared
+    // gather a little.
+    const LearnerOptions& l = options_.learner;
+    if (l.update == UpdateRule::Nearest || l.lambda > 0.0) moved_.reset(net_.size());
   }
 }
 
@@ -308,8 +314,8 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   path_.clear();
   Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
   const std::size_t first = path ? path->size() : 0;
-  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_,
-                                     graph_planner_ ? &moved_ : nullptr);
+  MovedNeurons* const moved = moved_.tracking() ? &moved_ : nullptr;
+  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved);
   if (curriculum_) curriculum_->record(s);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
@@ -317,7 +323,7 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   }
   if (graph_planner_) {
     graph_planner_->sense_and_plan({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()},
-                                   s.learning_steps, net_, &moved_.list());
+                                   s.learning_steps, net_, moved ? &moved_.list() : nullptr);
     moved_.clear();
   }
   return s;

@@ -447,8 +447,9 @@ void SensedGraphPlanner::write_moved(const std::vector<Vec2>& positions, const s
   // positions. Outside the moved neurons, the network still holds those
   // values (a plan wrote them, or an earlier epoch set them back), except
   // walls sensed since the last plan that no window has reached yet. Every
-  // neuron moved is in a window (its phi >= trace_threshold puts it within
-  // the cutoff of an update's position, truncation.hpp).
+  // neuron moved is in a window where the caller passes them: the nearest
+  // rule's, or a support cut at trace_threshold, which puts each within the
+  // cutoff of an update's position (truncation.hpp: beyond it phi < 1e-6).
   const NeuronLayout& layout = structure_->layout();
   const std::uint32_t target = layout.target_index();
   double* const y = net.ys_for_writing().data();

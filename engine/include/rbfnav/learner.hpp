@@ -166,7 +166,7 @@ class Learner {
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;
-  MovedNeurons moved_;  // by an epoch's TD updates (with graph planning)
+  MovedNeurons moved_;  // by an epoch's TD updates (with graph planning, tracking() where it may)
 };
 
 /// `count` seeded random free starts, as epochs draw them. Throws

@@ -92,12 +92,13 @@ class SensedGraphPlanner {
   /// After an epoch of `learning_steps`: sense(positions), then plan(net)
   /// if it is due (above); if not, the last plan's values are written again
   /// (the epoch's online updates moved them). moved: the neurons the epoch's
-  /// updates moved (MovedNeurons), if known: only those are set back (and
-  /// the walls sensed since the last plan near the positions), the same
-  /// network as without, where the whole cutoff windows around the
-  /// positions are scanned (always with learner.planning_sweeps > 0: Dyna
-  /// sweeps move values elsewhere too). Returns the nodes valued by a new
-  /// plan (0: none).
+  /// updates moved (MovedNeurons), if known and each within the cutoff of
+  /// one of the positions (the nearest rule, or supports cut at
+  /// trace_threshold): only those are set back (and the walls sensed since
+  /// the last plan near the positions), the same network as without, where
+  /// the whole cutoff windows around the positions are scanned (always with
+  /// learner.planning_sweeps > 0: Dyna sweeps move values elsewhere too).
+  /// Returns the nodes valued by a new plan (0: none).
   std::size_t sense_and_plan(const std::vector<Vec2>& positions, long learning_steps, PrbfNetwork& net,
                              const std::vector<std::uint32_t>* moved = nullptr);
 

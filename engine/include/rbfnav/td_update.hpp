@@ -43,6 +43,8 @@ class MovedNeurons {
     flag_[p] = 1;
     list_.push_back(p);
   }
+  /// reset() for a network (else empty).
+  bool tracking() const { return !flag_.empty(); }
   const std::vector<std::uint32_t>& list() const { return list_; }
   void clear() {
     for (const std::uint32_t p : list_) flag_[p] = 0;
