@@ -14,8 +14,9 @@
 #          SEEDS=1-10                 seeds of the paper / default sweeps
 #          OPTION_SEEDS=1-10          seeds of the option sweeps
 #          MAPS="env1 ... maze512-32-9"  maps of the paper / default sweeps
-#          OPTION_MAPS="env1 env2 env3 arena lak303d"  maps of the option sweeps
+#          OPTION_MAPS="env1 ... maze512-32-9"  maps of the option sweeps
 #          BIG_SEEDS=$SEEDS           seeds on Berlin_0_256 and maze512-32-9
+#                                     (presets and options)
 #          BIG_PRESETS=paper,default  presets there (paper runs to the step
 #                                     cap on failed epochs: slow on big maps)
 #          COST_MAPS="env1 env2 env3 arena lak303d Berlin_0_256"  maps of the cost
@@ -32,7 +33,7 @@ out=${OUT:-runs/learning-report}
 seeds=${SEEDS:-1-10}
 option_seeds=${OPTION_SEEDS:-$seeds}
 maps=${MAPS-env1 env2 env3 arena lak303d Berlin_0_256 maze512-32-9}
-option_maps=${OPTION_MAPS-env1 env2 env3 arena lak303d}
+option_maps=${OPTION_MAPS-env1 env2 env3 arena lak303d Berlin_0_256 maze512-32-9}
 cost_maps=${COST_MAPS-env1 env2 env3 arena lak303d Berlin_0_256}
 cost_seeds=${COST_SEEDS:-1-3}
 big_seeds=${BIG_SEEDS:-$seeds}
@@ -92,13 +93,15 @@ options=(
   "dyna learner.planning_sweeps=1"
 )
 for map in $option_maps; do
+  s=$option_seeds
+  case $map in Berlin_0_256 | maze512-32-9) s=$big_seeds ;; esac
   for o in "${options[@]}"; do
     read -r label sets <<<"$o"
     flags=()
     for kv in $sets; do flags+=(--set "$kv"); done
-    sweep "$map-paper+$label" "$map" "$option_seeds" --preset paper "${flags[@]}"
+    sweep "$map-paper+$label" "$map" "$s" --preset paper "${flags[@]}"
   done
-  sweep "$map-default-graph" "$map" "$option_seeds" --set learner.graph_planning=false \
+  sweep "$map-default-graph" "$map" "$s" --set learner.graph_planning=false \
     --set network.lattice_spacing=1 --set network.sigma_negative=0.5
 done
 python3 scripts/learning_tables.py "$out" >docs/learning_results.md.tmp

@@ -78,7 +78,15 @@ def summarize(runs):
     if len(reached) * 2 < len(e95):
         e95_text = "never"
     else:
-        e95_text = "%d" % statistics.median(reached + [10**9] * (len(e95) - len(reached)))
+        # The median, the runs that never got there last; with exactly half
+        # of them never there, the last epoch the other half reached.
+        n = len(e95)
+        upper = reached[n // 2] if n // 2 < len(reached) else None
+        if n % 2 == 1:
+            middle = upper
+        else:
+            middle = reached[n // 2 - 1] if upper is None else (reached[n // 2 - 1] + upper) / 2
+        e95_text = "%d" % middle
     rates = [sum(int(x["learning_steps"]) for x in m) / s for _, _, _, m, s in runs if s > 0]
     return {
         "runs": len(runs),
