@@ -423,11 +423,8 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
       next = std::max(next, to + 1);
     }
   }
-  // (The walls sensed since the last plan are all written now, or stay
-  // unwritten, as write_moved() keeps them.)
-  g_.unwritten.erase(std::remove_if(g_.unwritten.begin(), g_.unwritten.end(),
-                                    [&](std::uint32_t s) { return near_epoch_cells(s, r); }),
-                     g_.unwritten.end());
+  // (g_.unwritten is left as it is: write_moved() writing one of these
+  // walls again later writes the same value, the plan being the same.)
 }
 
 bool SensedGraphPlanner::near_epoch_cells(std::uint32_t slot, int r) const {

@@ -203,7 +203,7 @@ class SensedGraphPlanner {
     std::vector<std::uint16_t> node_edges;     // bit k: an edge in direction k
     std::vector<std::uint8_t> node_frontier;   // bit k < 8: the neighbour in direction k is unknown
     std::vector<std::uint32_t> walls;          // wall slots
-    std::vector<std::uint32_t> unwritten;      // wall slots sensed since the last plan, not yet written
+    std::vector<std::uint32_t> unwritten;      // wall slots sensed since the last plan, not yet written by write_moved()
     // The last plan, per node (plan() extends them to new nodes):
     std::vector<double> value;                 // its value (-inf: none)
     std::vector<std::int32_t> root;            // the seed node its best path starts from
