@@ -7,7 +7,9 @@
 # on env1, env2, env3 (their own targets), and arena, lak303d, Berlin_0_256
 # and maze512-32-9 (3 goals of each scenario file as targets), each at its
 # epoch count; then docs/learning_results.md (tables, from
-# scripts/learning_tables.py) and docs/figures/learning_MAP.png.
+# scripts/learning_tables.py), the figures they use per sweep
+# (docs/learning_data/, from scripts/learning_data.py) and
+# docs/figures/learning_MAP.png.
 #   usage: scripts/learning_report.sh [BUILD_DIR]
 #   env:   OUT=runs/learning-report   sweep folders (kept: a rerun finishes
 #                                     what is missing and reuses the rest)
@@ -104,6 +106,8 @@ for map in $option_maps; do
   sweep "$map-default-graph" "$map" "$s" --set learner.graph_planning=false \
     --set network.lattice_spacing=1 --set network.sigma_negative=0.5
 done
-python3 scripts/learning_tables.py "$out" >docs/learning_results.md.tmp
+# The figures the tables use, condensed and committed: docs/learning_data/.
+python3 scripts/learning_data.py "$out" docs/learning_data
+python3 scripts/learning_tables.py "$out" docs/learning_data >docs/learning_results.md.tmp
 mv docs/learning_results.md.tmp docs/learning_results.md
 echo "docs/learning_results.md rewritten from $out" >&2

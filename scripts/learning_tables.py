@@ -20,14 +20,18 @@ one run at a time on one thread) gives each preset's learning steps per
 second, median over its runs, and the default preset's time per learning
 step against the paper preset's (issue 7's target: at most 3x), with the
 training seconds of a whole run (the default preset learns in fewer steps).
-usage: learning_tables.py OUT
+Each sweep is read from its folder OUT/<sweep>, or else from its condensed
+figures DATA/<sweep>.json (scripts/learning_data.py; the comparison's are
+committed in docs/learning_data/).
+usage: learning_tables.py OUT [DATA]
 """
-import csv
 import json
 import math
 import os
 import statistics
 import sys
+
+import learning_data
 
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
        10: 2.228, 15: 2.131, 20: 2.086, 30: 2.042}
@@ -40,25 +44,23 @@ def t95(df):
     return T95[keys[-1]] if df <= 30 else 1.96
 
 
-def load_runs(sweep):
-    """Every finished run of a sweep: (parameters, seed, eval, metrics rows, seconds)."""
-    final = json.load(open(os.path.join(sweep, "final.json")))
-    params = {c["combination"]: c["parameters"] for c in final["combinations"]}
-    runs = []
-    for r in sorted(os.listdir(os.path.join(sweep, "runs"))):
-        if not r.startswith("c"):
-            continue
-        combo, seed = int(r[1:4]), int(r.split("-s")[1])
-        d = os.path.join(sweep, "runs", r)
-        ev = json.load(open(os.path.join(d, "eval.json")))
-        metrics = list(csv.DictReader(open(os.path.join(d, "metrics.csv"))))
-        seconds = sum(float(x["seconds"]) for x in csv.DictReader(open(os.path.join(d, "timing.csv"))))
-        runs.append((params[combo], seed, ev, metrics, seconds))
-    return runs
+def load_runs(out, data, name):
+    """Every finished run of sweep NAME, from its folder OUT/NAME, or else from
+    its condensed figures DATA/NAME.json (scripts/learning_data.py): a list of
+    (parameters, seed, eval, reached per epoch, learning steps, seconds);
+    None if neither is there."""
+    folder = os.path.join(out, name)
+    if os.path.isfile(os.path.join(folder, "final.json")):
+        condensed = learning_data.condense(folder)
+    elif data and os.path.isfile(os.path.join(data, name + ".json")):
+        condensed = json.load(open(os.path.join(data, name + ".json")))
+    else:
+        return None
+    return [(r["parameters"], r["seed"], r["eval"], [c == "1" for c in r["reached"]], r["learning_steps"],
+             r["seconds"]) for r in condensed["runs"]]
 
 
-def epochs_to_95(metrics, window=10):
-    reached = [int(m["reached"]) for m in metrics]
+def epochs_to_95(reached, window=10):
     for e in range(window - 1, len(reached)):
         if sum(reached[e - window + 1:e + 1]) >= 0.95 * window:
             return e + 1
@@ -67,13 +69,13 @@ def epochs_to_95(metrics, window=10):
 
 def summarize(runs):
     by_seed = {}
-    for _, seed, ev, _, _ in runs:
+    for _, seed, ev, _, _, _ in runs:
         by_seed.setdefault(seed, []).append(ev["success_rate"])
     per_seed = [statistics.mean(v) for v in by_seed.values()]
     mean = statistics.mean(per_seed)
     half = t95(len(per_seed) - 1) * statistics.stdev(per_seed) / math.sqrt(len(per_seed)) if len(per_seed) > 1 else float("nan")
-    ok = [ev for _, _, ev, _, _ in runs if ev["success_rate"] > 0]
-    e95 = [epochs_to_95(m) for _, _, _, m, _ in runs]
+    ok = [ev for _, _, ev, _, _, _ in runs if ev["success_rate"] > 0]
+    e95 = [epochs_to_95(reached) for _, _, _, reached, _, _ in runs]
     reached = sorted(e for e in e95 if e is not None)
     if len(reached) * 2 < len(e95):
         e95_text = "never"
@@ -87,7 +89,7 @@ def summarize(runs):
         else:
             middle = reached[n // 2 - 1] if upper is None else (reached[n // 2 - 1] + upper) / 2
         e95_text = "%d" % middle
-    rates = [sum(int(x["learning_steps"]) for x in m) / s for _, _, _, m, s in runs if s > 0]
+    rates = [steps / s for _, _, _, _, steps, s in runs if s > 0]
     return {
         "runs": len(runs),
         "seeds": len(per_seed),
@@ -95,7 +97,7 @@ def summarize(runs):
         "half": half,
         "path_ratio": statistics.mean(ev["mean_path_ratio"] for ev in ok) if ok else float("nan"),
         "straight": statistics.mean(ev["mean_straight_ratio"] for ev in ok) if ok else float("nan"),
-        "reflexes": statistics.mean(ev["mean_reflexes"] for _, _, ev, _, _ in runs),
+        "reflexes": statistics.mean(ev["mean_reflexes"] for _, _, ev, _, _, _ in runs),
         "e95": e95_text,
         "rate": statistics.median(rates) if rates else float("nan"),
     }
@@ -127,15 +129,14 @@ OPTIONS = [
 ]
 
 
-def cost_table(out, maps):
+def cost_table(out, data, maps):
     rows = []
     for m in maps:
-        d = os.path.join(out, m + "-cost")
-        if not os.path.isdir(d):
+        runs = load_runs(out, data, m + "-cost")
+        if runs is None:
             continue
         by_preset = {}
-        for params, _, _, metrics, seconds in load_runs(d):
-            steps = sum(int(x["learning_steps"]) for x in metrics)
+        for params, _, _, _, steps, seconds in runs:
             by_preset.setdefault(params.get("preset"), []).append((steps / seconds, seconds))
         if "paper" not in by_preset or "default" not in by_preset:
             continue
@@ -156,40 +157,50 @@ def cost_table(out, maps):
     print()
 
 
+MAPS = ["env1", "env2", "env3", "arena", "lak303d", "Berlin_0_256", "maze512-32-9"]
+
+
+def map_section(out, data, m):
+    """The map's table, from whichever of its sweeps are there; False if none is."""
+    sweeps = [("presets", None)] + [("paper+" + key, label) for key, label in OPTIONS] + [
+        ("default-graph", "default without graph planning (lattice 1)")]
+    found = {suffix: load_runs(out, data, "%s-%s" % (m, suffix)) for suffix, _ in sweeps}
+    found = {k: v for k, v in found.items() if v}
+    if not found:
+        return False
+    epochs = len(next(iter(found.values()))[0][3])
+    print("## %s, %d epochs\n" % (m, epochs))
+    print(HEADER)
+    by_preset = {}
+    for r in found.get("presets", []):
+        by_preset.setdefault(r[0].get("preset", "default"), []).append(r)
+    if "paper" in by_preset:
+        print(row("paper preset", summarize(by_preset["paper"])))
+    for suffix, label in sweeps[1:]:
+        if suffix in found:
+            print(row(label, summarize(found[suffix])))
+    if "default" in by_preset:
+        print(row("**default preset**", summarize(by_preset["default"])))
+    if m == "env1":
+        for e in (100, 200):
+            runs = load_runs(out, data, "env1-default-%d" % e)
+            if runs:
+                print(row("default preset, %d epochs" % e, summarize(runs)))
+    print("\n![learning curves on %s](figures/learning_%s.png)\n" % (m, m))
+    return True
+
+
 def main():
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: learning_tables.py OUT [DATA]")
     out = sys.argv[1]
-    names = set(os.listdir(out))
-    maps = [m for m in ["env1", "env2", "env3", "arena", "lak303d", "Berlin_0_256", "maze512-32-9"]
-            if m + "-presets" in names]
+    data = sys.argv[2] if len(sys.argv) == 3 else None
     print("<!-- written by scripts/learning_report.sh (scripts/learning_tables.py): do not edit -->")
     print("# Learning on real maps: the measured comparison\n")
     print(__doc__.split("usage:")[0].strip() + "\n")
-    cost_table(out, maps)
-    for m in maps:
-        runs = load_runs(os.path.join(out, m + "-presets"))
-        epochs = len(runs[0][3])
-        print("## %s, %d epochs\n" % (m, epochs))
-        print(HEADER)
-        by_preset = {}
-        for r in runs:
-            by_preset.setdefault(r[0].get("preset", "default"), []).append(r)
-        if "paper" in by_preset:
-            print(row("paper preset", summarize(by_preset["paper"])))
-        for key, label in OPTIONS:
-            d = os.path.join(out, "%s-paper+%s" % (m, key))
-            if os.path.isdir(d):
-                print(row(label, summarize(load_runs(d))))
-        d = os.path.join(out, m + "-default-graph")
-        if os.path.isdir(d):
-            print(row("default without graph planning (lattice 1)", summarize(load_runs(d))))
-        if "default" in by_preset:
-            print(row("**default preset**", summarize(by_preset["default"])))
-        if m == "env1":
-            for e in (100, 200):
-                d = os.path.join(out, "env1-default-%d" % e)
-                if os.path.isdir(d):
-                    print(row("default preset, %d epochs" % e, summarize(load_runs(d))))
-        print("\n![learning curves on %s](figures/learning_%s.png)\n" % (m, m))
+    cost_table(out, data, MAPS)
+    for m in MAPS:
+        map_section(out, data, m)
 
 
 if __name__ == "__main__":
