@@ -117,5 +117,24 @@ TEST(TdUpdate, AccumulatingAndReplacingTraces) {
   }
 }
 
+TEST(MovedNeurons, ListsEachNeuronOnceInTheOrderFirstMoved) {
+  MovedNeurons moved;
+  EXPECT_FALSE(moved.tracking());
+  moved.reset(200);
+  ASSERT_TRUE(moved.tracking());
+  // 63, 64 and 65 straddle a word of the bit set; 199 is the last neuron.
+  for (const std::uint32_t p : {64u, 63u, 64u, 0u, 199u, 65u, 63u, 0u}) moved.add(p);
+  EXPECT_EQ(moved.list(), (std::vector<std::uint32_t>{64, 63, 0, 199, 65}));
+  // clear() forgets every one, also those sharing a word with another.
+  moved.clear();
+  EXPECT_TRUE(moved.list().empty());
+  for (const std::uint32_t p : {65u, 1u, 65u, 64u}) moved.add(p);
+  EXPECT_EQ(moved.list(), (std::vector<std::uint32_t>{65, 1, 64}));
+  // reset() for another network clears as well.
+  moved.reset(10);
+  moved.add(9);
+  EXPECT_EQ(moved.list(), (std::vector<std::uint32_t>{9}));
+}
+
 }  // namespace
 }  // namespace rbfnav

@@ -47,7 +47,10 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
   }
   const std::size_t slots = structure_->layout().lattice_size();
   g_ = Graph(slots);
+  heap_ = std::make_unique<detail::IndexedMaxHeap>();
 }
+
+SensedGraphPlanner::~SensedGraphPlanner() = default;
 
 std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   const Lattice& l = structure_->layout().lattice();
@@ -312,7 +315,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     for (const std::uint32_t a : dead_list_) dead_[a] = 0;
   }
   for (std::size_t a = before; a < n; ++a) lost_.push_back(static_cast<std::uint32_t>(a));  // new: no value yet
-  detail::IndexedMaxHeap heap;
+  detail::IndexedMaxHeap& heap = *heap_;
   heap.reset(g_.value);
   // Nodes without a value (lost, or new; by id): the best of their own
   // seed and their neighbours' offers.

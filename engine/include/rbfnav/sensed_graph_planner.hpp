@@ -62,6 +62,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,10 @@
 
 namespace rbfnav {
 
+namespace detail {
+class IndexedMaxHeap;
+}
+
 class SensedGraphPlanner {
  public:
   /// Plans on `map` (copied; its world is shared) for networks of
@@ -79,6 +84,7 @@ class SensedGraphPlanner {
   /// target radii.
   SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
                      const ExperimentOptions& options);
+  ~SensedGraphPlanner();
 
   /// Senses from the positions of an epoch (map units): the first position
   /// in each lattice cell not visited before is remembered and sensed from.
@@ -218,6 +224,7 @@ class SensedGraphPlanner {
   std::vector<std::uint32_t> dead_list_;
   std::vector<std::uint32_t> todo_;
   std::vector<std::uint32_t> lost_;          // nodes without a value: lost, then new
+  std::unique_ptr<detail::IndexedMaxHeap> heap_;  // kept: a fresh one's per-node positions cost every plan
   std::vector<std::uint8_t> changed_flag_;   // per node, cleared by write()
   std::vector<std::uint32_t> changed_;
   // write_near() scratch: the epoch's cells, a row's window spans.

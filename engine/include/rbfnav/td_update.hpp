@@ -29,30 +29,32 @@
 namespace rbfnav {
 
 /// The neurons TD updates moved since the last clear(), each listed once,
-/// in the order first moved (a flag per neuron: one byte each). The graph
+/// in the order first moved (a bit per neuron: 1.25 MB for 10^7). The graph
 /// planner sets exactly these back to their planned values after an epoch.
 class MovedNeurons {
  public:
   /// Ready for a network of `neurons`; clears.
   void reset(std::size_t neurons) {
-    flag_.assign(neurons, 0);
+    bits_.assign((neurons + 63) / 64, 0);
     list_.clear();
   }
   void add(std::uint32_t p) {
-    if (flag_[p]) return;
-    flag_[p] = 1;
+    std::uint64_t& word = bits_[p >> 6];
+    const std::uint64_t bit = std::uint64_t{1} << (p & 63);
+    if (word & bit) return;
+    word |= bit;
     list_.push_back(p);
   }
   /// reset() for a network (else empty).
-  bool tracking() const { return !flag_.empty(); }
+  bool tracking() const { return !bits_.empty(); }
   const std::vector<std::uint32_t>& list() const { return list_; }
   void clear() {
-    for (const std::uint32_t p : list_) flag_[p] = 0;
+    for (const std::uint32_t p : list_) bits_[p >> 6] = 0;  // (a word's other set bits are listed too)
     list_.clear();
   }
 
  private:
-  std::vector<std::uint8_t> flag_;
+  std::vector<std::uint64_t> bits_;
   std::vector<std::uint32_t> list_;
 };
 
