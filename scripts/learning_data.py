@@ -4,10 +4,13 @@ scripts/learning_tables.py reads, one JSON file per sweep, small enough to
 commit (docs/learning_data/): the tables can then be rebuilt, and checked,
 without rerunning hours of sweeps, and a comparison can span sessions.
 
-Per sweep: its sweep.json (map, preset, sets, epochs, seeds, grid) and per
-finished run: the combination's parameters, the seed, the evaluation's
-figures the tables use, the training epochs reached as a string of 0 and 1,
-the learning steps and the training seconds.
+Per sweep: its sweep.json (map, preset, sets, epochs, seeds, grid), the
+commit its binary was built from (environment LEARNING_COMMIT, if set: the
+report sets it), and per finished run: the combination's parameters, the
+seed, the evaluation's figures the tables use, the training epochs reached
+as a string of 0 and 1, the learning steps, the training seconds, and the
+hash of the learned values (model.json's values_fnv1a64: a later run of the
+same sweep can be checked bit for bit against it without the runs).
 usage: learning_data.py OUT DEST [SWEEP ...]   (default: every sweep in OUT
        with a final.json); writes DEST/<sweep>.json through a temporary name
 """
@@ -29,6 +32,7 @@ def condense(sweep):
         combo, seed = int(r[1:4]), int(r.split("-s")[1])
         d = os.path.join(sweep, "runs", r)
         ev = json.load(open(os.path.join(d, "eval.json")))
+        model = json.load(open(os.path.join(d, "model.json")))
         metrics = list(csv.DictReader(open(os.path.join(d, "metrics.csv"))))
         seconds = sum(float(x["seconds"]) for x in csv.DictReader(open(os.path.join(d, "timing.csv"))))
         runs.append({
@@ -39,10 +43,12 @@ def condense(sweep):
             "reached": "".join("1" if int(m["reached"]) else "0" for m in metrics),
             "learning_steps": sum(int(m["learning_steps"]) for m in metrics),
             "seconds": seconds,
+            "values_fnv1a64": model["values_fnv1a64"],
         })
     return {
         "format": "rbfnav-learning-data",
         "version": 1,
+        "commit": os.environ.get("LEARNING_COMMIT", ""),
         "sweep": json.load(open(os.path.join(sweep, "sweep.json"))),
         "runs": runs,
     }

@@ -27,6 +27,12 @@
 #          COST_SEEDS=1-3             their seeds (more: a steadier median on a
 #                                     noisy machine)
 #          THREADS=(all cores)
+#          REUSE_DATA=0               1: skip a sweep whose condensed figures
+#                                     are in docs/learning_data/ and whose folder
+#                                     is not in OUT (a comparison spanning
+#                                     machines or sessions; only for a binary
+#                                     whose outputs are those sweeps', bit for
+#                                     bit: check with scripts/learning_check.py)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -41,7 +47,11 @@ cost_seeds=${COST_SEEDS:-1-3}
 big_seeds=${BIG_SEEDS:-$seeds}
 big_presets=${BIG_PRESETS:-paper,default}
 threads=${THREADS:-$(nproc)}
+reuse_data=${REUSE_DATA:-0}
 shared=${RBFNAV_SHARED_MAPS_DIR:-$(cd .. && pwd)/shared/maps}
+# The commit the binary is taken to be built from, kept with the figures.
+LEARNING_COMMIT="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD -- engine kernels apps 2>/dev/null || echo +changes)"
+export LEARNING_COMMIT
 mkdir -p "$out" docs/figures
 
 epochs_of() {
@@ -60,9 +70,13 @@ map_flags() {
 sweep() {  # NAME MAP SEEDS FLAGS...
   local name=$1 map=$2 s=$3
   shift 3
+  if [ "$reuse_data" = 1 ] && [ ! -d "$out/$name" ] && [ -f "docs/learning_data/$name.json" ]; then
+    echo "learning_report: $name (reused: docs/learning_data/$name.json)" >&2
+    return
+  fi
   echo "learning_report: $name" >&2
   # shellcheck disable=SC2046
-  "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$s" --threads "${sweep_threads:-$threads}" \
+  "$bin" sweep $(map_flags "$map") --epochs "${sweep_epochs:-$(epochs_of "$map")}" --seeds "$s" --threads "${sweep_threads:-$threads}" \
     --quiet --out "$out/$name" "$@" >/dev/null
 }
 
@@ -76,13 +90,13 @@ for map in $maps; do
     Berlin_0_256 | maze512-32-9) sweep "$map-presets" "$map" "$big_seeds" --grid "preset=$big_presets" ;;
     *) sweep "$map-presets" "$map" "$seeds" --grid preset=paper,default ;;
   esac
-  cp "$out/$map-presets/learning_curves.png" "docs/figures/learning_$map.png"
+  if [ -f "$out/$map-presets/learning_curves.png" ]; then
+    cp "$out/$map-presets/learning_curves.png" "docs/figures/learning_$map.png"
+  fi
 done
 # env1's target: no worse at 100 and 200 epochs than at 50.
 for e in 100 200; do
-  echo "learning_report: env1-default-$e" >&2
-  "$bin" sweep --map env1 --epochs "$e" --seeds "$seeds" --threads "$threads" --quiet \
-    --out "$out/env1-default-$e" >/dev/null
+  sweep_epochs=$e sweep "env1-default-$e" env1 "$seeds"
 done
 options=(
   "init network.init=optimistic"
