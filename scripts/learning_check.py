@@ -20,9 +20,7 @@ def main():
     if len(sys.argv) < 3:
         sys.exit("usage: learning_check.py OUT DATA [SWEEP ...]")
     out, data = sys.argv[1], sys.argv[2]
-    names = sys.argv[3:] or sorted(
-        n for n in os.listdir(out)
-        if os.path.isfile(os.path.join(out, n, "final.json")) and os.path.isfile(os.path.join(data, n + ".json")))
+    names = sys.argv[3:] or [n for n in learning_data.sweep_dirs(out) if os.path.isfile(os.path.join(data, n + ".json"))]
     if not names:
         sys.exit("learning_check: no sweep of %s has condensed figures in %s" % (out, data))
     checked = bad = 0

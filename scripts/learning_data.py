@@ -22,34 +22,65 @@ import sys
 EVAL_KEYS = ["starts", "success_rate", "mean_path_ratio", "mean_straight_ratio", "mean_reflexes"]
 
 
+def fail(path, what):
+    sys.exit("learning_data: %s: %s" % (path, what))
+
+
+def read_json(path):
+    try:
+        return json.load(open(path))
+    except (OSError, ValueError) as e:
+        fail(path, e)
+
+
+def read_csv(path):
+    try:
+        return list(csv.DictReader(open(path)))
+    except OSError as e:
+        fail(path, e)
+
+
+def sweep_dirs(out):
+    """The sweeps of OUT (folders with a final.json), by name."""
+    if not os.path.isdir(out):
+        fail(out, "not a folder of sweeps")
+    return sorted(n for n in os.listdir(out) if os.path.isfile(os.path.join(out, n, "final.json")))
+
+
 def condense(sweep):
-    final = json.load(open(os.path.join(sweep, "final.json")))
-    params = {c["combination"]: c["parameters"] for c in final["combinations"]}
+    """A sweep folder's figures; exits naming the file (or run) on a broken one."""
+    final = read_json(os.path.join(sweep, "final.json"))
+    try:
+        params = {c["combination"]: c["parameters"] for c in final["combinations"]}
+    except (KeyError, TypeError) as e:
+        fail(os.path.join(sweep, "final.json"), "no combination parameters (%s)" % e)
     runs = []
     for r in sorted(os.listdir(os.path.join(sweep, "runs"))):
         if not r.startswith("c"):
             continue
-        combo, seed = int(r[1:4]), int(r.split("-s")[1])
         d = os.path.join(sweep, "runs", r)
-        ev = json.load(open(os.path.join(d, "eval.json")))
-        model = json.load(open(os.path.join(d, "model.json")))
-        metrics = list(csv.DictReader(open(os.path.join(d, "metrics.csv"))))
-        seconds = sum(float(x["seconds"]) for x in csv.DictReader(open(os.path.join(d, "timing.csv"))))
-        runs.append({
-            "run": r,
-            "parameters": params[combo],
-            "seed": seed,
-            "eval": {k: ev[k] for k in EVAL_KEYS},
-            "reached": "".join("1" if int(m["reached"]) else "0" for m in metrics),
-            "learning_steps": sum(int(m["learning_steps"]) for m in metrics),
-            "seconds": seconds,
-            "values_fnv1a64": model["values_fnv1a64"],
-        })
+        ev = read_json(os.path.join(d, "eval.json"))
+        model = read_json(os.path.join(d, "model.json"))
+        metrics = read_csv(os.path.join(d, "metrics.csv"))
+        timing = read_csv(os.path.join(d, "timing.csv"))
+        try:
+            runs.append({
+                "run": r,
+                "parameters": params[int(r[1:4])],
+                "seed": int(r.split("-s")[1]),
+                "eval": {k: ev[k] for k in EVAL_KEYS},
+                "reached": "".join("1" if int(m["reached"]) else "0" for m in metrics),
+                "learning_steps": sum(int(m["learning_steps"]) for m in metrics),
+                "seconds": sum(float(x["seconds"]) for x in timing),
+                "values_fnv1a64": model["values_fnv1a64"],
+            })
+        except (KeyError, ValueError, IndexError) as e:
+            fail(d, "not a finished run of this sweep (%s: %s)" % (type(e).__name__, e))
     return {
         "format": "rbfnav-learning-data",
         "version": 1,
         "commit": os.environ.get("LEARNING_COMMIT", ""),
-        "sweep": json.load(open(os.path.join(sweep, "sweep.json"))),
+        "sweep": read_json(os.path.join(sweep, "sweep.json")),
         "runs": runs,
     }
 
@@ -58,8 +89,7 @@ def main():
     if len(sys.argv) < 3:
         sys.exit("usage: learning_data.py OUT DEST [SWEEP ...]")
     out, dest = sys.argv[1], sys.argv[2]
-    names = sys.argv[3:] or sorted(n for n in os.listdir(out)
-                                   if os.path.isfile(os.path.join(out, n, "final.json")))
+    names = sys.argv[3:] or sweep_dirs(out)
     os.makedirs(dest, exist_ok=True)
     for n in names:
         data = condense(os.path.join(out, n))
