@@ -9,7 +9,6 @@ usage: learning_check.py OUT DATA [SWEEP ...]   (default: every sweep of OUT
        with a final.json and a DATA/<sweep>.json); exits 1 if any run differs
        or is missing from DATA
 """
-import json
 import os
 import sys
 
@@ -25,7 +24,7 @@ def main():
         sys.exit("learning_check: no sweep of %s has condensed figures in %s" % (out, data))
     checked = bad = 0
     for n in names:
-        ref = {r["run"]: r for r in json.load(open(os.path.join(data, n + ".json")))["runs"]}
+        ref = {r["run"]: r for r in learning_data.read_json(os.path.join(data, n + ".json"))["runs"]}
         for r in learning_data.condense(os.path.join(out, n))["runs"]:
             checked += 1
             want = ref.get(r["run"])

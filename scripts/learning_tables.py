@@ -25,7 +25,6 @@ figures DATA/<sweep>.json (scripts/learning_data.py; the comparison's are
 committed in docs/learning_data/).
 usage: learning_tables.py OUT [DATA]
 """
-import json
 import math
 import os
 import statistics
@@ -53,7 +52,7 @@ def load_runs(out, data, name):
     if os.path.isfile(os.path.join(folder, "final.json")):
         condensed = learning_data.condense(folder)
     elif data and os.path.isfile(os.path.join(data, name + ".json")):
-        condensed = json.load(open(os.path.join(data, name + ".json")))
+        condensed = learning_data.read_json(os.path.join(data, name + ".json"))
     else:
         return None
     return [(r["parameters"], r["seed"], r["eval"], [c == "1" for c in r["reached"]], r["learning_steps"],
