@@ -2,7 +2,9 @@
 // sequence of pops is the one a std::priority_queue of (value, id) with
 // lazily skipped stale entries gives, under the planner's pattern of use:
 // unordered adds (some values changed after their add), heapify, pops, and
-// pushes or raises of grown values.
+// pushes or raises of grown values. Values of few distinct levels (ties),
+// continuous ones (many buckets), all equal (one bucket), and a bulk that
+// is mostly raised out before the pops reach it, as in a plan.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,11 +22,15 @@ TEST(IndexedMaxHeap, PopsWhatAPriorityQueueWithStaleEntriesPops) {
   Rng rng(3);
   detail::IndexedMaxHeap heap;
   std::size_t pops = 0, raised = 0;
-  for (int round = 0; round < 20; ++round) {
-    const int n = 1 + static_cast<int>(rng.uniform(0, 500));
+  for (int round = 0; round < 40; ++round) {
+    const int kind = round % 4;  // 0, 1: few levels; 2: continuous; 3: all equal
+    const int n = 1 + static_cast<int>(rng.uniform(0, kind == 2 ? 5000 : 500));
     // Few distinct values, so that ties (broken by the larger id) happen.
     std::vector<double> value(static_cast<std::size_t>(n));
-    for (double& v : value) v = std::floor(rng.uniform(0, 40));
+    for (double& v : value) v = kind == 3 ? -2.5 : kind == 2 ? rng.uniform(-50, 50) : std::floor(rng.uniform(0, 40));
+    // Raises per pop: in the continuous rounds most of the bulk is raised
+    // out before it is popped.
+    const double raise_chance = kind == 2 ? 0.9 : 0.5;
     heap.reset(value);  // a heap is reused across rounds, as across plans
     std::priority_queue<std::pair<double, int>> queue;
     std::vector<char> in(value.size(), 0);
@@ -56,8 +62,8 @@ TEST(IndexedMaxHeap, PopsWhatAPriorityQueueWithStaleEntriesPops) {
       // Grow a few values, inside the heap or out (pushed back in).
       for (int t = 0; t < 2; ++t) {
         const int a = static_cast<int>(rng.uniform(0, n - 1e-9));
-        if (rng.uniform(0, 1) < 0.5 || raises > 4 * n) continue;
-        value[static_cast<std::size_t>(a)] += rng.uniform(0, 1) < 0.5 ? 1.0 : 0.5;
+        if (rng.uniform(0, 1) > raise_chance || raises > 4 * n) continue;
+        value[static_cast<std::size_t>(a)] += kind == 2 ? rng.uniform(0, 30) : rng.uniform(0, 1) < 0.5 ? 1.0 : 0.5;
         heap.push_or_raise(a);
         queue.push({value[static_cast<std::size_t>(a)], a});
         in[static_cast<std::size_t>(a)] = 1;
@@ -73,8 +79,8 @@ TEST(IndexedMaxHeap, PopsWhatAPriorityQueueWithStaleEntriesPops) {
     pops += got.size();
     raised += static_cast<std::size_t>(raises);
   }
-  EXPECT_GT(pops, 3000u);
-  EXPECT_GT(raised, 1000u);
+  EXPECT_GT(pops, 30000u);
+  EXPECT_GT(raised, 20000u);
 }
 
 }  // namespace
