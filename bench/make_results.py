@@ -173,33 +173,42 @@ p("`search.parallel_threshold` (default 32768 = K x n) follows from this table: 
 p()
 p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
 p()
-p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core. Learning steps per second over "
-  "whole epochs from random starts: in the room with obstacles, and in the open room (no obstacles: the same "
-  "work per step at every size), both with the default preset's graph planning (a cost per epoch, growing "
-  "with the space the robot has sensed); and the online learning step alone (graph planning off, room with "
-  "obstacles). Median of 3 rounds of 1 s.")
+p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core.")
 p()
 p("Greedy searches here test every candidate for reachability (no clearance bound), unlike the learner's.")
 p()
 p("| neurons | build: lattice / KD-tree | V(x), random points | greedy search: per candidate / shared / cached | "
-  "learning steps/s (obstacles) | learning steps/s (open) | online step alone (obstacles) | shared bytes / neuron | "
-  "run bytes / neuron | peak RSS |")
-p("|---|---|---|---|---|---|---|---|---|---|")
+  "shared bytes / neuron | run bytes / neuron | peak RSS |")
+p("|---|---|---|---|---|---|---|")
 for s in scaling:
     n = s["neurons"]
     p(f"| {n:,} | {s['build_s_lattice'] * 1e3:.1f} ms / {s['build_s_kdtree'] * 1e3:.0f} ms | "
       f"{s['ns_per_value'] / 1e3:.2f} us | {s['ns_per_search_per_candidate'] / 1e3:.1f} / "
       f"{s['ns_per_search_shared'] / 1e3:.1f} / {s['ns_per_search_cached'] / 1e3:.1f} us | "
-      f"{s['learning_steps_per_s']:,.0f} | {s['learning_steps_per_s_open']:,.0f} | "
-      f"{s['learning_steps_per_s_online']:,.0f} | "
       f"{s['structure_bytes_lattice'] / n:.1f} | {s['run_state_bytes'] / n:.1f} | {s['peak_rss_mib']:.0f} MiB |")
-first, last = scaling[0], scaling[-1]
 p()
-p(f"Open room, 10^7 against 10^3 neurons: {first['learning_steps_per_s_open'] / last['learning_steps_per_s_open']:.2f}x "
-  f"the cost per learning step with graph planning, "
-  f"{first['learning_steps_per_s_online'] / last['learning_steps_per_s_online']:.2f}x for the online step alone in the room with obstacles "
-  f"(target: within 1.5x). With the KD-tree the shared part is "
-  f"{last['structure_bytes_kdtree'] / last['neurons']:.1f} bytes / neuron.")
+p("Learning steps per second over whole epochs from random starts, median of 3 rounds of 1 s: in the room "
+  "with obstacles and in the open room (no obstacles), with the default preset's graph planning and with the "
+  "online learning step alone (graph planning off). Graph planning costs per lattice cell the robot enters "
+  "for the first time (it senses from there, and a plan values the cells sensed since): the last columns give "
+  "those new cells per learning step. In a small room the robot has entered every cell after a few epochs; "
+  "in the open room of 10^7 it is still exploring.")
+p()
+p("| neurons | obstacles: with planning | obstacles: online step alone | open: with planning | "
+  "open: online step alone | new cells per learning step: obstacles / open |")
+p("|---|---|---|---|---|---|")
+for s in scaling:
+    p(f"| {s['neurons']:,} | {s['learning_steps_per_s']:,.0f} | {s['learning_steps_per_s_online']:,.0f} | "
+      f"{s['learning_steps_per_s_open']:,.0f} | {s['learning_steps_per_s_open_online']:,.0f} | "
+      f"{s['learning_steps_per_s_new_cells_per_step']:.3f} / {s['learning_steps_per_s_open_new_cells_per_step']:.3f} |")
+first, last = scaling[0], scaling[-1]
+ratio = lambda key: first[key] / last[key]
+p()
+p(f"Cost per learning step, 10^7 against 10^3 neurons (target: within 1.5x): room with obstacles "
+  f"{ratio('learning_steps_per_s'):.2f}x with graph planning, {ratio('learning_steps_per_s_online'):.2f}x "
+  f"for the online step alone; open room {ratio('learning_steps_per_s_open'):.2f}x with graph planning, "
+  f"{ratio('learning_steps_per_s_open_online'):.2f}x for the online step alone. "
+  f"With the KD-tree the shared part is {last['structure_bytes_kdtree'] / last['neurons']:.1f} bytes / neuron.")
 p()
 p("## Memory: runs sharing one structure")
 p()

@@ -5,8 +5,9 @@
 //   the shared structure and of a run's state, and the peak resident memory.
 // Prints one JSON object. Each size runs in its own process (bench/run.sh),
 // so the peak memory is that size's own.
-//   usage: scaling_benchmark NEURONS [SECONDS_PER_FIGURE [learn|runs=R]] [KEY=VALUE ...]
-//   ("learn": the learning figure only, for profiling; "runs=R": only R runs
+//   usage: scaling_benchmark NEURONS [SECONDS_PER_FIGURE [learn[=FIGURE]|runs=R]] [KEY=VALUE ...]
+//   ("learn": the learning figures only, for profiling, or only one of them
+//   with FIGURE obstacles, open or online; "runs=R": only R runs
 //   sharing one structure, an epoch each, for the memory figure; KEY=VALUE:
 //   parameters)
 #include <sys/resource.h>
@@ -62,19 +63,25 @@ double peak_rss_mib() {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s NEURONS [SECONDS_PER_FIGURE]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s NEURONS [SECONDS_PER_FIGURE [learn[=FIGURE]|runs=R]] [KEY=VALUE ...]\n", argv[0]);
     return 2;
   }
   const long neurons = std::stol(argv[1]);
   const double budget = argc > 2 ? std::stod(argv[2]) : 1.0;
   bool learn_only = false;
+  std::string learn_figure;  // empty: all three
   int shared_runs = 0;
   std::vector<std::string> sets;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "learn") learn_only = true;
+    else if (arg.rfind("learn=", 0) == 0) learn_only = true, learn_figure = arg.substr(6);
     else if (arg.rfind("runs=", 0) == 0) shared_runs = std::stoi(arg.substr(5));
     else sets.push_back(arg);
+  }
+  if (!learn_figure.empty() && learn_figure != "obstacles" && learn_figure != "open" && learn_figure != "online") {
+    std::fprintf(stderr, "%s: learn=%s: the figure is obstacles, open or online\n", argv[0], learn_figure.c_str());
+    return 2;
   }
   ExperimentOptions o = preset_options("default");
   nlohmann::ordered_json j;
@@ -155,9 +162,8 @@ int main(int argc, char** argv) {
   }
 
   // Learning: whole epochs from random starts until the budget is spent, in
-  // the room with obstacles and in the open room (where every step does the
-  // same work at every size), and with obstacles without graph planning;
-  // the median of 3 rounds each.
+  // the room with obstacles and in the open room, with and without graph
+  // planning; the median of 3 rounds each.
   const auto learning_rate = [&](const MapSpec& m, std::shared_ptr<const NetworkStructure> st,
                                  const char* key, const ExperimentOptions& lo) {
     std::vector<double> rates;
@@ -174,15 +180,25 @@ int main(int argc, char** argv) {
     std::sort(rates.begin(), rates.end());
     j[key] = rates[1];
     j[std::string(key) + "_steps"] = total;
+    // With graph planning: the lattice cells the robot entered for the
+    // first time (each one sensed from) per learning step, what its
+    // sensing and planning work grows with.
+    if (const auto sensing = learner.sensing_state())
+      j[std::string(key) + "_new_cells_per_step"] = static_cast<double>(sensing->memory.size()) / total;
   };
-  learning_rate(map, structure, "learning_steps_per_s", o);
-  const MapSpec open = bench::room_map(neurons, o.network.lattice_spacing, false);
-  learning_rate(open, make_network_structure(open, o), "learning_steps_per_s_open", o);
+  const auto wanted = [&](const char* figure) { return learn_figure.empty() || learn_figure == figure; };
+  if (wanted("obstacles")) learning_rate(map, structure, "learning_steps_per_s", o);
   // The online learning step alone: graph planning (a per-epoch cost that
   // grows with the space the robot has sensed) off.
   ExperimentOptions online = o;
   online.learner.graph_planning = false;
-  learning_rate(map, structure, "learning_steps_per_s_online", online);
+  if (wanted("open")) {
+    const MapSpec open = bench::room_map(neurons, o.network.lattice_spacing, false);
+    const auto open_structure = make_network_structure(open, o);
+    learning_rate(open, open_structure, "learning_steps_per_s_open", o);
+    learning_rate(open, open_structure, "learning_steps_per_s_open_online", online);
+  }
+  if (wanted("online")) learning_rate(map, structure, "learning_steps_per_s_online", online);
   j["peak_rss_mib"] = peak_rss_mib();
   j["sink"] = sink != 0;
   std::printf("%s\n", j.dump().c_str());
