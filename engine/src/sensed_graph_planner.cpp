@@ -107,11 +107,14 @@ void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
   if (g_.node_frontier.back() != 0 || g_.node_sees_target.back())
     g_.seed_nodes.push_back(static_cast<std::uint32_t>(id));  // it may offer something on its own
   mark_known(i, j);
+  // Past line_reach_ of clearance every edge is free: no need to read the
+  // other node's position (a cache miss at 10^7 slots).
+  const bool all_free = free_radius > line_reach_;
   for (int k = 0; k < 16; ++k) {
     const std::int64_t s = neighbour_of(i, j, k);
     if (s < 0) continue;
     const std::int32_t other = g_.node_of[static_cast<std::size_t>(s)];
-    if (other == kNone || !line_free(g_.node_pos[static_cast<std::size_t>(other)])) continue;
+    if (other == kNone || !(all_free || line_free(g_.node_pos[static_cast<std::size_t>(other)]))) continue;
     g_.node_edges[static_cast<std::size_t>(id)] |= static_cast<std::uint16_t>(1u << k);
     g_.node_edges[static_cast<std::size_t>(other)] |= static_cast<std::uint16_t>(1u << kOpposite[k]);
   }
