@@ -189,18 +189,18 @@ for s in scaling:
 p()
 p("Learning steps per second over whole epochs from random starts, median of 3 rounds of 1 s: in the room "
   "with obstacles and in the open room (no obstacles), with the default preset's graph planning and with the "
-  "online learning step alone (graph planning off). Graph planning costs per lattice cell the robot enters "
-  "for the first time (it senses from there, and a plan values the cells sensed since): the last columns give "
-  "those new cells per learning step. In a small room the robot has entered every cell after a few epochs; "
-  "in the open room of 10^7 it is still exploring.")
+  "online learning step alone (graph planning off). Graph planning costs per lattice cell sensed (a node or "
+  "a wall of its graph, and a plan values the nodes again whose paths changed): the last column gives the "
+  "cells sensed per learning step. In a small room the robot has sensed every cell after a few epochs; in "
+  "the open room of 10^7 it is still exploring, and each step into unseen space senses a strip of cells.")
 p()
 p("| neurons | obstacles: with planning | obstacles: online step alone | open: with planning | "
-  "open: online step alone | new cells per learning step: obstacles / open |")
+  "open: online step alone | cells sensed per learning step: obstacles / open |")
 p("|---|---|---|---|---|---|")
 for s in scaling:
     p(f"| {s['neurons']:,} | {s['learning_steps_per_s']:,.0f} | {s['learning_steps_per_s_online']:,.0f} | "
       f"{s['learning_steps_per_s_open']:,.0f} | {s['learning_steps_per_s_open_online']:,.0f} | "
-      f"{s['learning_steps_per_s_new_cells_per_step']:.3f} / {s['learning_steps_per_s_open_new_cells_per_step']:.3f} |")
+      f"{s['learning_steps_per_s_sensed_per_step']:.3f} / {s['learning_steps_per_s_open_sensed_per_step']:.3f} |")
 first, last = scaling[0], scaling[-1]
 ratio = lambda key: first[key] / last[key]
 p()

@@ -26,6 +26,7 @@
 #include "rbfnav/learner.hpp"
 #include "rbfnav/parameters.hpp"
 #include "rbfnav/rng.hpp"
+#include "rbfnav/sensed_graph_planner.hpp"
 
 using namespace rbfnav;
 using Clock = std::chrono::steady_clock;
@@ -164,8 +165,9 @@ int main(int argc, char** argv) {
   // Learning: whole epochs from random starts until the budget is spent, in
   // the room with obstacles and in the open room, with and without graph
   // planning; the median of 3 rounds each.
+  // Returns the positions the graph planner sensed from (empty without it).
   const auto learning_rate = [&](const MapSpec& m, std::shared_ptr<const NetworkStructure> st,
-                                 const char* key, const ExperimentOptions& lo) {
+                                 const char* key, const ExperimentOptions& lo) -> std::vector<Vec2> {
     std::vector<double> rates;
     Learner learner(m, st, lo);
     long total = 0;
@@ -180,11 +182,37 @@ int main(int argc, char** argv) {
     std::sort(rates.begin(), rates.end());
     j[key] = rates[1];
     j[std::string(key) + "_steps"] = total;
-    // With graph planning: the lattice cells the robot entered for the
-    // first time (each one sensed from) per learning step, what its
-    // sensing and planning work grows with.
-    if (const auto sensing = learner.sensing_state())
-      j[std::string(key) + "_new_cells_per_step"] = static_cast<double>(sensing->memory.size()) / total;
+    // With graph planning: the lattice cells sensed (nodes and walls) per
+    // learning step, what its sensing and planning work grows with.
+    if (const SensedGraphPlanner* planner = learner.graph_planner())
+      j[std::string(key) + "_sensed_per_step"] = static_cast<double>(planner->sensed()) / total;
+    const auto sensing = learner.sensing_state();
+    return sensing ? sensing->memory : std::vector<Vec2>{};
+  };
+  // The graph planner's two costs apart, on what a learner sensed from
+  // (`walk`): a fresh planner senses from all of it (ns per cell sensed),
+  // then plans once from nothing on the initial network (ns per node
+  // valued). Median of rounds until about a second is spent (at least 3).
+  const auto planner_costs = [&](const MapSpec& m, std::shared_ptr<const NetworkStructure> st,
+                                 const std::vector<Vec2>& walk) {
+    std::vector<double> sense_ns, plan_ns;
+    const auto t_all = Clock::now();
+    do {
+      SensedGraphPlanner planner(m, st, o);
+      PrbfNetwork net = make_initial_network(st, m, o);
+      const auto t0 = Clock::now();
+      planner.sense(walk);
+      sense_ns.push_back(seconds_since(t0) * 1e9 / static_cast<double>(planner.sensed()));
+      const auto t1 = Clock::now();
+      const std::size_t valued = planner.plan(net);
+      plan_ns.push_back(seconds_since(t1) * 1e9 / static_cast<double>(valued));
+      j["planner_cells_sensed"] = planner.sensed();
+      j["planner_nodes_valued"] = valued;
+    } while (sense_ns.size() < 3 || seconds_since(t_all) < budget);
+    std::sort(sense_ns.begin(), sense_ns.end());
+    std::sort(plan_ns.begin(), plan_ns.end());
+    j["planner_ns_per_cell_sensed"] = sense_ns[sense_ns.size() / 2];
+    j["planner_ns_per_node_planned"] = plan_ns[plan_ns.size() / 2];
   };
   const auto wanted = [&](const char* figure) { return learn_figure.empty() || learn_figure == figure; };
   if (wanted("obstacles")) learning_rate(map, structure, "learning_steps_per_s", o);
@@ -195,8 +223,9 @@ int main(int argc, char** argv) {
   if (wanted("open")) {
     const MapSpec open = bench::room_map(neurons, o.network.lattice_spacing, false);
     const auto open_structure = make_network_structure(open, o);
-    learning_rate(open, open_structure, "learning_steps_per_s_open", o);
+    const std::vector<Vec2> walk = learning_rate(open, open_structure, "learning_steps_per_s_open", o);
     learning_rate(open, open_structure, "learning_steps_per_s_open_online", online);
+    planner_costs(open, open_structure, walk);
   }
   if (wanted("online")) learning_rate(map, structure, "learning_steps_per_s_online", online);
   j["peak_rss_mib"] = peak_rss_mib();

@@ -154,6 +154,9 @@ class Learner {
   /// saves, and its restore.
   std::optional<SensingState> sensing_state() const;
   void restore_sensing_state(const SensingState& state);
+  /// The graph planner (learner.graph_planning; else null), to read: what
+  /// it has sensed (nodes(), walls(), cell()), valid while the Learner lives.
+  const SensedGraphPlanner* graph_planner() const { return graph_planner_.get(); }
 
  private:
   MapSpec map_;
