@@ -187,7 +187,8 @@ for s in scaling:
       f"{s['ns_per_search_shared'] / 1e3:.1f} / {s['ns_per_search_cached'] / 1e3:.1f} us | "
       f"{s['structure_bytes_lattice'] / n:.1f} | {s['run_state_bytes'] / n:.1f} | {s['peak_rss_mib']:.0f} MiB |")
 p()
-p("Learning steps per second over whole epochs from random starts, median of 3 rounds of 1 s: in the room "
+p("Learning steps per second over whole epochs from random starts, median of 3 rounds of 1 s (in brackets: "
+  "over all 3 rounds, plans included wherever they fall): in the room "
   "with obstacles and in the open room (no obstacles), with the default preset's graph planning and with the "
   "online learning step alone (graph planning off). Graph planning costs per lattice cell sensed (a node or "
   "a wall of its graph, and a plan values the nodes again whose paths changed): the last column gives the "
@@ -198,16 +199,30 @@ p("| neurons | obstacles: with planning | obstacles: online step alone | open: w
   "open: online step alone | cells sensed per learning step: obstacles / open |")
 p("|---|---|---|---|---|---|")
 for s in scaling:
-    p(f"| {s['neurons']:,} | {s['learning_steps_per_s']:,.0f} | {s['learning_steps_per_s_online']:,.0f} | "
-      f"{s['learning_steps_per_s_open']:,.0f} | {s['learning_steps_per_s_open_online']:,.0f} | "
+    p(f"| {s['neurons']:,} | {s['learning_steps_per_s']:,.0f} ({s['learning_steps_per_s_all_rounds']:,.0f}) | "
+      f"{s['learning_steps_per_s_online']:,.0f} | "
+      f"{s['learning_steps_per_s_open']:,.0f} ({s['learning_steps_per_s_open_all_rounds']:,.0f}) | "
+      f"{s['learning_steps_per_s_open_online']:,.0f} | "
       f"{s['learning_steps_per_s_sensed_per_step']:.3f} / {s['learning_steps_per_s_open_sensed_per_step']:.3f} |")
+p()
+p("The graph planner's two costs apart, on the positions the open-room learner sensed from: a fresh planner "
+  "senses from all of them (per cell sensed: a node or a wall), then plans once from nothing (per node valued). "
+  "Median of at least 3 rounds.")
+p()
+p("| neurons | cells sensed | ns per cell sensed | nodes planned | ns per node planned |")
+p("|---|---|---|---|---|")
+for s in scaling:
+    p(f"| {s['neurons']:,} | {s['planner_cells_sensed']:,} | {s['planner_ns_per_cell_sensed']:.0f} | "
+      f"{s['planner_nodes_valued']:,} | {s['planner_ns_per_node_planned']:.0f} |")
 first, last = scaling[0], scaling[-1]
 ratio = lambda key: first[key] / last[key]
 p()
 p(f"Cost per learning step, 10^7 against 10^3 neurons (target: within 1.5x): room with obstacles "
   f"{ratio('learning_steps_per_s'):.2f}x with graph planning, {ratio('learning_steps_per_s_online'):.2f}x "
   f"for the online step alone; open room {ratio('learning_steps_per_s_open'):.2f}x with graph planning, "
-  f"{ratio('learning_steps_per_s_open_online'):.2f}x for the online step alone. "
+  f"{ratio('learning_steps_per_s_open_online'):.2f}x for the online step alone. Over all rounds: "
+  f"{ratio('learning_steps_per_s_all_rounds'):.2f}x and {ratio('learning_steps_per_s_open_all_rounds'):.2f}x "
+  f"with graph planning. "
   f"With the KD-tree the shared part is {last['structure_bytes_kdtree'] / last['neurons']:.1f} bytes / neuron.")
 p()
 p("## Memory: runs sharing one structure")

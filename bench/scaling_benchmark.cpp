@@ -171,17 +171,22 @@ int main(int argc, char** argv) {
     std::vector<double> rates;
     Learner learner(m, st, lo);
     long total = 0;
+    double seconds = 0;
     for (int round = 0; round < 3; ++round) {
       long steps = 0;
       const auto t0 = Clock::now();
       do steps += learner.run_epoch().learning_steps;
       while (seconds_since(t0) < budget);
       rates.push_back(steps / seconds_since(t0));
+      seconds += seconds_since(t0);
       total += steps;
     }
     std::sort(rates.begin(), rates.end());
     j[key] = rates[1];
     j[std::string(key) + "_steps"] = total;
+    // Over all 3 rounds: a plan much longer than the others (the open room
+    // at 10^7 plans once, late) lands in one round, which the median leaves out.
+    j[std::string(key) + "_all_rounds"] = total / seconds;
     // With graph planning: the lattice cells sensed (nodes and walls) per
     // learning step, what its sensing and planning work grows with.
     if (const SensedGraphPlanner* planner = learner.graph_planner())
