@@ -33,9 +33,11 @@ set(RBFNAV_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
 add_library(rbfnav_warnings INTERFACE)
 target_compile_options(rbfnav_warnings INTERFACE -Wall -Wextra)
 if(RBFNAV_SANITIZE)
+  # float-cast-overflow: a floating-point value cast to an integer type that
+  # cannot hold it (NaN included); GCC's "undefined" leaves it out.
   target_compile_options(rbfnav_warnings INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(rbfnav_warnings INTERFACE -fsanitize=address,undefined)
+    -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(rbfnav_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 add_subdirectory(kernels)

@@ -3,11 +3,13 @@
 // lazily skipped stale entries gives, under the planner's pattern of use:
 // unordered adds (some values changed after their add), heapify, pops, and
 // pushes or raises of grown values. Values of few distinct levels (ties),
-// continuous ones (many buckets), all equal (one bucket), and a bulk that
-// is mostly raised out before the pops reach it, as in a plan.
+// continuous ones (many buckets), all equal (one bucket), a range too small
+// to divide (0 and the smallest subnormal), and a bulk that is mostly
+// raised out before the pops reach it, as in a plan.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -22,12 +24,16 @@ TEST(IndexedMaxHeap, PopsWhatAPriorityQueueWithStaleEntriesPops) {
   Rng rng(3);
   detail::IndexedMaxHeap heap;
   std::size_t pops = 0, raised = 0;
-  for (int round = 0; round < 40; ++round) {
-    const int kind = round % 4;  // 0, 1: few levels; 2: continuous; 3: all equal
+  for (int round = 0; round < 50; ++round) {
+    const int kind = round % 5;  // 0, 1: few levels; 2: continuous; 3: all equal; 4: a subnormal range
     const int n = 1 + static_cast<int>(rng.uniform(0, kind == 2 ? 5000 : 500));
     // Few distinct values, so that ties (broken by the larger id) happen.
     std::vector<double> value(static_cast<std::size_t>(n));
-    for (double& v : value) v = kind == 3 ? -2.5 : kind == 2 ? rng.uniform(-50, 50) : std::floor(rng.uniform(0, 40));
+    for (double& v : value)
+      v = kind == 4   ? (rng.uniform(0, 1) < 0.5 ? 0.0 : std::numeric_limits<double>::denorm_min())
+          : kind == 3 ? -2.5
+          : kind == 2 ? rng.uniform(-50, 50)
+                      : std::floor(rng.uniform(0, 40));
     // Raises per pop: in the continuous rounds most of the bulk is raised
     // out before it is popped.
     const double raise_chance = kind == 2 ? 0.9 : 0.5;
@@ -38,7 +44,8 @@ TEST(IndexedMaxHeap, PopsWhatAPriorityQueueWithStaleEntriesPops) {
       if (rng.uniform(0, 1) < 0.5) continue;
       heap.add_unordered(id);
       if (rng.uniform(0, 1) < 0.3) {  // grown after its add, added again
-        value[static_cast<std::size_t>(id)] += 7;
+        value[static_cast<std::size_t>(id)] = kind == 4 ? std::numeric_limits<double>::denorm_min()  // (the range stays)
+                                                        : value[static_cast<std::size_t>(id)] + 7;
         heap.add_unordered(id);
       }
       queue.push({value[static_cast<std::size_t>(id)], id});

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -69,7 +70,8 @@ class IndexedMaxHeap {
     const std::size_t buckets = bulk_.size() / kBucketSize + 1;
     const double scale = hi > lo ? static_cast<double>(buckets - 1) / (hi - lo) : 0.0;
     lo_ = lo;
-    scale_ = scale;
+    scale_ = std::isfinite(scale) ? scale : 0.0;  // a range too small to divide: one bucket
+    last_bucket_ = buckets - 1;
     bucket_start_.assign(buckets + 1, 0);
     for (const Entry& e : bulk_) ++bucket_start_[bucket_of(e.value) + 1];
     for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
@@ -148,7 +150,9 @@ class IndexedMaxHeap {
   static bool above(const Entry& a, const Entry& b) {  // (value[a], a) > (value[b], b)
     return a.value > b.value || (a.value == b.value && a.id > b.id);
   }
-  std::size_t bucket_of(double v) const { return static_cast<std::size_t>((v - lo_) * scale_); }
+  std::size_t bucket_of(double v) const {
+    return std::min(static_cast<std::size_t>((v - lo_) * scale_), last_bucket_);  // (rounding at the top)
+  }
   void place(std::size_t i, const Entry& e) {
     heap_[i] = e;
     pos_[static_cast<std::size_t>(e.id)] = static_cast<std::int32_t>(i);
@@ -185,7 +189,8 @@ class IndexedMaxHeap {
   std::vector<std::uint32_t> bucket_start_;  // bucket b: bulk_[bucket_start_[b], bucket_start_[b + 1])
   std::size_t next_bucket_ = 0;    // buckets [0, next_bucket_) not yet sorted
   std::vector<Entry> sorted_;      // the current bucket's entries, largest last
-  double lo_ = 0.0, scale_ = 0.0;  // bucket_of(v): (v - lo_) * scale_
+  double lo_ = 0.0, scale_ = 0.0;  // bucket_of(v): (v - lo_) * scale_, at most last_bucket_
+  std::size_t last_bucket_ = 0;
   std::size_t bulk_live_ = 0;      // bulk entries still in
   std::vector<Entry> heap_;        // pushed or raised since heapify()
   std::vector<std::int32_t> pos_;  // per id: its place in heap_, kBulk - its place in bulk_, or kAbsent
