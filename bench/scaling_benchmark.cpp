@@ -189,10 +189,10 @@ int main(int argc, char** argv) {
     j[std::string(key) + "_all_rounds"] = total / seconds;
     // With graph planning: the lattice cells sensed (nodes and walls) per
     // learning step, what its sensing and planning work grows with.
-    if (const SensedGraphPlanner* planner = learner.graph_planner())
-      j[std::string(key) + "_sensed_per_step"] = static_cast<double>(planner->sensed()) / total;
-    const auto sensing = learner.sensing_state();
-    return sensing ? sensing->memory : std::vector<Vec2>{};
+    const SensedGraphPlanner* planner = learner.graph_planner();
+    if (!planner) return {};
+    j[std::string(key) + "_sensed_per_step"] = static_cast<double>(planner->sensed()) / total;
+    return planner->memory();
   };
   // The graph planner's two costs apart, on what a learner sensed from
   // (`walk`): a fresh planner senses from all of it (ns per cell sensed),

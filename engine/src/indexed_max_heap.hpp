@@ -38,8 +38,7 @@ class IndexedMaxHeap {
   void reset(const std::vector<double>& value) {
     value_ = value.data();
     for (const Entry& e : heap_) pos_[static_cast<std::size_t>(e.id)] = kAbsent;
-    for (const Entry& e : bulk_) pos_[static_cast<std::size_t>(e.id)] = kAbsent;
-    for (const Entry& e : sorted_) pos_[static_cast<std::size_t>(e.id)] = kAbsent;
+    for (const Entry& e : bulk_) pos_[static_cast<std::size_t>(e.id)] = kAbsent;  // (sorted_ holds copies of these)
     heap_.clear();
     bulk_.clear();
     sorted_.clear();
