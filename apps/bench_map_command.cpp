@@ -57,8 +57,9 @@ struct Pool {
   nlohmann::ordered_json json(bool learned) const {
     nlohmann::ordered_json j;
     j["success_rate"] = starts > 0 ? successes / starts : 0.0;
-    j["mean_path_ratio"] = successes > 0 ? path_ratio_sum / successes : 0.0;
-    j["worst_path_ratio"] = worst;
+    // Over successful rollouts: null where there is none.
+    j["mean_path_ratio"] = successes > 0 ? nlohmann::ordered_json(path_ratio_sum / successes) : nlohmann::ordered_json();
+    j["worst_path_ratio"] = successes > 0 ? nlohmann::ordered_json(worst) : nlohmann::ordered_json();
     j["mean_reflexes"] = starts > 0 ? reflexes / starts : 0.0;
     j["min_clearance"] = min_clearance;
     if (learned) {

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "eval_summary_json.hpp"
+#include "rbfnav/atomic_file.hpp"
 #include "rbfnav/map_loader.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/evaluation.hpp"
@@ -26,6 +27,7 @@ struct EvalFlags {
   std::string policy = "learned";
   std::string map;
   bool details = false;
+  std::string paths;
   std::vector<std::string> sets;
 };
 }  // namespace
@@ -46,7 +48,11 @@ Command add_eval_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--initial", f->initial,
                 "evaluate the network before learning (same map and parameters) instead");
-  cmd->add_flag("--details", f->details, "add every rollout (start, reached, path, reflexes, where it escaped) to the JSON");
+  cmd->add_flag("--details", f->details,
+                "add every rollout (start, success, path length and ratio, reflexes, where it escaped) to the JSON");
+  cmd->add_option("--paths", f->paths,
+                  "write every rollout's path (the points it moved straight between) to this CSV file: "
+                  "rollout,point,x,y,success");
   cmd->add_option("--set", f->sets,
                   "override a parameter, KEY=VALUE (repeatable): eval.* and potential.* with a model, any without");
   return [f] {
@@ -100,7 +106,8 @@ Command add_eval_command(CLI::App& app) {
                         {"reached", r.stats.reached},
                         {"path_length", r.stats.path_length},
                         {"shortest_path", r.shortest},
-                        {"path_ratio", r.path_ratio},
+                        {"path_ratio", r.success ? nlohmann::ordered_json(r.path_ratio) : nlohmann::ordered_json()},
+                        {"points", r.path.size()},
                         {"budget", r.budget},
                         {"reflexes", r.stats.reflexes},
                         {"escapes", r.stats.escapes},
@@ -109,6 +116,7 @@ Command add_eval_command(CLI::App& app) {
       }
       j["rollouts"] = rows;
     }
+    if (!f->paths.empty()) write_file_atomic(f->paths, rollout_paths_csv(s));
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   };

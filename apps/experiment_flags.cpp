@@ -5,7 +5,7 @@
 namespace rbfnav::app {
 
 void ExperimentFlags::add_to(CLI::App& cmd) {
-  preset_flag = cmd.add_option("--preset", preset, "parameter preset: default (learns) or paper (the paper's rules)")
+  preset_flag = cmd.add_option("--preset", preset, "parameter preset: paper (the paper's rules), model-free (TD on its own transitions), mapping (plans on the map its range sensor builds) or default (= mapping)")
                     ->capture_default_str();
   cmd.add_option("--set", sets, "override one parameter, KEY=VALUE (repeatable; `rbfnav params` lists keys)");
 }

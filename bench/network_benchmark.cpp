@@ -97,12 +97,13 @@ void BM_GreedySearch(benchmark::State& state, SearchOptions so, int threads, boo
   const ExperimentOptions& o = f.options;
   const CandidateSearch cs(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, so);
   EvalWorkspace ws;
+  const RangeSensor sensor(f.map.world, o.sensor);
   std::size_t i = 0, gathered = 0;
   for (auto _ : state) {
-    // As the learner does: the clearance bound lets open space skip the
-    // reachability tests.
+    // As the learner does: the proximity reading lets open space skip the
+    // reachability rays.
     const Vec2 p = f.walk[i++ % 4096];
-    benchmark::DoNotOptimize(cs.choose(net, *f.map.world, p, ws, f.map.world->clearance(p)).value);
+    benchmark::DoNotOptimize(cs.choose(net, sensor, p, ws, sensor.proximity(p, cs.reach())).value);
     gathered += so.shared_gather ? ws.search.size() : 0;
   }
   state.counters["neighbours"] = static_cast<double>(gathered) / static_cast<double>(state.iterations());

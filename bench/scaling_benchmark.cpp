@@ -150,8 +150,9 @@ int main(int argc, char** argv) {
   const auto search_ns = [&](SearchOptions so) {
     const CandidateSearch cs(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, so);
     EvalWorkspace w2;
+    const RangeSensor sensor(map.world, o.sensor);
     std::size_t k = 0;
-    return median_ns(budget, [&] { sink += cs.choose(net, *map.world, walk[k++ % walk.size()], w2).value; });
+    return median_ns(budget, [&] { sink += cs.choose(net, sensor, walk[k++ % walk.size()], w2).value; });
   };
   SearchOptions per;
   per.shared_gather = false;
@@ -203,7 +204,8 @@ int main(int argc, char** argv) {
     std::vector<double> sense_ns, plan_ns;
     const auto t_all = Clock::now();
     do {
-      SensedGraphPlanner planner(m, st, o);
+      const RangeSensor sensor(m.world, o.sensor);
+      SensedGraphPlanner planner(sensor, m.target, st, o);
       PrbfNetwork net = make_initial_network(st, m, o);
       const auto t0 = Clock::now();
       planner.sense(walk);

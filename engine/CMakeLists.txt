@@ -20,6 +20,7 @@ add_library(rbfnav_engine STATIC
   src/parameters.cpp
   src/potential_field.cpp
   src/prbf_network.cpp
+  src/range_sensor.cpp
   src/rng.cpp
   src/run_outputs.cpp
   src/ros_map.cpp

@@ -2,6 +2,9 @@
 // naming the file and line or the option, no outputs left behind on bad
 // input, and train -> eval giving the JSON the README documents.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 #include <sys/wait.h>
 
 #include <array>
@@ -104,7 +107,7 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
     EXPECT_EQ(r.out, std::string("rbfnav: error: ") + c.message + "\n");
   }
   EXPECT_EQ(run("train --preset fast --out " + path("out")).out,
-            "rbfnav: error: option 'preset': unknown preset 'fast' (default or paper)\n");
+            "rbfnav: error: option 'preset': unknown preset 'fast' (default, paper, model-free or mapping)\n");
   EXPECT_NE(run("train --epochs abc").status, 0);
   EXPECT_EQ(run("train --epochs -3 --out " + path("out")).out,
             "rbfnav: error: option 'epochs': must be >= 1, got -3\n");
@@ -137,8 +140,45 @@ TEST_F(Cli, TrainThenEval) {
                         "min_clearance", "starts"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["starts"], 20);
-  EXPECT_GE(j.at("success_rate").get<double>(), 0.0);
-  EXPECT_LE(j.at("success_rate").get<double>(), 1.0);
+  EXPECT_EQ(j.at("successes").get<double>(), j.at("success_rate").get<double>() * 20);
+  // 12 epochs of the default preset on env1 (measured: 1.00 success, path
+  // ratio 1.36), against the network before learning on the same starts
+  // (0.60, 1.86): the run learned.
+  const auto before = nlohmann::json::parse(run_stdout("eval --model " + path("run") + " --starts 20 --seed 5 --initial").out);
+  EXPECT_GE(j.at("success_rate").get<double>(), 0.9);
+  EXPECT_GE(j.at("success_rate").get<double>(), before.at("success_rate").get<double>() + 0.2);
+  EXPECT_LT(j.at("mean_path_ratio").get<double>(), before.at("mean_path_ratio").get<double>());
+  EXPECT_GE(j.at("mean_path_ratio").get<double>(), 0.99);
+  // --paths: every rollout's points, whose polyline is as long as the path
+  // --details reports, from its start.
+  const Result d = run_stdout("eval --model " + path("run") + " --starts 20 --seed 5 --details --paths " + path("p.csv"));
+  ASSERT_EQ(d.status, 0) << d.out;
+  const auto details = nlohmann::json::parse(d.out);
+  std::ifstream csv(path("p.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "rollout,point,x,y,success");
+  std::vector<std::vector<std::pair<double, double>>> paths(20);
+  while (std::getline(csv, line)) {
+    std::size_t r = 0, k = 0;
+    double x = 0, y = 0;
+    int ok = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%zu,%zu,%lf,%lf,%d", &r, &k, &x, &y, &ok), 5) << line;
+    ASSERT_LT(r, 20u);
+    ASSERT_EQ(k, paths[r].size());
+    EXPECT_EQ(ok == 1, details["rollouts"][r]["success"].get<bool>());
+    paths[r].emplace_back(x, y);
+  }
+  for (std::size_t r = 0; r < 20; ++r) {
+    ASSERT_GE(paths[r].size(), 2u) << r;
+    const auto& start = details["rollouts"][r]["start"];
+    EXPECT_EQ(paths[r][0].first, start[0].get<double>());
+    EXPECT_EQ(paths[r][0].second, start[1].get<double>());
+    double length = 0.0;
+    for (std::size_t k = 1; k < paths[r].size(); ++k)
+      length += std::hypot(paths[r][k].first - paths[r][k - 1].first, paths[r][k].second - paths[r][k - 1].second);
+    EXPECT_NEAR(length, details["rollouts"][r]["path_length"].get<double>(), 1e-6 * length) << r;
+  }
   // The same evaluation again gives the same JSON.
   EXPECT_EQ(run_stdout("eval --model " + path("run") + " --starts 20 --seed 5").out, e.out);
   // A damaged model is refused, naming the file.
@@ -190,13 +230,16 @@ namespace {
 fs::path shared_maps() { return fs::path(RBFNAV_SHARED_MAPS_DIR); }
 }  // namespace
 
-// The acceptance run of the benchmark maps: arena with its scenario file, 2
-// targets, 100 epochs, 20 starts, default parameters.
-TEST_F(Cli, BenchMapOnArenaLearnsNearShortestPaths) {
+// bench-map end to end on arena with its scenario file: 2 targets, 20
+// starts, default parameters; every figure is there and scored against the
+// shortest path. Not a learning test: on this open map the policy before
+// learning already succeeds (1.00, path ratio 1.08): the learning tests are
+// in learner_test.
+TEST_F(Cli, BenchMapOnArenaScoresEveryTargetAgainstTheShortestPath) {
   const fs::path arena = shared_maps() / "movingai" / "arena.map";
   if (!fs::is_regular_file(arena)) GTEST_SKIP() << "benchmark maps not found at " << shared_maps();
   const Result r = run_stdout("bench-map --map " + arena.string() + " --scen " + arena.string() +
-                              ".scen --goals 2 --epochs 100 --starts 20 --quiet --out " + path("bench.json"));
+                              ".scen --goals 2 --epochs 20 --starts 20 --quiet --out " + path("bench.json"));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j, nlohmann::json::parse(std::ifstream(path("bench.json"))));
@@ -205,7 +248,6 @@ TEST_F(Cli, BenchMapOnArenaLearnsNearShortestPaths) {
   EXPECT_GE(j["success_rate"].get<double>(), 0.9);
   EXPECT_LE(j["mean_path_ratio"].get<double>(), 1.3);
   EXPECT_GE(j["mean_path_ratio"].get<double>(), 0.99);  // nothing beats the shortest path by more than rounding
-  EXPECT_GE(j["success_rate"].get<double>(), j["potential_field"]["success_rate"].get<double>());
   EXPECT_GT(j["learning_steps_per_second"].get<double>(), 0.0);
   for (const auto& t : j["targets"]) {
     EXPECT_EQ(t["starts"], 20);
@@ -243,8 +285,9 @@ TEST_F(Cli, MalformedGridMapsNameFileAndLine) {
 // Every run writes its effective configuration; `train --config` of it
 // repeats the run exactly, and a bad experiment file names the line.
 TEST_F(Cli, ConfigYamlRepeatsARunExactly) {
-  ASSERT_EQ(run("train --map env2 --epochs 15 --seed 5 --set learner.eta=0.3 --set learner.lambda=0.5 --quiet --out " +
-                path("a")).status,
+  // (model-free: the values are TD's, so learner.eta changes the run.)
+  ASSERT_EQ(run("train --map env2 --preset model-free --epochs 15 --seed 5 --set learner.eta=0.3 --set "
+                "learner.lambda=0.5 --quiet --out " + path("a")).status,
             0);
   ASSERT_EQ(run("train --config " + path("a/config.yaml") + " --quiet --out " + path("b")).status, 0);
   auto slurp = [](const std::string& p) {

@@ -33,7 +33,7 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
   const MapSpec map = parse_text_map(
       "name thick_cup\nbounds 0 0 30 20\ntarget 26 10\npolygon 8 4 20 4 20 16 8 16 8 13 17 13 17 7 8 7\n",
       "thick_cup");
-  ExperimentOptions o = preset_options("default");
+  ExperimentOptions o = preset_options("model-free");
   o.network.lattice_spacing = 1.0;  // one neuron per unit, sigma 0.5 / 1
   o.network.sigma_negative = 0.5;
   o.learner.planning_sweeps = 10;
@@ -43,7 +43,8 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
   const Vec2 inside{12.0, 10.0};
   auto rollout = [&] { return testing::greedy_rollout(net, map, o, inside); };
   EXPECT_FALSE(rollout().reached);
-  DynaPlanner planner(map, o);
+  const RangeSensor sensor(map.world, o.sensor);
+  DynaPlanner planner(sensor, map.target, o);
   planner.remember(free_points(map), net);
   EXPECT_GT(planner.memory().size(), 300u);
   EvalWorkspace ws;
@@ -67,15 +68,16 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
 
 TEST(DynaPlanner, RemembersOnePositionPerNeuronCellAndRestoresIt) {
   const MapSpec map = testing::shipped_map("env1");
-  ExperimentOptions o = preset_options("default");
+  ExperimentOptions o = preset_options("model-free");
   o.learner.planning_sweeps = 1;
   validate(o);
   const PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
-  DynaPlanner a(map, o);
+  const RangeSensor sensor(map.world, o.sensor);
+  DynaPlanner a(sensor, map.target, o);
   a.remember({{1.1, 1.1}, {1.2, 1.05}, {3.0, 3.0}, {1.15, 1.12}}, net);  // three in one cell
   ASSERT_EQ(a.memory().size(), 2u);
   EXPECT_EQ(a.memory()[0].x, 1.1);
-  DynaPlanner b(map, o);
+  DynaPlanner b(sensor, map.target, o);
   b.restore(a.memory(), net);
   b.remember({{3.1, 2.9}, {5.0, 5.0}}, net);
   EXPECT_EQ(b.memory().size(), 3u);

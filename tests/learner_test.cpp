@@ -2,6 +2,8 @@
 // itself on env1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +12,7 @@
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/learner.hpp"
 #include "rbfnav/text_map.hpp"
+#include "file_helpers.hpp"
 
 namespace rbfnav {
 
@@ -19,12 +22,7 @@ static MapSpec shipped(const char* name) {
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 TEST(Learner, RecordedEpochs) {
   EXPECT_EQ(recorded_epochs(50), (std::vector<int>{0, 10, 20, 49}));
@@ -34,7 +32,7 @@ TEST(Learner, RecordedEpochs) {
 
 TEST(Learner, SameSeedGivesByteIdenticalOutputs) {
   const MapSpec map = shipped("env2");
-  for (const char* preset : {"paper", "default"}) {
+  for (const char* preset : {"paper", "model-free", "mapping"}) {
     ExperimentOptions o = preset_options(preset);
     o.epochs = 8;
     o.seed = 42;
@@ -67,7 +65,7 @@ TEST(Learner, Env3TrapIsALocalMaximumOfTheInitialV) {
     ASSERT_FALSE(map.world->blocked(inside));
     EvalWorkspace ws;
     const CandidateSearch reachable(o.learner.candidates, o.search_radius(), true);
-    const CandidateChoice c = reachable.choose(net, *map.world, inside, ws);
+    const CandidateChoice c = reachable.choose(net, RangeSensor(map.world, o.sensor), inside, ws);
     ASSERT_TRUE(c.found);
     EXPECT_LT(c.value, net.value(inside, ws)) << preset;
     // And a greedy rollout from inside the cup, without the stuck detector,
@@ -87,43 +85,88 @@ TEST(Learner, Env3TrapIsALocalMaximumOfTheInitialV) {
 namespace rbfnav {
 namespace {
 
-// The bar: after 50 epochs on env1 with the default preset, greedy
-// rollouts reach the target within the budget from >= 95% of 100 seeded
-// random starts, with fewer reflexes than the initial policy; fixed seeds.
-TEST(Learner, DefaultPresetLearnsEnv1In50Epochs) {
+// Model-free TD: after 50 epochs on env1 the greedy rollouts reach the
+// target within the budget from >= 95% of 100 seeded random starts, with
+// fewer reflexes than the initial policy (which runs into the wall). The
+// control: the same runs with eta 1e-6 (TD all but off) stay where the
+// initial policy was (measured: 0.48 success for each seed, against 1.00).
+TEST(Learner, ModelFreeTdLearnsEnv1In50Epochs) {
   const MapSpec map = shipped("env1");
   for (std::uint64_t seed : {1, 2, 3}) {
-    ExperimentOptions o = preset_options("default");
-    o.seed = seed;
-    o.epochs = 50;
-    Learner learner(map, make_network_structure(map, o), o);
-    const PrbfNetwork initial = learner.network();
-    for (int e = 0; e < o.epochs; ++e) learner.run_epoch();
-    const EvalSummary before = evaluate(initial, map, o, 1000);
-    const EvalSummary after = evaluate(learner.network(), map, o, 1000);
-    EXPECT_EQ(after.starts, 100);
-    EXPECT_GE(after.success_rate, 0.95) << "seed " << seed;
-    EXPECT_LT(after.mean_reflexes, before.mean_reflexes) << "seed " << seed;
-    // The initial policy runs into the wall: learning is what gets it round.
-    EXPECT_LT(before.success_rate, 0.8) << "seed " << seed;
-    EXPECT_LT(after.mean_path_ratio, 1.5) << "seed " << seed;
+    double success[2];
+    for (const double eta : {0.5, 1e-6}) {
+      ExperimentOptions o = preset_options("model-free");
+      o.seed = seed;
+      o.epochs = 50;
+      o.learner.eta = eta;
+      Learner learner(map, make_network_structure(map, o), o);
+      const PrbfNetwork initial = learner.network();
+      for (int e = 0; e < o.epochs; ++e) learner.run_epoch();
+      const EvalSummary before = evaluate(initial, map, o, 1000);
+      const EvalSummary after = evaluate(learner.network(), map, o, 1000);
+      EXPECT_EQ(after.starts, 100);
+      success[eta < 0.1] = after.success_rate;
+      if (eta < 0.1) continue;
+      EXPECT_GE(after.success_rate, 0.95) << "seed " << seed;
+      EXPECT_LT(after.mean_reflexes, before.mean_reflexes) << "seed " << seed;
+      EXPECT_LT(before.success_rate, 0.8) << "seed " << seed;  // the wall holds the initial policy
+      EXPECT_LT(after.mean_path_ratio, 1.3) << "seed " << seed;
+    }
+    EXPECT_LT(success[1], 0.7) << "seed " << seed << ": eta 1e-6 learned too";
+    EXPECT_GT(success[0], success[1] + 0.25) << "seed " << seed;
   }
 }
 
-// Accumulating traces grow to 1 / (1 - gamma lambda) where the robot
-// circles; with eta 0.5 the updates then overshoot and V diverged (to 1e9 on
-// env3, seed 2, in one measured run). The default's replacing traces keep an
-// update's change of V within eta * delta: V stays bounded by the values of
-// straight paths, V_T = r_p / (1 - gamma), and the policy keeps working.
-TEST(Learner, DefaultPresetStaysBoundedOnEnv3) {
+// Mapping: the occupancy map the range sensor builds, planned on, gives
+// env1's rollouts near-shortest paths (path ratio <= 1.06, measured 1.035
+// for each seed) with almost no reflexes after 50 epochs. The control: the
+// same runs with graph planning off (TD alone on the same lattice) give
+// longer paths (measured 1.10, 1.19, 1.26).
+TEST(Learner, MappingPlansEnv1ToNearShortestPaths) {
+  const MapSpec map = shipped("env1");
+  double ratio_off = 0.0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    for (const bool planning : {true, false}) {
+      ExperimentOptions o = preset_options("mapping");
+      o.seed = seed;
+      o.epochs = 50;
+      o.learner.graph_planning = planning;
+      Learner learner(map, make_network_structure(map, o), o);
+      for (int e = 0; e < o.epochs; ++e) learner.run_epoch();
+      const EvalSummary after = evaluate(learner.network(), map, o, 1000);
+      if (!planning) {
+        ratio_off += after.mean_path_ratio / 3.0;
+        continue;
+      }
+      EXPECT_GE(after.success_rate, 0.99) << "seed " << seed;
+      EXPECT_LE(after.mean_path_ratio, 1.06) << "seed " << seed;
+      EXPECT_LE(after.mean_reflexes, 0.1) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(ratio_off, 1.08) << "planning off gave near-shortest paths too";
+}
+
+// A safety check, not a learning claim: model-free TD (no planner, which
+// would set the values back every epoch and hide a divergence) on env3's
+// lattice of 0.5 keeps V within 1.5 V_T, V_T = r_p / (1 - gamma) the value
+// of a straight path into the target, over 500 epochs, and the policy keeps
+// working. (Accumulating traces stayed bounded too in these runs, at most
+// 252: the bound is not evidence for replacing traces.)
+TEST(Learner, ModelFreeStaysBoundedOnEnv3) {
   const MapSpec map = shipped("env3");
   for (std::uint64_t seed : {1, 2, 3}) {
-    ExperimentOptions o = preset_options("default");
+    ExperimentOptions o = preset_options("model-free");
     o.seed = seed;
-    Learner learner(map, make_network_structure(map, o), o);
-    for (int e = 0; e < 500; ++e) learner.run_epoch();
+    o.network.lattice_spacing = 0.5;
+    o.network.sigma_negative = 0.25;
     const double v_t = o.learner.reward_target / (1 - o.learner.gamma);
-    EXPECT_LE(learner.network().max_abs_y(), 1.5 * v_t) << "seed " << seed;
+    Learner learner(map, make_network_structure(map, o), o);
+    double largest = 0.0;
+    for (int e = 0; e < 500; ++e) {
+      learner.run_epoch();
+      largest = std::max(largest, learner.network().max_abs_y());
+    }
+    EXPECT_LE(largest, 1.5 * v_t) << "seed " << seed;
     EXPECT_GE(evaluate(learner.network(), map, o, 1000).success_rate, 0.9) << "seed " << seed;
   }
 }

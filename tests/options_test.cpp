@@ -14,8 +14,8 @@ namespace {
 
 std::string validation_error(const std::string& key, const std::string& value) {
   ExperimentOptions o = preset_options("default");
-  set_parameter(o, key, value);
   try {
+    set_parameter(o, key, value);
     validate(o);
   } catch (const OptionError& e) {
     return e.what();
@@ -38,9 +38,43 @@ TEST(Options, PaperPresetHasThePapersValues) {
   EXPECT_EQ(p.learner.update, UpdateRule::Nearest);
   EXPECT_EQ(p.learner.lambda, 0.0);
   EXPECT_FALSE(p.learner.reachable_candidates);
+  // Nothing the paper does not have: no planner, no Dyna sweeps, no
+  // curriculum, no traces, no reflex-free candidates, the nearest-neuron
+  // update; and every other parameter at the options' member initialisers
+  // (the values the paper gives or leaves open), key by key.
+  EXPECT_FALSE(p.learner.graph_planning);
+  EXPECT_EQ(p.learner.planning_sweeps, 0);
+  EXPECT_FALSE(p.curriculum.enabled);
+  EXPECT_FALSE(p.learner.reflex_free_candidates);
+  EXPECT_EQ(p.learner.horizon, 0.0);
+  EXPECT_EQ(p.learner.bootstrap, BootstrapRule::Position);
+  EXPECT_EQ(p.network.lattice_spacing, 1.0);
+  EXPECT_TRUE(p.sensor.line_of_sight);
+  EXPECT_EQ(parameter_values(p), parameter_values(ExperimentOptions{}));
   EXPECT_NO_THROW(validate(p));
-  EXPECT_NO_THROW(validate(preset_options("default")));
   EXPECT_THROW(preset_options("fast"), OptionError);
+}
+
+TEST(Options, PresetsAreNamedForWhatTheyLearnFrom) {
+  // model-free: the robot's own transitions and rewards only (no planner,
+  // no Dyna, no curriculum); mapping: model-free plus graph planning on the
+  // sensed map; default: the preset the measurements favour, by name.
+  const ExperimentOptions mf = preset_options("model-free");
+  EXPECT_FALSE(mf.learner.graph_planning);
+  EXPECT_EQ(mf.learner.planning_sweeps, 0);
+  EXPECT_FALSE(mf.curriculum.enabled);
+  EXPECT_EQ(mf.network.init, InitRule::Optimistic);
+  EXPECT_EQ(mf.learner.update, UpdateRule::Gradient);
+  EXPECT_GT(mf.learner.lambda, 0.0);
+  const ExperimentOptions mapping = preset_options("mapping");
+  EXPECT_TRUE(mapping.learner.graph_planning);
+  EXPECT_FALSE(mapping.curriculum.enabled);
+  EXPECT_EQ(mapping.learner.planning_sweeps, 0);
+  ExperimentOptions def = preset_options("default");
+  EXPECT_EQ(def.preset, "default");
+  def.preset = kDefaultPreset;
+  EXPECT_EQ(parameter_values(def), parameter_values(preset_options(kDefaultPreset)));
+  for (const char* name : kPresetNames) EXPECT_NO_THROW(validate(preset_options(name))) << name;
 }
 
 TEST(Options, ImpossibleValuesNameTheirKey) {
@@ -70,8 +104,13 @@ TEST(Options, ImpossibleValuesNameTheirKey) {
             "option 'robot.sensor_range': must be >= robot.speed (0.1), got 0.05");
   EXPECT_EQ(validation_error("learner.candidates", "0"), "option 'learner.candidates': must be >= 1, got 0");
   EXPECT_EQ(validation_error("learner.horizon", "-1"), "option 'learner.horizon': must be >= 0, got -1");
-  EXPECT_EQ(validation_error("learner.sensing_radius", "0"),
-            "option 'learner.sensing_radius': must be > 0 (map units), got 0");
+  EXPECT_EQ(validation_error("sensor.range", "0"), "option 'sensor.range': must be > 0 (map units), got 0");
+  EXPECT_EQ(validation_error("sensor.range", "-2"), "option 'sensor.range': must be > 0 (map units), got -2");
+  EXPECT_EQ(validation_error("sensor.beams", "0"), "option 'sensor.beams': must be in [1, 100000], got 0");
+  EXPECT_EQ(validation_error("sensor.range", "0.2"),
+            "option 'robot.sensor_range': must be <= sensor.range (0.2): the reflex reads the range sensor, got 0.3");
+  EXPECT_EQ(validation_error("learner.sensing_radius", "4"),
+            "option 'learner.sensing_radius': unknown parameter (`rbfnav params` lists them)");
   EXPECT_EQ(validation_error("learner.replan_steps_per_node", "-0.5"),
             "option 'learner.replan_steps_per_node': must be >= 0, got -0.5");
 }

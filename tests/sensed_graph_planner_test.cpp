@@ -1,6 +1,7 @@
-// Planning on the sensed graph: the exact Bellman values on the lattice of
-// sensed free cells, walls at 0, the frontier's optimism, and a greedy robot
-// led out of env3's thin-walled cup by them.
+// Planning on the map the range sensor builds: the exact Bellman values on
+// the lattice of cells known free, walls at the lowest value beside them,
+// cells behind walls unknown, the frontier's optimism, and a greedy robot led
+// out of env3's thin-walled cup by them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "rbfnav/learner.hpp"
+#include "rbfnav/range_sensor.hpp"
 #include "rbfnav/rng.hpp"
 #include "rbfnav/sensed_graph_planner.hpp"
 #include "rbfnav/shortest_path.hpp"
@@ -22,9 +24,8 @@ namespace rbfnav {
 namespace {
 
 ExperimentOptions planning_options() {
-  ExperimentOptions o = preset_options("default");
-  o.learner.graph_planning = true;
-  o.learner.sensing_radius = 4.0;
+  ExperimentOptions o = preset_options("mapping");
+  o.sensor.range = 4.0;
   o.network.lattice_spacing = 1.0;
   validate(o);
   return o;
@@ -45,11 +46,14 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   const ExperimentOptions o = planning_options();
   ASSERT_DOUBLE_EQ(o.search_radius(), 1.0);
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
-  SensedGraphPlanner planner(map, net.shared_structure(), o);
-  planner.sense({{15.0, 15.0}});  // sees every centre within 4
+  const RangeSensor sensor(map.world, o.sensor);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  planner.sense({{15.0, 15.0}});  // the rays reach every cell within 4
   const std::size_t seen = planner.nodes();
-  EXPECT_EQ(seen, 49u);  // the lattice points within 4 of (15, 15)
+  EXPECT_GE(seen, 49u);  // the lattice points within 4 of (15, 15), and cells the rays end in
+  EXPECT_LE(seen, 69u);  // (within 4.5)
   EXPECT_EQ(planner.walls(), 0u);
+  EXPECT_EQ(planner.rays(), static_cast<std::size_t>(o.sensor.beams));
   // A step into the target is worth r_p + gamma V_T = V_T = r_p / (1 - gamma),
   // the fixed point of the bootstrap there, which the target's neuron gets.
   const double offer = o.learner.reward_target / (1.0 - o.learner.gamma);
@@ -71,30 +75,45 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
 }
 
 TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {
-  // A wall across the middle with one gap; the robot has sensed only the
-  // left part. A blocked centre it saw takes the lowest planned value beside
-  // it (0 with none); an unseen cell whose value is raised pulls its seen
-  // neighbours toward it.
+  // A wall across the middle with one gap; the robot has scanned only from
+  // the left. The cells where its rays stopped are walls and take the lowest
+  // planned value beside them; the wall's inside and what lies behind it
+  // stay unknown (no ray got there), so they keep their values; an unknown
+  // cell whose value is raised pulls its known neighbours toward it.
   const MapSpec map = parse_text_map("name wall\nbounds 0 0 30 10\ntarget 28 5\nrect 10 0 11 8\n", "wall");
   const ExperimentOptions o = planning_options();
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const NeuronLayout& layout = net.structure().layout();
-  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  const RangeSensor sensor(map.world, o.sensor);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
   planner.sense({{8.0, 5.0}});
   EXPECT_GT(planner.walls(), 5u);
+  EXPECT_EQ(planner.cell(slot(layout, {10, 5})), SensedGraphPlanner::Cell::Wall);  // its face, where rays stop
+  EXPECT_EQ(planner.cell(slot(layout, {11, 5})), SensedGraphPlanner::Cell::Unknown);  // behind the face
+  EXPECT_EQ(planner.cell(slot(layout, {11, 3})), SensedGraphPlanner::Cell::Unknown);
+  EXPECT_EQ(planner.cell(slot(layout, {12, 3})), SensedGraphPlanner::Cell::Unknown);
+  EXPECT_EQ(planner.cell(slot(layout, {9, 5})), SensedGraphPlanner::Cell::Free);
   EXPECT_GT(net.y(slot(layout, {10, 5})), 100.0);  // optimistic, inside the wall
-  // A lure: an unseen cell beyond the sensor (x = 3 is 5 from x = 8) raised
-  // to 1000; its seen neighbour (4, 5) is worth gamma * 1000 + r (clear of
-  // obstacles, r = 0).
+  const double beyond = net.y(slot(layout, {12, 3}));
+  // A lure: an unknown cell beyond the sensor (x = 3 is 5 from x = 8) raised
+  // to 1000; its known neighbour (4, 5) is worth gamma * 1000 + r (no ray
+  // stopped near it: r = 0).
   net.set_y(slot(layout, {3, 5}), 1000.0);
   planner.plan(net);
   const double beside = std::min({net.y(slot(layout, {9, 4})), net.y(slot(layout, {9, 5})), net.y(slot(layout, {9, 6}))});
   EXPECT_GT(beside, 900.0);  // the lure's way (about 0.99^6.2 * 1000), not the straight path's 208
   EXPECT_EQ(net.y(slot(layout, {10, 5})), beside);
-  EXPECT_EQ(net.y(slot(layout, {11, 3})), 0.0);  // no node beside it (the far side is unseen)
+  // (11, 3): unknown, beside a wall and no free cell: behind the walls, it
+  // takes the wall's value, so its optimism does not leak through; (12, 3),
+  // beside no wall, is left as it was.
+  EXPECT_GE(planner.behind_walls(), 5u);
+  EXPECT_EQ(net.y(slot(layout, {11, 3})),
+            std::min({net.y(slot(layout, {10, 2})), net.y(slot(layout, {10, 3})), net.y(slot(layout, {10, 4}))}));
+  EXPECT_LT(net.y(slot(layout, {11, 3})), 1000.0);
+  EXPECT_EQ(net.y(slot(layout, {12, 3})), beyond);
   EXPECT_NEAR(net.y(slot(layout, {4, 5})), o.learner.gamma * 1000.0, 1e-9);
   EXPECT_NEAR(net.y(slot(layout, {8, 5})), std::pow(o.learner.gamma, 5.0) * 1000.0, 1e-9);
-  EXPECT_EQ(net.y(slot(layout, {3, 5})), 1000.0);  // unseen: left as it was
+  EXPECT_EQ(net.y(slot(layout, {3, 5})), 1000.0);  // unknown: left as it was
 }
 
 TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
@@ -113,7 +132,8 @@ TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
   const Vec2 inside{12.0, 10.0};
   auto rollout = [&] { return testing::greedy_rollout(net, map, o, inside); };
   EXPECT_FALSE(rollout().reached);
-  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  const RangeSensor sensor(map.world, o.sensor);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
   std::vector<Vec2> walk;  // every 2 map units over the free space
   for (double y = 1.0; y < 20.0; y += 2.0)
     for (double x = 1.0; x < 20.0; x += 2.0)
@@ -133,8 +153,8 @@ TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
 TEST(SensedGraphPlanner, PlansWhenDueAndOtherwiseSetsThePlannedValuesBack) {
   // learner.replan_steps_per_node = 1: a plan once the epochs since the
   // last made as many learning steps as the graph has nodes, and only if
-  // something new was sensed; in between, the epoch's online changes near
-  // its path are undone.
+  // the map changed; in between, the epoch's online changes near its path
+  // are undone.
   const MapSpec map = parse_text_map("name open\nbounds 0 0 30 30\ntarget 15 15\n", "open");
   ExperimentOptions o = planning_options();
   o.learner.replan_steps_per_node = 1.0;
@@ -142,17 +162,20 @@ TEST(SensedGraphPlanner, PlansWhenDueAndOtherwiseSetsThePlannedValuesBack) {
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const std::size_t p = slot(net.structure().layout(), {17, 15});
   const double initial = net.y(p);
-  SensedGraphPlanner planner(map, net.shared_structure(), o);
-  EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, 10, net), 0u);  // 10 steps < 49 nodes
+  const RangeSensor sensor(map.world, o.sensor);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, 10, net), 0u);  // 10 steps < the nodes
+  const long n = static_cast<long>(planner.nodes());
+  ASSERT_GT(n, 10);
   EXPECT_EQ(net.y(p), initial);
   EXPECT_EQ(planner.clock().steps_since_plan, 10);
-  EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, 39, net), 49u);  // 49 steps: due
+  EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, n - 10, net), static_cast<std::size_t>(n));  // due
   const double planned = net.y(p);
   EXPECT_NE(planned, initial);
   EXPECT_EQ(planner.clock().steps_since_plan, 0);
-  EXPECT_EQ(planner.clock().sensed_at_plan, 49u);
+  EXPECT_EQ(planner.clock().changes_at_plan, planner.changes());
   net.set_y(p, -3.0);  // as an online update near the path would
-  EXPECT_EQ(planner.sense_and_plan({{15.2, 15.1}}, 1000, net), 0u);  // nothing new sensed
+  EXPECT_EQ(planner.sense_and_plan({{15.2, 15.1}}, 1000, net), 0u);  // the same cell: nothing new
   EXPECT_EQ(net.y(p), planned);
   EXPECT_EQ(planner.clock().steps_since_plan, 1000);
 }
@@ -160,21 +183,23 @@ TEST(SensedGraphPlanner, PlansWhenDueAndOtherwiseSetsThePlannedValuesBack) {
 TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   const MapSpec map = testing::shipped_map("env2");
   const ExperimentOptions o = planning_options();
+  const RangeSensor sensor(map.world, o.sensor);
   PrbfNetwork a = make_initial_network(make_network_structure(map, o), map, o);
-  SensedGraphPlanner first(map, a.shared_structure(), o);
+  SensedGraphPlanner first(sensor, map.target, a.shared_structure(), o);
   first.sense({{2.0, 2.0}, {2.1, 2.05}, {7.0, 2.0}, {9.0, 9.0}});  // two in one cell
   EXPECT_EQ(first.memory().size(), 3u);
   first.plan(a);
-  first.sense({{18.0, 17.0}});  // sensed after the plan: not in it
+  first.sense({{18.0, 17.0}});  // mapped after the plan: not in it
   PrbfNetwork b = a;
-  SensedGraphPlanner second(map, b.shared_structure(), o);
+  SensedGraphPlanner second(sensor, map.target, b.shared_structure(), o);
   second.sense({{15.0, 15.0}});
   second.restore(first.memory(), first.clock(), first.last_plan());
   EXPECT_EQ(second.nodes(), first.nodes());
   EXPECT_EQ(second.walls(), first.walls());
-  EXPECT_LT(first.last_plan().value.size(), first.nodes());
+  EXPECT_EQ(second.changes(), first.changes());
+  EXPECT_LT(first.last_plan().size(), first.nodes());
   // An epoch without a plan sets the planned values back near its path
-  // (from the restored plan), then the next plan starts from it.
+  // (from the restored plan), then the next plan is the same.
   for (PrbfNetwork* net : {&a, &b})
     for (std::size_t p = 0; p < net->size(); p += 7) net->set_y(p, net->y(p) - 0.5);  // online updates
   EXPECT_EQ(first.sense_and_plan({{9.0, 9.0}}, 1, a), 0u);
@@ -183,17 +208,15 @@ TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   first.plan(a);
   second.plan(b);
   for (std::size_t p = 0; p < a.size(); ++p) ASSERT_EQ(a.y(p), b.y(p)) << p;
-  // A plan that does not fit the memory's graph is refused, and changes nothing.
-  SensedGraphPlanner::Plan bad = first.last_plan();
-  bad.root.pop_back();
-  EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
-  EXPECT_EQ(second.nodes(), first.nodes());
-  bad = first.last_plan();
-  bad.value[0] = std::nan("");
+  // A plan or clock that does not fit the memory's map is refused.
+  std::vector<double> bad(first.nodes() + first.walls() + 1, 1.0);  // more than every node ever
   EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
   bad = first.last_plan();
-  bad.walls = first.walls() + 1;
+  bad[0] = std::nan("");
   EXPECT_THROW(second.restore(first.memory(), first.clock(), bad), std::invalid_argument);
+  SensedGraphPlanner::Clock late = first.clock();
+  late.walls_at_plan = first.walls() + 1;
+  EXPECT_THROW(second.restore(first.memory(), late, first.last_plan()), std::invalid_argument);
 }
 
 TEST(SensedGraphPlanner, SettingBackTheMovedNeuronsEqualsScanningTheWindows) {
@@ -205,14 +228,16 @@ TEST(SensedGraphPlanner, SettingBackTheMovedNeuronsEqualsScanningTheWindows) {
   // layout (the sensing radius reaches past the windows, so walls wait).
   for (const bool prune : {false, true}) {
     const MapSpec map = testing::shipped_map("env1");
-    ExperimentOptions o = preset_options("default");
+    ExperimentOptions o = preset_options("mapping");
     o.network.prune_deep_obstacles = prune;
     o.learner.replan_steps_per_node = 0.03;  // plans now and then
     validate(o);
     PrbfNetwork scanned = make_initial_network(make_network_structure(map, o), map, o);
     PrbfNetwork tracked = scanned;
     ASSERT_EQ(scanned.structure().layout().complete(), !prune);
-    SensedGraphPlanner scanning(map, scanned.shared_structure(), o), tracking(map, tracked.shared_structure(), o);
+    const RangeSensor sensor(map.world, o.sensor);
+    SensedGraphPlanner scanning(sensor, map.target, scanned.shared_structure(), o),
+        tracking(sensor, map.target, tracked.shared_structure(), o);
     MovedNeurons moved;
     moved.reset(tracked.size());
     Rng starts(5), rng_scanned(9), rng_tracked(9);
@@ -225,12 +250,15 @@ TEST(SensedGraphPlanner, SettingBackTheMovedNeuronsEqualsScanningTheWindows) {
       const EpisodeStats sb = run_episode(tracked, map, o, start, true, limits, rng_tracked, &b, nullptr, &moved);
       ASSERT_EQ(a, b) << "epoch " << epoch;
       moved_total += moved.list().size();
+      const std::vector<std::uint32_t> moved_copy = moved.list();
       const std::size_t planned = scanning.sense_and_plan(a, sa.learning_steps, scanned);
       EXPECT_EQ(tracking.sense_and_plan(b, sb.learning_steps, tracked, &moved.list()), planned);
       moved.clear();
       (planned > 0 ? plans : epochs_without_plan) += 1;
       for (std::size_t p = 0; p < scanned.size(); ++p)
-        ASSERT_EQ(scanned.y(p), tracked.y(p)) << "prune " << prune << " epoch " << epoch << " neuron " << p;
+        ASSERT_EQ(scanned.y(p), tracked.y(p)) << "prune " << prune << " epoch " << epoch << " neuron " << p << " cell "
+                                              << int(scanning.cell(p)) << " moved "
+                                              << (std::find(moved_copy.begin(), moved_copy.end(), p) != moved_copy.end());
     }
     std::printf("prune %d: %zu plans, %zu epochs set back without one, %zu neurons moved\n", prune, plans,
                 epochs_without_plan, moved_total);
@@ -240,50 +268,66 @@ TEST(SensedGraphPlanner, SettingBackTheMovedNeuronsEqualsScanningTheWindows) {
   }
 }
 
-TEST(SensedGraphPlanner, ReplansIncrementallyToWhatAFullPlanGives) {
-  // Re-planning starts from the last plan: the nodes whose seed (target or
-  // frontier offer) fell lose their values, the rest keep them. Round by
-  // round, with new sensing and online changes (frontier values falling
-  // and rising), it must give what a plan from nothing gives.
+TEST(SensedGraphPlanner, APlanIsAFunctionOfTheMapAndTheNetwork) {
+  // Every plan starts from nothing: round by round, with new scans and
+  // online changes of the unknown cells' values (the frontier's among them),
+  // a planner that has planned before and one rebuilt from its memory
+  // alone plan the same bits.
   const MapSpec map = testing::shipped_map("env3");
-  ExperimentOptions o = preset_options("default");
-  validate(o);
+  const ExperimentOptions o = preset_options("mapping");
+  const RangeSensor sensor(map.world, o.sensor);
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
-  SensedGraphPlanner planner(map, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
   Rng rng(11);
-  std::size_t lost = 0, rounds_with_values = 0;
-  double largest_gap = 0.0;
-  for (int round = 0; round < 12; ++round) {
+  std::size_t rounds_with_values = 0;
+  for (int round = 0; round < 8; ++round) {
     std::vector<Vec2> path;
     for (int k = 0; k < 4; ++k) path.push_back(map.world->sample_free(rng, 0.3, map.target, 0.0));
     planner.sense(path);
-    // Online changes of the unseen cells' values (the frontier's among
-    // them), as updates reaching past the sensed space would make (the
-    // planned values the learner sets back after every epoch).
     const NeuronLayout& layout = net.structure().layout();
     for (int k = 0; k < 400; ++k) {
       const auto s = static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(layout.lattice_size() - 1)));
       if (planner.cell(s) == SensedGraphPlanner::Cell::Unknown) net.set_y(s, net.y(s) * rng.uniform(0.3, 1.3));
     }
-    const SensedGraphPlanner::Plan before = planner.last_plan();
     PrbfNetwork fresh = net;
-    SensedGraphPlanner full(map, fresh.shared_structure(), o);
-    full.restore(planner.memory(), planner.clock());  // no plan: plans from nothing
+    SensedGraphPlanner rebuilt(sensor, map.target, fresh.shared_structure(), o);
+    rebuilt.restore(planner.memory(), planner.clock());
     const std::size_t valued = planner.plan(net);
-    EXPECT_EQ(full.plan(fresh), valued) << "round " << round;
-    const SensedGraphPlanner::Plan after = planner.last_plan();
-    for (std::size_t a = 0; a < before.value.size(); ++a)
-      lost += before.value[a] > after.value[a] + 1e-9 * std::abs(before.value[a]);
+    EXPECT_EQ(rebuilt.plan(fresh), valued) << "round " << round;
     rounds_with_values += valued > 0;
-    for (std::size_t p = 0; p < net.size(); ++p) {
-      const double gap = std::abs(net.y(p) - fresh.y(p)) / std::max(1.0, std::abs(fresh.y(p)));
-      largest_gap = std::max(largest_gap, gap);
-      ASSERT_LE(gap, 1e-12) << "round " << round << " neuron " << p << ": " << net.y(p) << " vs " << fresh.y(p);
+    for (std::size_t p = 0; p < net.size(); ++p) ASSERT_EQ(net.y(p), fresh.y(p)) << "round " << round << " neuron " << p;
+  }
+  EXPECT_EQ(rounds_with_values, 8u);
+}
+
+TEST(SensedGraphPlanner, NeverMapsWhatNoRayReached) {
+  // A ring of walls around a free pocket, and the same ring filled with
+  // rock: scanned from everywhere outside, the two maps give the same
+  // occupancy map, and no cell inside the ring's outer face is free.
+  const std::string outside = "name ring\nbounds 0 0 20 20\ntarget 17 10\n";
+  const MapSpec pocket = parse_text_map(outside + "rect 4 4 10 5\nrect 4 9 10 10\nrect 4 4 5 10\nrect 9 4 10 10\n", "p");
+  const MapSpec rock = parse_text_map(outside + "rect 4 4 10 10\n", "r");
+  const ExperimentOptions o = preset_options("mapping");
+  std::vector<Vec2> walk;
+  for (double y = 0.5; y < 20.0; y += 1.0)
+    for (double x = 0.5; x < 20.0; x += 1.0)
+      if (!rock.world->blocked({x, y})) walk.push_back({x, y});
+  const RangeSensor ps(pocket.world, o.sensor), rs(rock.world, o.sensor);
+  const auto structure = make_network_structure(pocket, o);
+  SensedGraphPlanner a(ps, pocket.target, structure, o), b(rs, rock.target, structure, o);
+  a.sense(walk);
+  b.sense(walk);
+  ASSERT_EQ(a.nodes(), b.nodes());
+  ASSERT_EQ(a.walls(), b.walls());
+  const NeuronLayout& layout = structure->layout();
+  for (std::size_t s = 0; s < layout.lattice_size(); ++s) {
+    ASSERT_EQ(a.cell(s), b.cell(s)) << s;
+    const Vec2 c = layout.centre(static_cast<std::uint32_t>(s));
+    if (c.x > 4.5 && c.x < 9.5 && c.y > 4.5 && c.y < 9.5) {
+      EXPECT_NE(a.cell(s), SensedGraphPlanner::Cell::Free) << s;
     }
   }
-  EXPECT_EQ(rounds_with_values, 12u);
-  EXPECT_GT(lost, 0u);  // values fell: the subtrees of fallen seeds were replanned
-  std::printf("largest relative gap to a full plan: %g\n", largest_gap);
+  EXPECT_GT(a.walls(), 40u);
 }
 
 }  // namespace

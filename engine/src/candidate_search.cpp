@@ -96,19 +96,22 @@ void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWork
   }
 }
 
-CandidateChoice CandidateSearch::choose(const PrbfNetwork& net, const World& world, Vec2 pos,
-                                        EvalWorkspace& ws, double clearance_hint) const {
-  const Box bounds = world.bounds();
+void CandidateSearch::admissible(const RangeSensor& sensor, Vec2 pos, EvalWorkspace& ws,
+                                 double clearance_hint) const {
+  const Box bounds = sensor.bounds();
   const bool all_clear = clearance_hint > reach_ * (1.0 + 1e-9);
   ws.candidate.clear();
   for (std::size_t i = 0; i < directions_.size(); ++i) {
     if (!all_clear) {
       const Vec2 c = pos + radius_ * directions_[i];
       if (!bounds.contains(c)) continue;
-      if (reachable_only_ && !world.segment_free(pos, reach_ == radius_ ? c : pos + reach_ * directions_[i])) continue;
+      if (reachable_only_ && !sensor.reaches(pos, reach_ == radius_ ? c : pos + reach_ * directions_[i])) continue;
     }
     ws.candidate.push_back(static_cast<int>(i));
   }
+}
+
+CandidateChoice CandidateSearch::choose_admissible(const PrbfNetwork& net, Vec2 pos, EvalWorkspace& ws) const {
   CandidateChoice best;
   if (ws.candidate.empty()) return best;
   const std::size_t k = ws.candidate.size();

@@ -6,28 +6,44 @@
 
 namespace rbfnav {
 
-DynaPlanner::DynaPlanner(const MapSpec& map, const ExperimentOptions& options)
-    : map_(map),
+DynaPlanner::DynaPlanner(const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options)
+    : sensor_(sensor),
+      target_(target),
       options_(options),
       search_(options.learner.candidates, options.search_radius(), options.learner.reachable_candidates,
               options.search, options.candidate_reach()) {}
 
 void DynaPlanner::remember(const std::vector<Vec2>& positions, const PrbfNetwork& net) {
-  for (const Vec2& p : positions)
-    if (cells_.insert(net.nearest(p)).second) memory_.push_back(p);
+  const RobotOptions& r = options_.robot;
+  const double sight = options_.search_radius() + r.target_radius;
+  for (const Vec2& x : positions) {
+    if (!cells_.insert(net.nearest(x)).second) continue;
+    memory_.push_back(x);
+    const double free_lb = sensor_.proximity_lower_bound(x);
+    reward_.push_back(free_lb < r.reward_radius && sensor_.proximity(x, r.reward_radius) < r.reward_radius
+                          ? static_cast<float>(options_.learner.reward_obstacle)
+                          : 0.0f);
+    const double d = distance(x, target_);
+    sees_target_.push_back(d <= sight && d <= sensor_.range() && sensor_.reaches(x, target_));
+    search_.admissible(sensor_, x, ws_, free_lb);
+    candidates_.insert(candidates_.end(), ws_.candidate.begin(), ws_.candidate.end());
+    first_.push_back(static_cast<std::uint32_t>(candidates_.size()));
+  }
 }
 
 void DynaPlanner::restore(std::vector<Vec2> memory, const PrbfNetwork& net) {
   memory_.clear();
+  reward_.clear();
+  sees_target_.clear();
+  first_.assign(1, 0);
+  candidates_.clear();
   cells_.clear();
   remember(memory, net);
 }
 
 std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
-  const World& world = *map_.world;
-  const Vec2 target = map_.target;
+  const Vec2 target = target_;
   const LearnerOptions& l = options_.learner;
-  const RobotOptions& r = options_.robot;
   const double step = options_.search_radius();
   // Nearest the target first, so that one sweep carries values outward;
   // ties by memory order (deterministic).
@@ -42,16 +58,13 @@ std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
     for (const std::uint32_t k : order) {
       const Vec2 x = memory_[k];
       double backup;
-      if (d[k] <= step + r.target_radius && world.segment_free(x, target)) {
+      if (sees_target_[k]) {
         backup = l.reward_target + l.gamma * net.value(target, ws_);
       } else {
-        const double free_lb = world.clearance_lower_bound(x);
-        const CandidateChoice c = search_.choose(net, world, x, ws_, free_lb);
+        ws_.candidate.assign(candidates_.begin() + first_[k], candidates_.begin() + first_[k + 1]);
+        const CandidateChoice c = search_.choose_admissible(net, x, ws_);
         if (!c.found) continue;
-        const double reward = free_lb < r.reward_radius && world.clearance(x) < r.reward_radius
-                                  ? l.reward_obstacle
-                                  : 0.0;
-        backup = reward + l.gamma * c.value;
+        backup = reward_[k] + l.gamma * c.value;
       }
       // No value exceeds that of a straight path to the target,
       // r_p / (1 - gamma) gamma^(|x - target| / R) (rewards are <= 0 but

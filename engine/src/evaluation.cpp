@@ -1,6 +1,7 @@
 #include "rbfnav/evaluation.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -35,7 +36,8 @@ EvalSummary score(const MapSpec& map, const ExperimentOptions& options, std::uin
     const EpisodeLimits limits{options.max_epoch_simulation_steps(diagonal),
                                e.budget_factor * shortest + e.budget_extra_steps * options.search_radius()};
     Rollout out;
-    out.stats = policy(starts[i], limits, rng);
+    out.stats = policy(starts[i], limits, rng, &out.path);
+    out.stats.min_clearance = path_min_clearance(*map.world, out.path);
     const EpisodeStats& r = out.stats;
     out.shortest = shortest;
     out.budget = limits.max_path_length;
@@ -56,6 +58,7 @@ EvalSummary score(const MapSpec& map, const ExperimentOptions& options, std::uin
     }
     s.rollouts.push_back(out);
   }
+  s.successes = successes;
   s.success_rate = static_cast<double>(successes) / e.starts;
   s.mean_reflexes /= e.starts;
   s.mean_min_clearance /= e.starts;
@@ -72,33 +75,66 @@ EvalSummary score(const MapSpec& map, const ExperimentOptions& options, std::uin
 EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                      std::uint64_t seed, const AnyAngleField* field) {
   PrbfNetwork copy = net;  // rollouts do not learn; the copy keeps `net` const
-  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng) {
-    return run_episode(copy, map, options, start, /*learn=*/false, limits, rng, nullptr);
+  const RangeSensor sensor(map.world, options.sensor);
+  EvalWorkspace ws;
+  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng, Trajectory* path) {
+    return run_episode(copy, sensor, map.target, options, start, /*learn=*/false, limits, rng, path, &ws);
   });
 }
 
 EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
                                      const AnyAngleField* field) {
-  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng) {
-    return potential_field_rollout(map, options, start, limits, rng, nullptr);
+  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng, Trajectory* path) {
+    return potential_field_rollout(map, options, start, limits, rng, path);
   });
+}
+
+double path_min_clearance(const World& world, const Trajectory& path) {
+  if (path.empty()) return std::numeric_limits<double>::infinity();
+  double best = world.clearance(path.front());
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Vec2 a = path[k - 1], b = path[k];
+    // A 1-Lipschitz clearance: no point of [a, b] is below either end's
+    // lower bound less half the length. Only the others are searched.
+    const double half = 0.5 * distance(a, b);
+    if (std::min(world.clearance_lower_bound(a), world.clearance_lower_bound(b)) - half >= best) continue;
+    best = world.segment_clearance(a, b, best);
+  }
+  return best;
 }
 
 std::string eval_summary_json(const EvalSummary& s) {
   nlohmann::ordered_json j;
+  // Figures over successful rollouts: null where there is none.
+  auto over_successes = [&](double v) { return s.successes > 0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
   j["starts"] = s.starts;
+  j["successes"] = s.successes;
   j["success_rate"] = s.success_rate;
-  j["mean_path_ratio"] = s.mean_path_ratio;
-  j["worst_path_ratio"] = s.worst_path_ratio;
-  j["mean_straight_ratio"] = s.mean_straight_ratio;
-  j["mean_path_length"] = s.mean_path_length;
-  j["mean_shortest_path"] = s.mean_shortest_path;
-  j["mean_straight_line"] = s.mean_straight_line;
+  j["mean_path_ratio"] = over_successes(s.mean_path_ratio);
+  j["worst_path_ratio"] = over_successes(s.worst_path_ratio);
+  j["mean_straight_ratio"] = over_successes(s.mean_straight_ratio);
+  j["mean_path_length"] = over_successes(s.mean_path_length);
+  j["mean_shortest_path"] = over_successes(s.mean_shortest_path);
+  j["mean_straight_line"] = over_successes(s.mean_straight_line);
   j["mean_reflexes"] = s.mean_reflexes;
   j["min_clearance"] = s.min_clearance;
   j["mean_min_clearance"] = s.mean_min_clearance;
-  j["mean_learning_steps"] = s.mean_learning_steps;
+  j["mean_learning_steps"] = over_successes(s.mean_learning_steps);
   return j.dump(2);
+}
+
+std::string rollout_paths_csv(const EvalSummary& s) {
+  std::string out = "rollout,point,x,y,success\n";
+  char line[128];
+  for (std::size_t r = 0; r < s.rollouts.size(); ++r) {
+    const Rollout& ro = s.rollouts[r];
+    for (std::size_t k = 0; k < ro.path.size(); ++k) {
+      std::snprintf(line, sizeof line, "%zu,%zu,%.17g,%.17g,%d\n", r, k, ro.path[k].x, ro.path[k].y,
+                    ro.success ? 1 : 0);
+      out += line;
+    }
+  }
+  return out;
 }
 
 }  // namespace rbfnav

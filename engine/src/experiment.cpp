@@ -110,7 +110,7 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
   write_file_atomic((dir / bin_name).string(), bin);
   nlohmann::ordered_json j;
   j["format"] = "rbfnav-checkpoint";
-  j["version"] = 1;
+  j["version"] = 2;  // 2: the range-sensor map (sensing: changes_at_plan, walls_at_plan)
   j["epochs_done"] = st.epochs_done;
   j["values_file"] = bin_name;
   j["neurons"] = y.size();
@@ -123,21 +123,19 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
     j["planning_memory"] = points_text(memory);
   std::string plan_name;
   if (const auto s = learner.sensing_state()) {
-    // The last graph plan, binary: per node its value and seed (float64),
-    // then its root (int32), little-endian as in memory.
+    // The last graph plan, binary: per node its value (float64),
+    // little-endian as in memory.
     const std::size_t n = s->plan_value.size();
-    std::string plan(n * (2 * sizeof(double) + sizeof(std::int32_t)), '\0');
-    std::memcpy(plan.data(), s->plan_value.data(), n * sizeof(double));
-    std::memcpy(plan.data() + n * sizeof(double), s->plan_seed.data(), n * sizeof(double));
-    std::memcpy(plan.data() + 2 * n * sizeof(double), s->plan_root.data(), n * sizeof(std::int32_t));
+    std::string plan(n * sizeof(double), '\0');
+    if (n > 0) std::memcpy(plan.data(), s->plan_value.data(), n * sizeof(double));
     plan_name = "checkpoint-" + std::to_string(st.epochs_done) + "-plan.bin";
     write_file_atomic((dir / plan_name).string(), plan);
     j["sensing"] = {{"memory", points_text(s->memory)},
                     {"steps_since_plan", s->steps_since_plan},
-                    {"sensed_at_plan", s->sensed_at_plan},
+                    {"changes_at_plan", s->changes_at_plan},
+                    {"walls_at_plan", s->walls_at_plan},
                     {"plan_file", plan_name},
-                    {"plan_nodes", n},
-                    {"plan_walls", s->plan_walls}};
+                    {"plan_nodes", n}};
   }
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
@@ -232,8 +230,11 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
   RunState st;
   try {
     const nlohmann::json j = nlohmann::json::parse(read_file(json_path));
-    if (j.value("format", "") != "rbfnav-checkpoint" || j.value("version", 0) != 1)
-      throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 1)");
+    if (j.value("format", "") != "rbfnav-checkpoint")
+      throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 2)");
+    if (j.value("version", 0) != 2)
+      throw InputError(json_path, 0, "a checkpoint of version " + j.value("version", nlohmann::json(0)).dump() +
+                                         ", written by an older rbfnav: this one resumes version 2 only");
     st.epochs_done = j.at("epochs_done").get<int>();
     st.metrics_rows = j.at("metrics_rows").get<std::string>();
     st.timing_rows = j.at("timing_rows").get<std::string>();
@@ -264,21 +265,16 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
       SensingState state;
       state.memory = parse_points_text(s.at("memory").get<std::string>());
       state.steps_since_plan = s.at("steps_since_plan").get<long>();
-      state.sensed_at_plan = s.at("sensed_at_plan").get<std::size_t>();
+      state.changes_at_plan = s.at("changes_at_plan").get<std::size_t>();
+      state.walls_at_plan = s.at("walls_at_plan").get<std::size_t>();
       const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
       const std::string plan = read_file(plan_path);
       const std::size_t nodes = s.at("plan_nodes").get<std::size_t>();
-      state.plan_walls = s.at("plan_walls").get<std::size_t>();
-      constexpr std::size_t kNodeBytes = 2 * sizeof(double) + sizeof(std::int32_t);
-      if (plan.size() % kNodeBytes != 0 || plan.size() / kNodeBytes != nodes)
+      if (plan.size() % sizeof(double) != 0 || plan.size() / sizeof(double) != nodes)
         throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
                                            std::to_string(nodes) + " nodes' graph plan the checkpoint names");
       state.plan_value.resize(nodes);
-      state.plan_seed.resize(nodes);
-      state.plan_root.resize(nodes);
-      std::memcpy(state.plan_value.data(), plan.data(), nodes * sizeof(double));
-      std::memcpy(state.plan_seed.data(), plan.data() + nodes * sizeof(double), nodes * sizeof(double));
-      std::memcpy(state.plan_root.data(), plan.data() + 2 * nodes * sizeof(double), nodes * sizeof(std::int32_t));
+      if (nodes > 0) std::memcpy(state.plan_value.data(), plan.data(), nodes * sizeof(double));
       try {
         learner.restore_sensing_state(state);
       } catch (const std::invalid_argument& e) {

@@ -1,6 +1,7 @@
 #include "rbfnav/geometry.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace rbfnav {
 
@@ -41,6 +42,14 @@ double segment_segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   if (segments_intersect(a, b, c, d)) return 0.0;
   return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
                    point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+}
+
+double segment_box_distance(Vec2 a, Vec2 b, const Box& box) {
+  if (box.contains(a) || box.contains(b)) return 0.0;
+  const Vec2 c[4] = {box.lo, {box.hi.x, box.lo.y}, box.hi, {box.lo.x, box.hi.y}};
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) d = std::min(d, segment_segment_distance(a, b, c[i], c[(i + 1) % 4]));
+  return d;
 }
 
 }  // namespace rbfnav

@@ -234,6 +234,94 @@ bool GridWorld::segment_clear(Vec2 a, Vec2 b) const {
   return true;
 }
 
+double GridWorld::ray_length(Vec2 from, Vec2 dir, double max) const {
+  if (!(max > 0.0) || blocked(from)) return 0.0;
+  // Cell coordinates; t runs in cells along the ray (dir is a unit vector).
+  const double ax = (from.x - origin_.x) / cell_, ay = (from.y - origin_.y) / cell_;
+  const double tmax = max / cell_;
+  constexpr double kFlat = 1e-12;  // a direction component this small is 0
+  const double dx = std::abs(dir.x) < kFlat ? 0.0 : dir.x, dy = std::abs(dir.y) < kFlat ? 0.0 : dir.y;
+  // The parameter where the ray enters cell (i, j)'s closed square, widened
+  // by the touch tolerance as every other query has it (the slab method).
+  auto entry = [&](int i, int j) {
+    double t0 = 0.0, t1 = tmax;
+    auto slab = [&](double a, double d, int k) {
+      const double lo = k - kTouch, hi = k + 1 + kTouch;
+      if (d == 0.0) {
+        if (a < lo || a > hi) t1 = -1.0;
+        return;
+      }
+      double s0 = (lo - a) / d, s1 = (hi - a) / d;
+      if (s0 > s1) std::swap(s0, s1);
+      t0 = std::max(t0, s0);
+      t1 = std::min(t1, s1);
+    };
+    slab(ax, dx, i);
+    slab(ay, dy, j);
+    return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+  };
+  const double bx = ax + tmax * dx;
+  // The columns the ray touches, in its order; within a column, the rows.
+  const int step_i = dx < 0 ? -1 : 1;
+  const int first_i = dx < 0 ? static_cast<int>(std::floor(ax + kTouch)) : static_cast<int>(std::ceil(ax - kTouch)) - 1;
+  const int last_i = dx < 0 ? static_cast<int>(std::ceil(bx - kTouch)) - 1 : static_cast<int>(std::floor(bx + kTouch));
+  double best = std::numeric_limits<double>::infinity();
+  auto try_cell = [&](int i, int j) {  // false if the ray only grazes the row range's rounding
+    const double e = entry(i, j);
+    best = std::min(best, e);
+    return e != std::numeric_limits<double>::infinity();
+  };
+  for (int i = first_i; dx < 0 ? i >= last_i : i <= last_i; i += step_i) {
+    // Where the ray is within the column (widened), as parameters.
+    double c0 = 0.0, c1 = tmax;
+    if (dx != 0.0) {
+      double s0 = (i - kTouch - ax) / dx, s1 = (i + 1 + kTouch - ax) / dx;
+      if (s0 > s1) std::swap(s0, s1);
+      c0 = std::max(c0, s0);
+      c1 = std::min(c1, s1);
+    }
+    if (c0 > best) break;  // every later cell is entered later
+    if (c0 > c1) continue;
+    const double y0 = ay + c0 * dy, y1 = ay + c1 * dy;
+    const int j_lo = static_cast<int>(std::ceil(std::min(y0, y1) - kTouch)) - 1;
+    const int j_hi = static_cast<int>(std::floor(std::max(y0, y1) + kTouch));
+    if (dy >= 0) {
+      for (int j = j_lo; j <= j_hi; ++j)
+        if (cell_blocked(i, j) && try_cell(i, j)) break;  // the column's later rows are entered later
+    } else {
+      for (int j = j_hi; j >= j_lo; --j)
+        if (cell_blocked(i, j) && try_cell(i, j)) break;
+    }
+  }
+  if (best == std::numeric_limits<double>::infinity()) return max;
+  // Just short of the touch, so that segment_free holds up to it.
+  return std::clamp(best * cell_ - 1e-9 * max, 0.0, max);
+}
+
+double GridWorld::segment_clearance(Vec2 a, Vec2 b, double below) const {
+  if (!segment_free(a, b)) return 0.0;
+  // The bounds: inside a box the distance to its sides is concave, so its
+  // minimum along the segment is at an end.
+  const Box box = bounds();
+  auto to_bounds = [&](Vec2 p) { return std::min({p.x - box.lo.x, box.hi.x - p.x, p.y - box.lo.y, box.hi.y - p.y}); };
+  double best = std::min({below, to_bounds(a), to_bounds(b), clearance(a), clearance(b)});
+  // Every blocked square nearer than best lies within best of the segment:
+  // in its bounding box widened by best.
+  const double lo_x = std::min(a.x, b.x) - best, hi_x = std::max(a.x, b.x) + best;
+  const double lo_y = std::min(a.y, b.y) - best, hi_y = std::max(a.y, b.y) + best;
+  const int i0 = std::max(0, static_cast<int>(std::floor((lo_x - origin_.x) / cell_)));
+  const int i1 = std::min(width_ - 1, static_cast<int>(std::floor((hi_x - origin_.x) / cell_)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - origin_.y) / cell_)));
+  const int j1 = std::min(height_ - 1, static_cast<int>(std::floor((hi_y - origin_.y) / cell_)));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      if (!cell_blocked(i, j)) continue;
+      const Box c{{origin_.x + i * cell_, origin_.y + j * cell_}, {origin_.x + (i + 1) * cell_, origin_.y + (j + 1) * cell_}};
+      best = std::min(best, segment_box_distance(a, b, c));
+    }
+  return best;
+}
+
 GridWorld::Located GridWorld::locate(Vec2 p) const {
   const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
   return {u, v, std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1),

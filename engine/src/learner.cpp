@@ -81,12 +81,12 @@ namespace {
 // One episode's state machine: simulation steps, reflexes, learning steps.
 class Episode {
  public:
-  Episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& o, bool learn, Rng& rng,
+  Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
           Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
-        world_(*map.world),
-        target_(map.target),
+        sensor_(sensor),
+        target_(target),
         o_(o),
         learn_(learn),
         rng_(rng),
@@ -102,8 +102,6 @@ class Episode {
     pos_ = start;
     stats_.start = start;
     stats_.straight_line = distance(start, target_);
-    track_clearance_ = !learn_;
-    stats_.min_clearance = track_clearance_ ? world_.clearance(start) : 0.0;
     anchor_ = start;
     record();
     if (distance(pos_, target_) <= o_.robot.target_radius) {
@@ -115,11 +113,12 @@ class Episode {
     while (stats_.simulation_steps < limits.max_simulation_steps &&
            stats_.path_length < limits.max_path_length) {
       ++stats_.simulation_steps;
-      // Obstacle reflex, checked every simulation step: stop, turn 135
-      // degrees left or right at random, then go straight. (Skipped where
-      // the clearance bound proves the way ahead free: same outcome.)
+      // Obstacle reflex, checked every simulation step: the ray ahead stops
+      // short of robot.sensor_range -> stop, turn 135 degrees left or right
+      // at random, then go straight. (Skipped where the proximity bound
+      // proves the way ahead free: the same reading.)
       if (clearance_at_least(r.sensor_range) < r.sensor_range + kMargin &&
-          !world_.segment_free(pos_, pos_ + r.sensor_range * dir_)) {
+          !sensor_.reaches(pos_, pos_ + r.sensor_range * dir_)) {
         set_heading(heading_ + (rng_.coin() ? turn_ : -turn_));
         straight_left_ = r.reflex_straight_steps;
         ++stats_.reflexes;
@@ -130,9 +129,6 @@ class Episode {
       pos_ = pos_ + r.speed * dir_;
       free_lb_ -= r.speed;
       stats_.path_length += r.speed;
-      // (free_lb_ >= the running minimum: this point cannot lower it.)
-      if (track_clearance_ && free_lb_ < stats_.min_clearance)
-        stats_.min_clearance = std::min(stats_.min_clearance, world_.clearance(pos_));
       if (distance(pos_, target_) <= r.target_radius) {
         stats_.reached = true;
         if (previous_) td_update(o_.learner.reward_target, net_.value(pos_, ws_));
@@ -171,14 +167,14 @@ class Episode {
     dir_ = direction(h);
   }
 
-  // free_lb_ is a lower bound on the clearance at pos_ (a bound or the exact
-  // clearance where it was last computed, minus the distance moved since).
-  // Returns it, recomputed first if it is below `need` (exactly, unless the
-  // world's cheap lower bound already reaches `need`).
+  // free_lb_ is a lower bound on the proximity reading at pos_ (a bound or
+  // the reading where it was last taken, minus the distance moved since).
+  // Returns it, read again first if it is below `need` (exactly, unless the
+  // sensor's cheap lower bound already reaches `need`). need <= sensor.range.
   double clearance_at_least(double need) {
     if (free_lb_ < need + kMargin) {
-      free_lb_ = world_.clearance_lower_bound(pos_);
-      if (free_lb_ < need + kMargin) free_lb_ = world_.clearance(pos_);
+      free_lb_ = sensor_.proximity_lower_bound(pos_);
+      if (free_lb_ < need + kMargin) free_lb_ = sensor_.proximity(pos_, need);
     }
     return free_lb_;
   }
@@ -188,7 +184,7 @@ class Episode {
   void learning_step(bool first) {
     steps_since_learning_ = 0;
     const CandidateChoice choice =
-        search_.choose(net_, world_, pos_, ws_, clearance_at_least(search_.reach()));
+        search_.choose(net_, sensor_, pos_, ws_, clearance_at_least(search_.reach()));
     if (!first) {
       ++stats_.learning_steps;
       if (previous_) {
@@ -231,7 +227,7 @@ class Episode {
   EvalWorkspace own_ws_;  // unless given one (declared first: ws_ may refer to it)
   EvalWorkspace& ws_;
   PrbfNetwork& net_;
-  const World& world_;
+  const RangeSensor& sensor_;
   Vec2 target_;
   const ExperimentOptions& o_;
   bool learn_;
@@ -244,8 +240,7 @@ class Episode {
   Vec2 pos_;
   double heading_ = 0.0;
   Vec2 dir_{1.0, 0.0};     // direction(heading_)
-  double free_lb_ = 0.0;   // lower bound on the clearance at pos_
-  bool track_clearance_ = false;
+  double free_lb_ = 0.0;   // lower bound on the proximity reading at pos_
   Vec2 anchor_;
   std::optional<Previous> previous_;
   int steps_since_learning_ = 0;
@@ -256,25 +251,35 @@ class Episode {
 
 }  // namespace
 
+EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
+                         Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
+                         EvalWorkspace* scratch, MovedNeurons* moved) {
+  return Episode(net, sensor, target, options, learn, rng, trajectory, scratch, moved).run(start, limits);
+}
+
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
                          Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved) {
-  return Episode(net, map, options, learn, rng, trajectory, scratch, moved).run(start, limits);
+  const RangeSensor sensor(map.world, options.sensor);
+  return run_episode(net, sensor, map.target, options, start, learn, limits, rng, trajectory, scratch, moved);
 }
 
 Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
                  std::shared_ptr<const AnyAngleField> field)
-    : map_(std::move(map)),
-      options_(options_for_map(std::move(options), map_)),
-      net_(make_initial_network(std::move(structure), map_, options_)),
+    : drop_(std::move(map)),
+      options_(options_for_map(std::move(options), drop_)),
+      sensor_(drop_.world, options_.sensor),
+      target_(drop_.target),
+      diagonal_(std::hypot(sensor_.bounds().width(), sensor_.bounds().height())),
+      net_(make_initial_network(std::move(structure), drop_, options_)),
       rng_(options_.seed) {
   if (options_.curriculum.enabled) {
-    if (!field) field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(map_));
-    curriculum_ = std::make_unique<StartCurriculum>(map_, options_, std::move(field));
+    if (!field) field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(drop_));
+    curriculum_ = std::make_unique<StartCurriculum>(drop_, options_, std::move(field));
   }
-  if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(map_, options_);
+  if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(sensor_, target_, options_);
   if (options_.learner.graph_planning) {
-    graph_planner_ = std::make_unique<SensedGraphPlanner>(map_, net_.shared_structure(), options_);
+    graph_planner_ = std::make_unique<SensedGraphPlanner>(sensor_, target_, net_.shared_structure(), options_);
     // The planner sets back only the neurons the updates moved where every
     // one of them is within the cutoff of an update's position (as its
     // windows assume): the nearest rule, or supports cut at trace_threshold
@@ -307,15 +312,14 @@ std::optional<CurriculumState> Learner::curriculum_state() const {
 EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const LearnerOptions& l = options_.learner;
   const Vec2 start = curriculum_ ? curriculum_->draw(rng_)
-                                 : map_.world->sample_free(rng_, l.start_clearance, map_.target, l.start_min_distance);
-  const Box b = map_.world->bounds();
-  const EpisodeLimits limits{options_.max_epoch_simulation_steps(std::hypot(b.width(), b.height())),
-                             std::numeric_limits<double>::infinity()};
+                                 : drop_.world->sample_free(rng_, l.start_clearance, target_, l.start_min_distance);
+  const EpisodeLimits limits{options_.max_epoch_simulation_steps(diagonal_), std::numeric_limits<double>::infinity()};
   path_.clear();
   Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
   const std::size_t first = path ? path->size() : 0;
   MovedNeurons* const moved = moved_.tracking() ? &moved_ : nullptr;
-  const EpisodeStats s = run_episode(net_, map_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved);
+  const EpisodeStats s =
+      run_episode(net_, sensor_, target_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved);
   if (curriculum_) curriculum_->record(s);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
@@ -338,15 +342,14 @@ void Learner::restore_planning_memory(std::vector<Vec2> memory) {
 std::optional<SensingState> Learner::sensing_state() const {
   if (!graph_planner_) return std::nullopt;
   const SensedGraphPlanner::Clock c = graph_planner_->clock();
-  SensedGraphPlanner::Plan plan = graph_planner_->last_plan();
-  return SensingState{graph_planner_->memory(), c.steps_since_plan, c.sensed_at_plan,
-                      std::move(plan.value), std::move(plan.root), std::move(plan.seed), plan.walls};
+  return SensingState{graph_planner_->memory(), c.steps_since_plan, c.changes_at_plan, c.walls_at_plan,
+                      graph_planner_->last_plan()};
 }
 
 void Learner::restore_sensing_state(const SensingState& state) {
   if (graph_planner_)
-    graph_planner_->restore(state.memory, {state.steps_since_plan, state.sensed_at_plan},
-                            {state.plan_value, state.plan_root, state.plan_seed, state.plan_walls});
+    graph_planner_->restore(state.memory, {state.steps_since_plan, state.changes_at_plan, state.walls_at_plan},
+                            state.plan_value);
 }
 
 std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,

@@ -13,8 +13,11 @@ ExperimentOptions preset_options(const std::string& name) {
   ExperimentOptions o;  // the struct's defaults are the paper preset
   o.preset = name;
   if (name == "paper") return o;
-  if (name != "default") throw OptionError("preset", "unknown preset '" + name + "' (default or paper)");
-  // The departures that make learning work (README, "The default preset").
+  const std::string rules = name == "default" ? kDefaultPreset : name;
+  if (rules != "model-free" && rules != "mapping")
+    throw OptionError("preset", "unknown preset '" + name + "' (default, paper, model-free or mapping)");
+  // model-free: the departures that make TD learn from the robot's own
+  // transitions (README, "The presets"; docs/learning.md measures each).
   o.network.init = InitRule::Optimistic;
   o.learner.reachable_candidates = true;
   o.learner.update = UpdateRule::Gradient;
@@ -22,16 +25,15 @@ ExperimentOptions preset_options(const std::string& name) {
   o.learner.gamma = 0.99;
   o.learner.lambda = 0.9;
   o.learner.traces = TraceRule::Replacing;
-  // Planning on the sensed free space (docs/learning.md): what closes the
-  // gap on maze-like maps. Its lattice is finer, with narrower widths, so
-  // the network holds a value step across walls 1 unit thick (env3).
+  // A stuck robot escapes after 20 learning steps in place, not 500.
+  o.learner.stuck_check_interval = 20;
+  if (rules == "model-free") return o;
+  // mapping: planning on the occupancy map its sensor builds. Its lattice is
+  // finer, with narrower widths, so the network holds a value step across
+  // walls 1 unit thick (env3).
   o.learner.graph_planning = true;
   o.network.lattice_spacing = 0.5;
   o.network.sigma_negative = 0.25;
-  // A stuck robot (at a ridge of values leaking through a thin wall, say)
-  // escapes after 20 learning steps in place, not 500 (docs/learning.md:
-  // Berlin_0_256 0.89 -> 1.00, lak303d 0.93 -> 0.99 success).
-  o.learner.stuck_check_interval = 20;
   return o;
 }
 
@@ -81,22 +83,34 @@ void validate(const ExperimentOptions& o) {
   check(n.truncation_tolerance > 0 && n.truncation_tolerance < 1, "network.truncation_tolerance",
         "must be in (0, 1), got " + format_double(n.truncation_tolerance));
   check(n.init_sigma_scale > 0, "network.init_sigma_scale", "must be > 0, got " + format_double(n.init_sigma_scale));
+  const SensorOptions& sn = o.sensor;
+  check(std::isfinite(sn.range) && sn.range > 0, "sensor.range", "must be > 0 (map units), got " + format_double(sn.range));
+  check(sn.beams >= 1 && sn.beams <= 100000, "sensor.beams", "must be in [1, 100000], got " + std::to_string(sn.beams));
   check(r.speed > 0, "robot.speed", "must be > 0, got " + format_double(r.speed));
   check(r.steps_per_learning_step >= 1, "robot.steps_per_learning_step",
         "must be >= 1, got " + std::to_string(r.steps_per_learning_step));
   check(r.sensor_range >= r.speed, "robot.sensor_range",
         "must be >= robot.speed (" + format_double(r.speed) + "), got " + format_double(r.sensor_range));
+  check(r.sensor_range <= sn.range, "robot.sensor_range",
+        "must be <= sensor.range (" + format_double(sn.range) + "): the reflex reads the range sensor, got " +
+            format_double(r.sensor_range));
   check(r.reflex_turn_degrees > 0 && r.reflex_turn_degrees <= 180, "robot.reflex_turn_degrees",
         "must be in (0, 180], got " + format_double(r.reflex_turn_degrees));
   check(r.reflex_straight_steps >= 1, "robot.reflex_straight_steps",
         "must be >= 1, got " + std::to_string(r.reflex_straight_steps));
   check(r.reward_radius >= 0, "robot.reward_radius", "must be >= 0, got " + format_double(r.reward_radius));
+  check(r.reward_radius <= sn.range, "robot.reward_radius",
+        "must be <= sensor.range (" + format_double(sn.range) + "): r_n comes from the range sensor, got " +
+            format_double(r.reward_radius));
   check(r.target_radius > 0, "robot.target_radius", "must be > 0, got " + format_double(r.target_radius));
   check(l.candidates >= 1, "learner.candidates", "must be >= 1, got " + std::to_string(l.candidates));
   check(l.eta > 0 && l.eta <= 1, "learner.eta", "must be in (0, 1], got " + format_double(l.eta));
   check(l.gamma >= 0 && l.gamma < 1, "learner.gamma", "must be in [0, 1), got " + format_double(l.gamma));
   check(!l.reflex_free_candidates || l.reachable_candidates, "learner.reflex_free_candidates",
         "needs learner.reachable_candidates=true (it extends that test)");
+  check(!l.reachable_candidates || o.candidate_reach() <= sn.range, "learner.reachable_candidates",
+        "tests rays of " + format_double(o.candidate_reach()) + " map units to the candidates, beyond sensor.range (" +
+            format_double(sn.range) + ")");
   check(l.lambda >= 0 && l.lambda <= 1, "learner.lambda", "must be in [0, 1], got " + format_double(l.lambda));
   check(l.trace_threshold >= 0 && l.trace_threshold < 1, "learner.trace_threshold",
         "must be in [0, 1), got " + format_double(l.trace_threshold));
@@ -124,8 +138,6 @@ void validate(const ExperimentOptions& o) {
   check(l.planning_step > 0 && l.planning_step <= 1, "learner.planning_step",
         "must be in (0, 1], got " + format_double(l.planning_step));
   check(std::isfinite(l.horizon) && l.horizon >= 0, "learner.horizon", "must be >= 0, got " + format_double(l.horizon));
-  check(std::isfinite(l.sensing_radius) && l.sensing_radius > 0, "learner.sensing_radius",
-        "must be > 0 (map units), got " + format_double(l.sensing_radius));
   check(std::isfinite(l.replan_steps_per_node) && l.replan_steps_per_node >= 0, "learner.replan_steps_per_node",
         "must be >= 0, got " + format_double(l.replan_steps_per_node));
   const CurriculumOptions& c = o.curriculum;

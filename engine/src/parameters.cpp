@@ -142,17 +142,25 @@ const std::vector<Entry>& entries() {
             RBFNAV_FIELD(network.init_sigma_scale)),
       entry("network.index", "spatial index: lattice (index arithmetic) or kdtree (nanoflann)", "",
             RBFNAV_FIELD(network.index)),
+      entry("sensor.range", "how far a ray of the robot's range sensor reaches (map units): every sense reads it", "",
+            RBFNAV_FIELD(sensor.range)),
+      entry("sensor.beams", "rays of one scan of the range sensor, evenly over the circle (graph planning maps from them)",
+            "", RBFNAV_FIELD(sensor.beams)),
+      entry("sensor.line_of_sight",
+            "true: rays stop at the first obstacle; false, a control only: scans see through obstacles (not a learning "
+            "result)",
+            "", RBFNAV_FIELD(sensor.line_of_sight)),
       entry("robot.speed", "distance per simulation step (map units)", "",
             RBFNAV_FIELD(robot.speed)),
       entry("robot.steps_per_learning_step", "simulation steps per learning step", "10",
             RBFNAV_FIELD(robot.steps_per_learning_step)),
-      entry("robot.sensor_range", "look-ahead of the obstacle sensors (map units, >= speed)", "",
+      entry("robot.sensor_range", "reflex: length of the range sensor's ray ahead (map units, >= speed)", "",
             RBFNAV_FIELD(robot.sensor_range)),
       entry("robot.reflex_turn_degrees", "reflex turn, left or right at random", "135",
             RBFNAV_FIELD(robot.reflex_turn_degrees)),
       entry("robot.reflex_straight_steps", "straight simulation steps after a reflex turn", "",
             RBFNAV_FIELD(robot.reflex_straight_steps)),
-      entry("robot.reward_radius", "obstacle closer than this gives r_n (map units)", "",
+      entry("robot.reward_radius", "the range sensor's nearest obstacle closer than this gives r_n (map units)", "",
             RBFNAV_FIELD(robot.reward_radius)),
       entry("robot.target_radius", "target reached within this distance (map units)", "",
             RBFNAV_FIELD(robot.target_radius)),
@@ -200,12 +208,11 @@ const std::vector<Entry>& entries() {
             RBFNAV_FIELD(learner.planning_step)),
       entry("learner.horizon", "if > 0, gamma = 1 - R / (horizon * the map's diagonal), set per map (0: learner.gamma)",
             "none", RBFNAV_FIELD(learner.horizon)),
-      entry("learner.graph_planning", "after each epoch, set the values from the Bellman equation on the sensed free space",
+      entry("learner.graph_planning",
+            "after each epoch, set the values from the Bellman equation on the occupancy map the range sensor built",
             "none", RBFNAV_FIELD(learner.graph_planning)),
-      entry("learner.sensing_radius", "range of the sensor graph planning builds its graph from (map units)", "none",
-            RBFNAV_FIELD(learner.sensing_radius)),
       entry("learner.replan_steps_per_node",
-            "graph planning plans again after this many learning steps per node of its graph, if it sensed anything new "
+            "graph planning plans again after this many learning steps per node of its graph, if its map changed "
             "(0: every epoch)",
             "none", RBFNAV_FIELD(learner.replan_steps_per_node)),
       entry("eval.starts", "seeded random starts of `rbfnav eval`", "", RBFNAV_FIELD(eval.starts)),
@@ -225,7 +232,9 @@ const std::vector<Entry>& entries() {
             RBFNAV_FIELD(potential.repulsive_gain)),
       entry("potential.influence_distance", "potential field baseline: d0, range of the push (map units)", "",
             RBFNAV_FIELD(potential.influence_distance)),
-      entry("curriculum.enabled", "reverse curriculum: epochs start near the target first, farther out as they succeed",
+      entry("curriculum.enabled",
+            "reverse curriculum (GROUND TRUTH: starts placed and epochs judged by the map's shortest paths): epochs "
+            "start near the target first, farther out as they succeed",
             "none", RBFNAV_FIELD(curriculum.enabled)),
       entry("curriculum.initial_radius", "the curriculum's first start radius (map units of shortest path)", "",
             RBFNAV_FIELD(curriculum.initial_radius)),
@@ -280,14 +289,15 @@ std::map<std::string, std::string> parameter_values(const ExperimentOptions& opt
 }
 
 std::string parameter_table_markdown() {
-  const ExperimentOptions def = preset_options("default");
   const ExperimentOptions paper = preset_options("paper");
+  const ExperimentOptions model_free = preset_options("model-free");
+  const ExperimentOptions mapping = preset_options("mapping");
   std::ostringstream out;
-  out << "| key | meaning | default | `paper` preset | paper's value |\n"
-      << "|---|---|---|---|---|\n";
+  out << "| key | meaning | `paper` | `model-free` | `mapping` | paper's value |\n"
+      << "|---|---|---|---|---|---|\n";
   for (const Entry& e : entries())
-    out << "| `" << e.info.key << "` | " << e.info.meaning << " | " << e.get(def) << " | "
-        << e.get(paper) << " | " << (e.info.paper.empty() ? "not given" : e.info.paper) << " |\n";
+    out << "| `" << e.info.key << "` | " << e.info.meaning << " | " << e.get(paper) << " | " << e.get(model_free)
+        << " | " << e.get(mapping) << " | " << (e.info.paper.empty() ? "not given" : e.info.paper) << " |\n";
   return out.str();
 }
 

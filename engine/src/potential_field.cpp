@@ -33,7 +33,6 @@ EpisodeStats potential_field_rollout(const MapSpec& map, const ExperimentOptions
   EpisodeStats s;
   s.start = start;
   s.straight_line = distance(start, map.target);
-  s.min_clearance = w.clearance(start);
   Vec2 pos = start;
   double heading = 0.0;
   int straight_left = 0;
@@ -61,8 +60,7 @@ EpisodeStats potential_field_rollout(const MapSpec& map, const ExperimentOptions
     }
     pos = pos + r.speed * dir;
     s.path_length += r.speed;
-    if (w.clearance_lower_bound(pos) < s.min_clearance) s.min_clearance = std::min(s.min_clearance, w.clearance(pos));
-    if (s.simulation_steps % r.steps_per_learning_step == 0) record();
+    record();  // the heading may change at every step: every point, so the polyline is the path
     s.reached = distance(pos, map.target) <= r.target_radius;
   }
   record();

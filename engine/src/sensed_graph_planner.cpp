@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -16,18 +15,20 @@ namespace rbfnav {
 namespace {
 
 // Directions 0-7: the 8 around, counter-clockwise; 8-15: the knight's
-// moves, counter-clockwise. The opposite of k is kOpposite[k].
+// moves, counter-clockwise.
 constexpr int kDi[16] = {1, 1, 0, -1, -1, -1, 0, 1, 2, 1, -1, -2, -2, -1, 1, 2};
 constexpr int kDj[16] = {0, 1, 1, 1, 0, -1, -1, -1, 1, 2, 2, 1, -1, -2, -2, -1};
-constexpr int kOpposite[16] = {4, 5, 6, 7, 0, 1, 2, 3, 12, 13, 14, 15, 8, 9, 10, 11};
+
+int sign(int v) { return (v > 0) - (v < 0); }
 
 }  // namespace
 
-SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const NetworkStructure> structure,
+SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
+                                       std::shared_ptr<const NetworkStructure> structure,
                                        const ExperimentOptions& options)
-    : map_(map),
+    : sensor_(sensor),
+      target_(target),
       structure_(std::move(structure)),
-      sensing_radius_(options.learner.sensing_radius),
       gamma_(options.learner.gamma),
       step_(options.search_radius()),
       reward_obstacle_(options.learner.reward_obstacle),
@@ -37,16 +38,16 @@ SensedGraphPlanner::SensedGraphPlanner(const MapSpec& map, std::shared_ptr<const
       replan_steps_per_node_(options.learner.replan_steps_per_node),
       full_writes_(options.learner.planning_sweeps > 0) {
   const double h = structure_->layout().lattice().spacing;
-  // An edge joins two nodes' positions, each within h / sqrt(2) of its cell's
-  // centre, the centres at most sqrt(5) h apart.
-  line_reach_ = std::max((std::sqrt(5.0) + std::sqrt(2.0)) * h, target_reach_) * (1.0 + 1e-9);
   const auto nx = static_cast<std::int64_t>(structure_->layout().lattice().nx);
   for (int k = 0; k < 16; ++k) {
     edge_factor_[k] = std::pow(gamma_, h * std::hypot(kDi[k], kDj[k]) / step_);
     slot_step_[k] = kDj[k] * nx + kDi[k];
   }
   const std::size_t slots = structure_->layout().lattice_size();
-  g_ = Graph(slots);
+  state_.assign(slots, kUnknown);
+  scanned_.assign(slots, 0);
+  near_hit_.assign(slots, 0);
+  node_of_.assign(slots, kNone);
   heap_ = std::make_unique<detail::IndexedMaxHeap>();
 }
 
@@ -59,10 +60,6 @@ std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   return static_cast<std::int64_t>(v) * l.nx + static_cast<std::int64_t>(u);
 }
 
-inline std::int32_t SensedGraphPlanner::node_across(std::uint32_t slot, int k) const {
-  return g_.node_of[static_cast<std::size_t>(static_cast<std::int64_t>(slot) + slot_step_[k])];
-}
-
 inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const {
   const Lattice& l = structure_->layout().lattice();
   i += kDi[k];
@@ -71,160 +68,161 @@ inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const 
   return static_cast<std::int64_t>(j) * l.nx + i;
 }
 
+inline bool SensedGraphPlanner::is_free(int i, int j) const {
+  const Lattice& l = structure_->layout().lattice();
+  if (i < 0 || j < 0 || i >= static_cast<int>(l.nx) || j >= static_cast<int>(l.ny)) return false;
+  return state_[static_cast<std::size_t>(j) * l.nx + static_cast<std::size_t>(i)] == kFree;
+}
+
 std::int32_t SensedGraphPlanner::neuron_of(std::uint32_t slot) const {
   const std::uint32_t* rank = structure_->layout().slot_rank();
   if (!rank) return static_cast<std::int32_t>(slot);
   return rank[slot + 1] > rank[slot] ? static_cast<std::int32_t>(rank[slot]) : kNone;
 }
 
-void SensedGraphPlanner::add_node(std::uint32_t slot, Vec2 p) {
-  const World& world = *map_.world;
-  const auto id = static_cast<std::int32_t>(g_.node_pos.size());
-  g_.state[slot] = kNode;
-  g_.node_of[slot] = id;
-  g_.node_pos.push_back(p);
-  g_.node_slot.push_back(slot);
-  // Within its clearance every straight line from p is free: no segment
-  // test there (kFreeSlack keeps rounding out of that). The exact
-  // clearance only where it can matter: a lower bound past every line this
-  // tests (line_reach_) and the reward radius gives the same reward and the
-  // same answers.
-  const double bound = world.clearance_lower_bound(p);
-  const double clearance = bound - kFreeSlack > line_reach_ && bound >= reward_radius_ ? bound : world.clearance(p);
-  const double free_radius = clearance - kFreeSlack;
-  auto line_free = [&](Vec2 q) { return distance(p, q) < free_radius || world.segment_free(p, q); };
-  g_.node_reward.push_back(clearance < reward_radius_ ? static_cast<float>(reward_obstacle_) : 0.0f);
-  g_.node_sees_target.push_back(distance(p, map_.target) <= target_reach_ && line_free(map_.target));
-  g_.node_edges.push_back(0);
-  g_.node_frontier.push_back(0);
+template <class F>
+void SensedGraphPlanner::cells_on_segment(Vec2 a, Vec2 b, F&& f) const {
+  // Amanatides and Woo's walk over the cells, in cell coordinates (cell i
+  // spans [i - 1/2, i + 1/2] around its centre).
   const Lattice& l = structure_->layout().lattice();
-  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
-  for (int k = 0; k < 8; ++k) {
-    const std::int64_t s = neighbour_of(i, j, k);
-    if (s >= 0 && g_.state[static_cast<std::size_t>(s)] == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
-      g_.node_frontier.back() |= static_cast<std::uint8_t>(1u << k);
-  }
-  if (g_.node_frontier.back() != 0 || g_.node_sees_target.back())
-    g_.seed_nodes.push_back(static_cast<std::uint32_t>(id));  // it may offer something on its own
-  mark_known(i, j);
-  // Past line_reach_ of clearance every edge is free: no need to read the
-  // other node's position (a cache miss at 10^7 slots).
-  const bool all_free = free_radius > line_reach_;
-  for (int k = 0; k < 16; ++k) {
-    const std::int64_t s = neighbour_of(i, j, k);
-    if (s < 0) continue;
-    const std::int32_t other = g_.node_of[static_cast<std::size_t>(s)];
-    if (other == kNone || !(all_free || line_free(g_.node_pos[static_cast<std::size_t>(other)]))) continue;
-    g_.node_edges[static_cast<std::size_t>(id)] |= static_cast<std::uint16_t>(1u << k);
-    g_.node_edges[static_cast<std::size_t>(other)] |= static_cast<std::uint16_t>(1u << kOpposite[k]);
-  }
-}
-
-void SensedGraphPlanner::mark_known(int i, int j) {
-  for (int k = 0; k < 8; ++k) {  // the node in direction k sees this slot in direction opposite k
-    const std::int64_t s = neighbour_of(i, j, k);
-    if (s < 0) continue;
-    const std::int32_t other = g_.node_of[static_cast<std::size_t>(s)];
-    if (other != kNone) g_.node_frontier[static_cast<std::size_t>(other)] &= static_cast<std::uint8_t>(~(1u << kOpposite[k]));
-  }
-}
-
-void SensedGraphPlanner::sense_from(Vec2 x, std::uint32_t slot) {
-  const World& world = *map_.world;
-  const NeuronLayout& layout = structure_->layout();
-  const Lattice& l = layout.lattice();
-  // The robot stood here, so the cell is free even if its centre touches
-  // an obstacle (a wall sensed before becomes a node).
-  if (g_.state[slot] != kNode) add_node(slot, x);
-  const int r = static_cast<int>(std::ceil(sensing_radius_ / l.spacing));
-  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
-  // Inside x's clearance a centre is free and in sight: no tests there
-  // (the clearance is found at the first unknown centre in reach).
-  double free_radius = 0.0;
-  bool have_clearance = false;
-  const int nx = static_cast<int>(l.nx);
-  for (int jj = std::max(0, j - r); jj <= std::min(static_cast<int>(l.ny) - 1, j + r); ++jj) {
-    // The row's unknown slots (most of a window is known once the robot
-    // has been near: memchr skips those).
-    const std::uint8_t* row = g_.state.data() + static_cast<std::size_t>(jj) * l.nx;
-    const int last = std::min(nx - 1, i + r);
-    for (int ii = std::max(0, i - r); ii <= last; ++ii) {
-      const void* u = std::memchr(row + ii, kUnknown, static_cast<std::size_t>(last + 1 - ii));
-      if (u == nullptr) break;
-      ii = static_cast<int>(static_cast<const std::uint8_t*>(u) - row);
-      const std::size_t s = static_cast<std::size_t>(jj) * l.nx + static_cast<std::size_t>(ii);
-      const Vec2 c{l.origin.x + ii * l.spacing, l.origin.y + jj * l.spacing};
-      const double d = distance(c, x);
-      if (d > sensing_radius_) continue;
-      if (!have_clearance) {
-        free_radius = world.clearance(x) - kFreeSlack;
-        have_clearance = true;
-      }
-      if (d < free_radius) {
-        add_node(static_cast<std::uint32_t>(s), c);
-      } else if (world.blocked(c)) {
-        g_.state[s] = kWall;
-        g_.walls.push_back(static_cast<std::uint32_t>(s));
-        g_.unwritten.push_back(static_cast<std::uint32_t>(s));
-        mark_known(ii, jj);
-      } else if (world.segment_free(x, c)) {
-        add_node(static_cast<std::uint32_t>(s), c);
-      }
+  const double u0 = (a.x - l.origin.x) / l.spacing + 0.5, v0 = (a.y - l.origin.y) / l.spacing + 0.5;
+  const double u1 = (b.x - l.origin.x) / l.spacing + 0.5, v1 = (b.y - l.origin.y) / l.spacing + 0.5;
+  int i = static_cast<int>(std::floor(u0)), j = static_cast<int>(std::floor(v0));
+  const int i_end = static_cast<int>(std::floor(u1)), j_end = static_cast<int>(std::floor(v1));
+  const double du = u1 - u0, dv = v1 - v0;
+  const int si = du > 0 ? 1 : -1, sj = dv > 0 ? 1 : -1;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double step_u = du != 0.0 ? 1.0 / std::abs(du) : kInf, step_v = dv != 0.0 ? 1.0 / std::abs(dv) : kInf;
+  double next_u = du > 0 ? (i + 1 - u0) * step_u : du < 0 ? (u0 - i) * step_u : kInf;
+  double next_v = dv > 0 ? (j + 1 - v0) * step_v : dv < 0 ? (v0 - j) * step_v : kInf;
+  const int cells = std::abs(i_end - i) + std::abs(j_end - j) + 1;
+  for (int n = 0; n < cells; ++n) {
+    f(i, j);
+    if (next_u < next_v) {
+      i += si;
+      next_u += step_u;
+    } else {
+      j += sj;
+      next_v += step_v;
     }
+  }
+}
+
+void SensedGraphPlanner::mark_free(std::uint32_t s) {
+  if (state_[s] == kFree || state_[s] == kWall) return;
+  state_[s] = kFree;
+  node_of_[s] = static_cast<std::int32_t>(node_slot_.size());
+  node_slot_.push_back(s);
+  ++free_;
+  ++changes_;
+}
+
+void SensedGraphPlanner::mark_wall(std::uint32_t s) {
+  if (state_[s] == kWall) return;
+  // A free cell found to hold an obstacle: its node dies (node_of_ keeps
+  // its id: walls beside it take their values from the last plan's until
+  // the next plan, which leaves the dead node out).
+  if (state_[s] == kFree) --free_;
+  state_[s] = kWall;
+  walls_.push_back(s);
+  ++changes_;
+}
+
+void SensedGraphPlanner::mark_hit(Vec2 q) {
+  if (reward_radius_ <= 0.0) return;
+  const Lattice& l = structure_->layout().lattice();
+  const int r = static_cast<int>(std::ceil(reward_radius_ / l.spacing));
+  const int ci = static_cast<int>(std::round((q.x - l.origin.x) / l.spacing));
+  const int cj = static_cast<int>(std::round((q.y - l.origin.y) / l.spacing));
+  for (int j = std::max(0, cj - r); j <= std::min(static_cast<int>(l.ny) - 1, cj + r); ++j)
+    for (int i = std::max(0, ci - r); i <= std::min(static_cast<int>(l.nx) - 1, ci + r); ++i) {
+      const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
+      if (distance(c, q) < reward_radius_) near_hit_[static_cast<std::size_t>(j) * l.nx + static_cast<std::size_t>(i)] = 1;
+    }
+}
+
+void SensedGraphPlanner::scan_from(Vec2 x) {
+  const Lattice& l = structure_->layout().lattice();
+  const auto nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
+  // The robot stands here: its cell is free, unless a wall was found in it.
+  if (const std::int64_t s = slot_of(x); s >= 0) mark_free(static_cast<std::uint32_t>(s));
+  const double range = sensor_.range();
+  if (!sensor_.line_of_sight()) {  // the see-through control: every cell out to the range, as the map has it
+    for (int k = 0; k < sensor_.beams(); ++k) {
+      cells_on_segment(x, x + range * sensor_.beam_direction(k), [&](int i, int j) {
+        if (i < 0 || j < 0 || i >= nx || j >= ny) return;
+        const auto s = static_cast<std::uint32_t>(j * nx + i);
+        const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
+        if (sensor_.see_through_blocked(c)) {
+          mark_wall(s);
+          mark_hit(c);
+        } else {
+          mark_free(s);
+        }
+      });
+    }
+    rays_ += static_cast<std::size_t>(sensor_.beams());
+    return;
+  }
+  sensor_.scan(x, scan_);
+  rays_ += scan_.size();
+  // A ray that stops at q: the obstacle is just past q (a hair along the
+  // ray, so that a stop on a cell's edge marks the cell beyond it).
+  const double hair = 1e-7 * l.spacing;
+  for (int k = 0; k < static_cast<int>(scan_.size()); ++k) {
+    const double length = scan_[static_cast<std::size_t>(k)];
+    const Vec2 d = sensor_.beam_direction(k);
+    const bool hit = length < range;
+    const Vec2 end = x + (hit ? length + hair : length) * d;
+    std::int64_t last = -1;
+    cells_on_segment(x, end, [&](int i, int j) {
+      if (last >= 0) mark_free(static_cast<std::uint32_t>(last));
+      last = i < 0 || j < 0 || i >= nx || j >= ny ? -1 : static_cast<std::int64_t>(j) * nx + i;
+    });
+    if (last >= 0) {
+      if (hit)
+        mark_wall(static_cast<std::uint32_t>(last));
+      else
+        mark_free(static_cast<std::uint32_t>(last));
+    }
+    if (hit) mark_hit(x + length * d);
   }
 }
 
 void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
   for (const Vec2& p : positions) {
     const std::int64_t s = slot_of(p);
-    if (s < 0 || g_.visited[static_cast<std::size_t>(s)] || map_.world->blocked(p)) continue;
-    g_.visited[static_cast<std::size_t>(s)] = 1;
-    g_.memory.push_back(p);
-    sense_from(p, static_cast<std::uint32_t>(s));
+    if (s < 0 || scanned_[static_cast<std::size_t>(s)]) continue;
+    scanned_[static_cast<std::size_t>(s)] = 1;
+    memory_.push_back(p);
+    scan_from(p);
   }
 }
 
-void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock) {
-  restore(memory, clock, Plan{});
-}
-
-void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, Plan plan) {
+void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, std::vector<double> plan) {
   const std::vector<Vec2> from = memory;  // may be memory() itself
-  Graph g(g_.state.size());
-  std::swap(g, g_);
+  std::fill(state_.begin(), state_.end(), kUnknown);
+  std::fill(scanned_.begin(), scanned_.end(), 0);
+  std::fill(near_hit_.begin(), near_hit_.end(), 0);
+  std::fill(node_of_.begin(), node_of_.end(), kNone);
+  node_slot_.clear();
+  walls_.clear();
+  shadows_.clear();
+  memory_.clear();
+  free_ = changes_ = rays_ = 0;
+  value_.clear();
   sense(from);
-  const std::size_t n = plan.value.size();
-  bool fits = plan.root.size() == n && plan.seed.size() == n && n <= nodes() && plan.walls <= walls();
-  // Values and seeds finite or -inf (none); a node valued iff it has a
-  // root; a root offers something on its own; a seed only where the node
-  // can offer one (a frontier or the target in sight, as seed_nodes holds).
-  auto finite_or_none = [](double v) { return std::isfinite(v) || v == kNoValue; };
-  for (std::size_t a = 0; fits && a < n; ++a) {
-    const std::int32_t r = plan.root[a];
-    fits = finite_or_none(plan.value[a]) && finite_or_none(plan.seed[a]) && r >= kNone &&
-           r < static_cast<std::int32_t>(n) && (r == kNone) == (plan.value[a] == kNoValue) &&
-           (r == kNone || plan.seed[static_cast<std::size_t>(r)] != kNoValue) &&
-           (plan.seed[a] == kNoValue ||
-            std::binary_search(g_.seed_nodes.begin(), g_.seed_nodes.end(), static_cast<std::uint32_t>(a)));
-  }
-  if (!fits) {
-    const std::string message = "a graph plan of " + std::to_string(n) + " nodes and " + std::to_string(plan.walls) +
-                                " walls does not fit the " + std::to_string(nodes()) + " nodes and " +
-                                std::to_string(walls()) +
-                                " walls sensed from the memory (or holds a value, root or seed that cannot be)";
-    std::swap(g, g_);  // unchanged
-    throw std::invalid_argument(message);
-  }
-  g_.value = std::move(plan.value);
-  g_.root = std::move(plan.root);
-  g_.seed = std::move(plan.seed);
-  g_.walls_at_plan = plan.walls;
-  g_.unwritten.assign(g_.walls.begin() + static_cast<std::ptrdiff_t>(plan.walls), g_.walls.end());
-  g_.valued = 0;
-  for (std::size_t a = 0; a < n; ++a)
-    g_.valued += g_.value[a] != kNoValue && neuron_of(g_.node_slot[a]) != kNone;
-  // (seed_nodes, from sense(): every node that had a frontier or the target
-  // in sight, a superset of the run's list, which drops what offers nothing.)
+  bool fits = plan.size() <= node_slot_.size() && clock.changes_at_plan <= changes_ &&
+              clock.walls_at_plan <= walls_.size() && clock.steps_since_plan >= 0;
+  for (std::size_t a = 0; fits && a < plan.size(); ++a) fits = std::isfinite(plan[a]) || plan[a] == kNoValue;
+  if (!fits)
+    throw std::invalid_argument("a graph plan of " + std::to_string(plan.size()) + " nodes (clock: " +
+                                std::to_string(clock.changes_at_plan) + " changes, " +
+                                std::to_string(clock.walls_at_plan) + " walls) does not fit the " +
+                                std::to_string(node_slot_.size()) + " nodes, " + std::to_string(changes_) +
+                                " changes and " + std::to_string(walls_.size()) +
+                                " walls mapped from the memory (or holds a value that cannot be)");
+  value_ = std::move(plan);
   clock_ = clock;
 }
 
@@ -232,22 +230,87 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
                                                PrbfNetwork& net, const std::vector<std::uint32_t>* moved) {
   sense(positions);
   clock_.steps_since_plan += learning_steps;
-  const bool news = sensed() > clock_.sensed_at_plan;
+  const bool news = changes_ > clock_.changes_at_plan;
   const bool paid = static_cast<double>(clock_.steps_since_plan) >=
                     replan_steps_per_node_ * static_cast<double>(nodes());
-  // Undo the epoch's online updates of the planned values (a plan writes
-  // only what it changes).
+  // Undo the epoch's online updates of the planned values.
   if (moved && !full_writes_)
-    write_moved(positions, *moved, net);
+    write_moved(*moved, net);
   else
     write_near(positions, net);
+  write_new_walls(net);
   if (!news || !paid) return 0;
-  clock_ = Clock{0, sensed()};
   return plan(net);
 }
 
+void SensedGraphPlanner::derive_graph() {
+  const Lattice& l = structure_->layout().lattice();
+  const std::size_t n = node_slot_.size();
+  // Behind the walls: unknown cells beside a wall and beside no free cell.
+  for (const std::uint32_t s : shadows_)
+    if (state_[s] == kShadow) state_[s] = kUnknown;
+  shadows_.clear();
+  for (const std::uint32_t w : walls_) {
+    const int i = static_cast<int>(w % l.nx), j = static_cast<int>(w / l.nx);
+    for (int k = 0; k < 8; ++k) {
+      const std::int64_t s = neighbour_of(i, j, k);
+      if (s < 0 || state_[static_cast<std::size_t>(s)] != kUnknown) continue;
+      const int si = static_cast<int>(s % l.nx), sj = static_cast<int>(s / l.nx);
+      bool beside_free = false;
+      for (int q = 0; q < 8 && !beside_free; ++q) beside_free = is_free(si + kDi[q], sj + kDj[q]);
+      if (beside_free) continue;
+      state_[static_cast<std::size_t>(s)] = kShadow;
+      shadows_.push_back(static_cast<std::uint32_t>(s));
+    }
+  }
+  edges_.assign(n, 0);
+  frontier_.assign(n, 0);
+  reward_.assign(n, 0.0f);
+  sees_target_.assign(n, 0);
+  const std::int64_t target_slot = slot_of(target_);
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint32_t slot = node_slot_[a];
+    if (state_[slot] != kFree) continue;  // dead: its cell became a wall
+    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+    reward_[a] = near_hit_[slot] ? static_cast<float>(reward_obstacle_) : 0.0f;
+    std::uint16_t edges = 0;
+    std::uint8_t frontier = 0;
+    for (int k = 0; k < 16; ++k) {
+      const std::int64_t s = neighbour_of(i, j, k);
+      if (s < 0) continue;
+      const std::uint8_t st = state_[static_cast<std::size_t>(s)];
+      if (k < 8 && st == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
+        frontier |= static_cast<std::uint8_t>(1u << k);
+      if (st != kFree) continue;
+      // The cells the straight line crosses on the way must be free too.
+      const int di = kDi[k], dj = kDj[k];
+      bool clear = true;
+      if (std::abs(di) == 1 && std::abs(dj) == 1) {
+        clear = is_free(i + di, j) && is_free(i, j + dj);
+      } else if (std::abs(di) == 2) {
+        clear = is_free(i + sign(di), j) && is_free(i + sign(di), j + dj);
+      } else if (std::abs(dj) == 2) {
+        clear = is_free(i, j + sign(dj)) && is_free(i + di, j + sign(dj));
+      }
+      if (clear) edges |= static_cast<std::uint16_t>(1u << k);
+    }
+    edges_[a] = edges;
+    frontier_[a] = frontier;
+    // The target in sight: within reach, and every cell on the way free.
+    const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
+    if (target_slot >= 0 && state_[static_cast<std::size_t>(target_slot)] == kFree &&
+        distance(c, target_) <= target_reach_) {
+      bool clear = true;
+      cells_on_segment(c, target_, [&](int ii, int jj) { clear = clear && is_free(ii, jj); });
+      sees_target_[a] = clear;
+    }
+  }
+}
+
 std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
-  const std::size_t n = g_.node_pos.size();
+  derive_graph();
+  clock_ = Clock{0, changes_, walls_.size()};
+  const std::size_t n = node_slot_.size();
   // No path returns less than circling near obstacles forever, r_n / (1 -
   // gamma): offers are clamped there, so the search ends even where the
   // network's frontier values are lower.
@@ -255,100 +318,27 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // The target's value is the fixed point of the literal bootstrap there,
   // V_T = r_p + gamma V_T: a step into it offers r_p + gamma V_T = V_T, and
   // the target's neuron holds it, so V peaks at the target whatever the
-  // initial values were (the paper's bump puts 10 there, below what a step
-  // into it is worth: a ring of higher values would circle it).
+  // initial values were.
   const double v_target = reward_target_ / (1.0 - gamma_);
   const double target_offer = reward_target_ + gamma_ * v_target;
   net.set_y(structure_->layout().target_index(), v_target);
   constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
-  // What a node offers on its own: the target in sight, or a step onto the
-  // frontier (the unseen cell keeps its network value).
-  auto seed_of = [&](std::size_t a) {
-    double best = g_.node_sees_target[a] ? target_offer : kNoValue;
-    const std::uint32_t slot = g_.node_slot[a];
-    for (std::uint32_t open_dirs = g_.node_frontier[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
+  value_.assign(n, kNoValue);
+  detail::IndexedMaxHeap& heap = *heap_;
+  heap.reset(value_);
+  // What each node offers on its own: the target in sight, or a step onto
+  // the frontier (the unknown cell keeps its network value).
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!sees_target_[a] && frontier_[a] == 0) continue;
+    double best = sees_target_[a] ? target_offer : kNoValue;
+    const std::uint32_t slot = node_slot_[a];
+    for (std::uint32_t open_dirs = frontier_[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
       const int k = std::countr_zero(open_dirs);
       const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + slot_step_[k]);
       best = std::max(best, edge_factor_[k] * net.y(static_cast<std::size_t>(neuron_of(s))));
     }
-    return best == kNoValue ? kNoValue : std::max(floor, g_.node_reward[a] + best);
-  };
-  // Re-planning starts from the last plan (value, root: the seed node its
-  // best path starts from; seed: what each node offered on its own then).
-  // Nodes whose root now offers less lose their values; the others keep
-  // them (their paths are still there: edges and rewards never change, only
-  // new ones come), and the search below raises what the new nodes, the
-  // seeds that grew and the nodes that lost their values can improve. Only
-  // nodes that can offer anything on their own are read (seed_nodes), and
-  // only what changed is written.
-  const std::size_t before = g_.value.size();
-  g_.value.resize(n, kNoValue);
-  g_.root.resize(n, kNone);
-  g_.seed.resize(n, kNoValue);
-  dead_.resize(n, 0);
-  changed_flag_.resize(n, 0);
-  dead_list_.clear();
-  todo_.clear();
-  std::size_t kept = 0;
-  for (const std::uint32_t a : g_.seed_nodes) {
-    const double seed = seed_of(a);
-    if (seed != g_.seed[a]) {
-      if (seed < g_.seed[a]) {
-        dead_[a] = 1;
-        dead_list_.push_back(a);
-      } else if (a < before) {
-        todo_.push_back(a);  // a seed that grew
-      }
-      g_.seed[a] = seed;
-    }
-    // A node that offers nothing now never will again (frontier cells only
-    // become known; sight of the target is fixed).
-    if (seed != kNoValue || g_.node_frontier[a] != 0 || g_.node_sees_target[a]) g_.seed_nodes[kept++] = a;
-  }
-  g_.seed_nodes.resize(kept);
-  lost_.clear();
-  if (!dead_list_.empty()) {
-    for (std::size_t a = 0; a < before; ++a)
-      if (g_.root[a] != kNone && dead_[static_cast<std::size_t>(g_.root[a])]) {
-        mark_changed(a);
-        g_.value[a] = kNoValue;
-        g_.root[a] = kNone;
-        lost_.push_back(static_cast<std::uint32_t>(a));
-      }
-    for (const std::uint32_t a : dead_list_) dead_[a] = 0;
-  }
-  for (std::size_t a = before; a < n; ++a) lost_.push_back(static_cast<std::uint32_t>(a));  // new: no value yet
-  detail::IndexedMaxHeap& heap = *heap_;
-  heap.reset(g_.value);
-  // Nodes without a value (lost, or new; by id): the best of their own
-  // seed and their neighbours' offers.
-  for (const std::uint32_t a : lost_) {
-    double best = g_.seed[a];
-    std::int32_t root = best == kNoValue ? kNone : static_cast<std::int32_t>(a);
-    const std::uint32_t slot = g_.node_slot[a];
-    for (std::uint32_t edges = g_.node_edges[a]; edges != 0; edges &= edges - 1) {
-      const int k = std::countr_zero(edges);
-      const auto b = static_cast<std::size_t>(node_across(slot, k));
-      if (g_.value[b] == kNoValue) continue;
-      const double offer = std::max(floor, g_.node_reward[a] + edge_factor_[k] * g_.value[b]);
-      if (best == kNoValue || offer > best + kTolerance * std::abs(offer)) {
-        best = offer;
-        root = g_.root[b];
-      }
-    }
-    if (best == kNoValue) continue;
-    mark_changed(a);
-    g_.value[a] = best;
-    g_.root[a] = root;
+    value_[a] = std::max(floor, reward_[a] + best);
     heap.add_unordered(static_cast<std::int32_t>(a));
-  }
-  for (const std::uint32_t a : todo_) {  // grown seeds
-    if (g_.seed[a] > g_.value[a] + kTolerance * std::abs(g_.seed[a])) {
-      mark_changed(a);
-      g_.value[a] = g_.seed[a];
-      g_.root[a] = static_cast<std::int32_t>(a);
-      heap.add_unordered(static_cast<std::int32_t>(a));  // (or takes its new value)
-    }
   }
   heap.heapify();
   // Label-correcting best-first search: a node may improve after it was
@@ -356,17 +346,14 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // node goes back into the heap.
   while (!heap.empty()) {
     const std::int32_t b = heap.pop();
-    const double v = g_.value[static_cast<std::size_t>(b)];
-    const std::int32_t root = g_.root[static_cast<std::size_t>(b)];
-    const std::uint32_t slot = g_.node_slot[static_cast<std::size_t>(b)];
-    for (std::uint32_t edges = g_.node_edges[static_cast<std::size_t>(b)]; edges != 0; edges &= edges - 1) {
+    const double v = value_[static_cast<std::size_t>(b)];
+    const std::uint32_t slot = node_slot_[static_cast<std::size_t>(b)];
+    for (std::uint32_t edges = edges_[static_cast<std::size_t>(b)]; edges != 0; edges &= edges - 1) {
       const int k = std::countr_zero(edges);
-      const std::int32_t a = node_across(slot, k);
-      const double offer = std::max(floor, g_.node_reward[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
-      if (offer > g_.value[static_cast<std::size_t>(a)] + kTolerance * std::abs(offer)) {
-        mark_changed(static_cast<std::size_t>(a));
-        g_.value[static_cast<std::size_t>(a)] = offer;
-        g_.root[static_cast<std::size_t>(a)] = root;
+      const std::int32_t a = node_of_[static_cast<std::size_t>(static_cast<std::int64_t>(slot) + slot_step_[k])];
+      const double offer = std::max(floor, reward_[static_cast<std::size_t>(a)] + edge_factor_[k] * v);
+      if (offer > value_[static_cast<std::size_t>(a)] + kTolerance * std::abs(offer)) {
+        value_[static_cast<std::size_t>(a)] = offer;
         heap.push_or_raise(a);
       }
     }
@@ -374,37 +361,84 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   return write(net);
 }
 
-void SensedGraphPlanner::epoch_cells(const std::vector<Vec2>& positions) {
+std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
+  double* const y = net.ys_for_writing().data();
+  std::size_t valued = 0;
+  for (std::size_t a = 0; a < value_.size(); ++a) {
+    if (value_[a] == kNoValue) continue;
+    const std::int32_t p = neuron_of(node_slot_[a]);
+    if (p == kNone) continue;
+    y[p] = value_[a];
+    ++valued;
+  }
+  for (const std::uint32_t s : walls_)
+    if (const std::int32_t p = neuron_of(s); p != kNone) y[p] = wall_value(s);
+  for (const std::uint32_t s : shadows_)
+    if (const std::int32_t p = neuron_of(s); p != kNone) y[p] = shadow_value(s);
+  return valued;
+}
+
+double SensedGraphPlanner::shadow_value(std::uint32_t slot) const {
+  double low = std::numeric_limits<double>::infinity();
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+  for (int k = 0; k < 8; ++k) {
+    const std::int64_t s = neighbour_of(i, j, k);
+    if (s >= 0 && state_[static_cast<std::size_t>(s)] == kWall)
+      low = std::min(low, wall_value(static_cast<std::uint32_t>(s)));
+  }
+  return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
+}
+
+double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
+  double low = std::numeric_limits<double>::infinity();
+  const Lattice& l = structure_->layout().lattice();
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+  for (int k = 0; k < 8; ++k) {
+    const std::int64_t s = neighbour_of(i, j, k);
+    if (s < 0) continue;
+    const std::int32_t a = node_of_[static_cast<std::size_t>(s)];
+    if (a == kNone || static_cast<std::size_t>(a) >= value_.size()) continue;
+    if (value_[static_cast<std::size_t>(a)] != kNoValue) low = std::min(low, value_[static_cast<std::size_t>(a)]);
+  }
+  return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
+}
+
+inline void SensedGraphPlanner::restore_slot(std::size_t s, std::int32_t p, double* y) const {
+  if (state_[s] == kWall) {
+    y[p] = wall_value(static_cast<std::uint32_t>(s));
+    return;
+  }
+  if (state_[s] == kShadow) {
+    y[p] = shadow_value(static_cast<std::uint32_t>(s));
+    return;
+  }
+  const auto a = static_cast<std::size_t>(node_of_[s]);
+  if (a < value_.size() && value_[a] != kNoValue) y[p] = value_[a];
+}
+
+void SensedGraphPlanner::write_new_walls(PrbfNetwork& net) {
+  if (clock_.walls_at_plan >= walls_.size() || value_.empty()) return;
+  double* const y = net.ys_for_writing().data();
+  for (std::size_t w = clock_.walls_at_plan; w < walls_.size(); ++w)
+    if (const std::int32_t p = neuron_of(walls_[w]); p != kNone) y[p] = wall_value(walls_[w]);
+}
+
+void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) {
+  if (value_.empty()) return;  // no plan yet: nothing to set back
+  // The online updates changed only neurons within the cutoff of the
+  // epoch's positions: the windows around their (distinct) cells, visited
+  // row by row as the union of the windows' spans, each slot once.
+  const Lattice& l = structure_->layout().lattice();
   cells_.clear();
   for (const Vec2& p : positions)
     if (const std::int64_t s = slot_of(p); s >= 0) cells_.push_back(static_cast<std::uint32_t>(s));
   std::sort(cells_.begin(), cells_.end());  // by row, then column
   cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
-}
-
-int SensedGraphPlanner::window_radius() const {
+  if (cells_.empty()) return;
   // A neuron within the cutoff of p is within cutoff + spacing / 2 of the
   // centre of p's cell along each axis.
-  return static_cast<int>(std::ceil(structure_->cutoff() / structure_->layout().lattice().spacing + 0.5));
-}
-
-inline void SensedGraphPlanner::restore_slot(std::size_t s, std::int32_t p, double* y) const {
-  if (g_.state[s] == kWall) {
-    y[p] = wall_value(static_cast<std::uint32_t>(s));
-    return;
-  }
-  const auto a = static_cast<std::size_t>(g_.node_of[s]);
-  if (a < g_.value.size() && g_.value[a] != kNoValue) y[p] = g_.value[a];
-}
-
-void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) {
-  // The online updates changed only neurons within the cutoff of the
-  // epoch's positions: the windows around their (distinct) cells, visited
-  // row by row as the union of the windows' spans, each slot once.
-  const Lattice& l = structure_->layout().lattice();
-  epoch_cells(positions);
-  if (cells_.empty()) return;
-  const int r = window_radius();
+  const int r = static_cast<int>(std::ceil(structure_->cutoff() / l.spacing + 0.5));
   const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
   auto row = [&](std::uint32_t c) { return static_cast<int>(c / l.nx); };
   double* const y = net.ys_for_writing().data();
@@ -422,114 +456,29 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
     for (const auto& [from, to] : spans_) {
       for (int ii = std::max(from, next); ii <= to; ++ii) {
         const std::size_t s = static_cast<std::size_t>(jj) * l.nx + static_cast<std::size_t>(ii);
-        if (g_.state[s] == kUnknown) continue;
+        if (state_[s] == kUnknown) continue;
         const std::int32_t p = neuron_of(static_cast<std::uint32_t>(s));
         if (p != kNone) restore_slot(s, p, y);
       }
       next = std::max(next, to + 1);
     }
   }
-  // (g_.unwritten is left as it is: write_moved() writing one of these
-  // walls again later writes the same value, the plan being the same.)
 }
 
-bool SensedGraphPlanner::near_epoch_cells(std::uint32_t slot, int r) const {
-  const std::uint32_t nx = structure_->layout().lattice().nx;
-  const int i = static_cast<int>(slot % nx), j = static_cast<int>(slot / nx);
-  // cells_ is sorted by slot: the cells of rows j - r .. j + r are one range.
-  const auto from = static_cast<std::uint32_t>(std::max(0, j - r)) * nx;
-  const auto to = static_cast<std::uint32_t>(j + r + 1) * nx;  // past the last row (may pass the lattice)
-  for (auto c = std::lower_bound(cells_.begin(), cells_.end(), from); c != cells_.end() && *c < to; ++c)
-    if (std::abs(static_cast<int>(*c % nx) - i) <= r) return true;
-  return false;
-}
-
-void SensedGraphPlanner::write_moved(const std::vector<Vec2>& positions, const std::vector<std::uint32_t>& moved,
-                                     PrbfNetwork& net) {
-  // What write_near() writes: the known slots of the windows around the
-  // positions. Outside the moved neurons, the network still holds those
-  // values (a plan wrote them, or an earlier epoch set them back), except
-  // walls sensed since the last plan that no window has reached yet. Every
-  // neuron moved is in a window where the caller passes them: the nearest
-  // rule's, or a support cut at trace_threshold, which puts each within the
-  // cutoff of an update's position (truncation.hpp: beyond it phi < 1e-6).
+void SensedGraphPlanner::write_moved(const std::vector<std::uint32_t>& moved, PrbfNetwork& net) {
+  if (value_.empty()) return;
+  // Every neuron the online updates moved is passed (the nearest rule's, or
+  // a support cut at trace_threshold); outside them the network still holds
+  // the planned values.
   const NeuronLayout& layout = structure_->layout();
   const std::uint32_t target = layout.target_index();
   double* const y = net.ys_for_writing().data();
   for (const std::uint32_t p : moved) {
     if (p == target) continue;
     const std::int64_t s = layout.complete() ? static_cast<std::int64_t>(p) : slot_of(layout.centre(p));
-    if (s < 0 || g_.state[static_cast<std::size_t>(s)] == kUnknown) continue;
+    if (s < 0 || state_[static_cast<std::size_t>(s)] == kUnknown) continue;
     restore_slot(static_cast<std::size_t>(s), static_cast<std::int32_t>(p), y);
   }
-  if (g_.unwritten.empty()) return;
-  epoch_cells(positions);
-  const int r = window_radius();
-  std::size_t kept = 0;
-  for (const std::uint32_t s : g_.unwritten) {
-    if (!near_epoch_cells(s, r)) {
-      g_.unwritten[kept++] = s;
-    } else if (g_.state[s] == kWall) {  // (else since stood in: a node without a value yet)
-      if (const std::int32_t p = neuron_of(s); p != kNone) y[p] = wall_value(s);
-    }
-  }
-  g_.unwritten.resize(kept);
-}
-
-void SensedGraphPlanner::mark_changed(std::size_t a) {
-  if (changed_flag_[a]) return;
-  changed_flag_[a] = 1;
-  changed_.push_back(static_cast<std::uint32_t>(a));
-  if (g_.value[a] != kNoValue && neuron_of(g_.node_slot[a]) != kNone) --g_.valued;
-}
-
-std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
-  // The network holds the last plan's values (and the walls' beside them):
-  // what changed, the walls beside it and the walls sensed since. Unless
-  // Dyna sweeps also move values anywhere in the run's memory: then all.
-  const Lattice& l = structure_->layout().lattice();
-  if (full_writes_) {
-    for (std::size_t a = 0; a < g_.value.size(); ++a) mark_changed(a);
-    g_.walls_at_plan = 0;
-  }
-  double* const y = net.ys_for_writing().data();
-  auto write_wall = [&](std::uint32_t s) {
-    if (g_.state[s] != kWall) return;  // since stood in
-    const std::int32_t p = neuron_of(s);
-    if (p != kNone) y[p] = wall_value(s);
-  };
-  for (const std::uint32_t a : changed_) {
-    changed_flag_[a] = 0;
-    const std::uint32_t slot = g_.node_slot[a];
-    const std::int32_t p = neuron_of(slot);
-    if (g_.value[a] != kNoValue && p != kNone) {
-      y[p] = g_.value[a];
-      ++g_.valued;
-    }
-    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
-    for (int k = 0; k < 8; ++k)
-      if (const std::int64_t s = neighbour_of(i, j, k); s >= 0) write_wall(static_cast<std::uint32_t>(s));
-  }
-  changed_.clear();
-  for (std::size_t w = g_.walls_at_plan; w < g_.walls.size(); ++w) write_wall(g_.walls[w]);
-  g_.walls_at_plan = g_.walls.size();
-  g_.unwritten.clear();
-  return g_.valued;
-}
-
-double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
-  double low = std::numeric_limits<double>::infinity();
-  const Lattice& l = structure_->layout().lattice();
-  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
-  for (int k = 0; k < 8; ++k) {
-    const std::int64_t s = neighbour_of(i, j, k);
-    if (s < 0) continue;
-    const std::int32_t a = g_.node_of[static_cast<std::size_t>(s)];
-    if (a == kNone || static_cast<std::size_t>(a) >= g_.value.size()) continue;
-    if (g_.value[static_cast<std::size_t>(a)] != kNoValue)
-      low = std::min(low, g_.value[static_cast<std::size_t>(a)]);
-  }
-  return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
 }
 
 }  // namespace rbfnav

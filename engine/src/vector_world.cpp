@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 namespace rbfnav {
 
@@ -150,6 +152,96 @@ double VectorWorld::clearance(Vec2 p) const {
   for (std::size_t i = 0; i < obstacles_.size(); ++i)
     if (box_distance(boxes_[i], p) < d) d = std::min(d, obstacle_distance(obstacles_[i], p));
   return d;
+}
+
+double VectorWorld::segment_clearance(Vec2 a, Vec2 b, double below) const {
+  if (!segment_free(a, b)) return 0.0;
+  // The bounds: inside a box the distance to its sides is concave, so its
+  // minimum along the segment is at an end.
+  auto to_bounds = [&](Vec2 p) {
+    return std::min({p.x - bounds_.lo.x, bounds_.hi.x - p.x, p.y - bounds_.lo.y, bounds_.hi.y - p.y});
+  };
+  double best = std::min({below, to_bounds(a), to_bounds(b)});
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    if (segment_box_distance(a, b, boxes_[i]) >= best) continue;  // its box is farther: so is it
+    const double d = std::visit(
+        Overloaded{
+            [&](const RectObstacle& r) { return segment_box_distance(a, b, r.box); },
+            [&](const CircleObstacle& c) { return std::max(0.0, point_segment_distance(c.centre, a, b) - c.radius); },
+            [&](const PolygonObstacle& g) {
+              double e = std::numeric_limits<double>::infinity();
+              const auto& v = g.vertices;
+              for (std::size_t k = 0, j = v.size() - 1; k < v.size(); j = k++)
+                e = std::min(e, segment_segment_distance(a, b, v[j], v[k]));
+              return e;  // (the segment is free: outside the polygon)
+            },
+        },
+        obstacles_[i]);
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+const VectorWorld::Regions& VectorWorld::regions() const {
+  std::call_once(regions_once_, [this] {
+    auto r = std::make_unique<Regions>();
+    r->spacing = std::max(bounds_.width(), bounds_.height()) / 400.0;
+    r->nx = std::max(1, static_cast<int>(std::ceil(bounds_.width() / r->spacing - 1e-9)));
+    r->ny = std::max(1, static_cast<int>(std::ceil(bounds_.height() / r->spacing - 1e-9)));
+    r->origin = {bounds_.lo.x + 0.5 * r->spacing, bounds_.lo.y + 0.5 * r->spacing};
+    const int nx = r->nx, ny = r->ny;
+    auto node = [&](int i, int j) { return Vec2{r->origin.x + i * r->spacing, r->origin.y + j * r->spacing}; };
+    std::vector<std::int32_t>& label = r->label;
+    label.assign(static_cast<std::size_t>(nx) * ny, -2);  // -2: free, not labelled yet
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        if (blocked(node(i, j))) label[static_cast<std::size_t>(j) * nx + i] = -1;
+    std::vector<int> stack;
+    std::int32_t next = 0;
+    for (int start = 0; start < nx * ny; ++start) {
+      if (label[static_cast<std::size_t>(start)] != -2) continue;
+      label[static_cast<std::size_t>(start)] = next;
+      stack.push_back(start);
+      while (!stack.empty()) {
+        const int k = stack.back();
+        stack.pop_back();
+        const int i = k % nx, j = k / nx;
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int a = i + di, b = j + dj;
+            if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny) continue;
+            const std::size_t kk = static_cast<std::size_t>(b) * nx + a;
+            if (label[kk] != -2 || !segment_free(node(i, j), node(a, b))) continue;
+            label[kk] = next;
+            stack.push_back(static_cast<int>(kk));
+          }
+      }
+      ++next;
+    }
+    regions_ = std::move(r);
+  });
+  return *regions_;
+}
+
+std::int32_t VectorWorld::region_of(Vec2 p) const {
+  if (blocked(p)) return -1;
+  const Regions& r = regions();
+  const int i0 = static_cast<int>(std::floor((p.x - r.origin.x) / r.spacing));
+  const int j0 = static_cast<int>(std::floor((p.y - r.origin.y) / r.spacing));
+  // The nodes of p's raster cell first, then the ring around it.
+  for (int ring = 1; ring <= 2; ++ring)
+    for (int j = j0 - ring + 1; j <= j0 + ring; ++j)
+      for (int i = i0 - ring + 1; i <= i0 + ring; ++i) {
+        if (i < 0 || j < 0 || i >= r.nx || j >= r.ny) continue;
+        const std::int32_t l = r.label[static_cast<std::size_t>(j) * r.nx + i];
+        if (l >= 0 && segment_free(p, {r.origin.x + i * r.spacing, r.origin.y + j * r.spacing})) return l;
+      }
+  return -1;
+}
+
+bool VectorWorld::same_component(Vec2 a, Vec2 b) const {
+  const std::int32_t ra = region_of(a);
+  return ra >= 0 && ra == region_of(b);
 }
 
 }  // namespace rbfnav

@@ -1,5 +1,7 @@
 #include "rbfnav/world.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "rbfnav/rng.hpp"
@@ -19,6 +21,19 @@ Vec2 World::sample_free(Rng& rng, double min_clearance, Vec2 avoid, double min_d
                            " draws (clearance >= " + std::to_string(min_clearance) +
                            ", distance to target >= " + std::to_string(min_distance) +
                            ", joined to the target by free space)");
+}
+
+double World::ray_length(Vec2 from, Vec2 dir, double max) const {
+  if (!(max > 0.0) || blocked(from)) return 0.0;
+  if (segment_free(from, from + max * dir)) return max;
+  // segment_free(from, from + lo dir) holds, from + hi dir does not.
+  double lo = 0.0, hi = max;
+  const double tolerance = 1e-9 * max;
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    (segment_free(from, from + mid * dir) ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 }  // namespace rbfnav

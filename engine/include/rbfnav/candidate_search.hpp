@@ -26,7 +26,7 @@
 
 #include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
-#include "rbfnav/world.hpp"
+#include "rbfnav/range_sensor.hpp"
 
 namespace rbfnav {
 
@@ -49,16 +49,25 @@ class CandidateSearch {
   /// goes (ExperimentOptions::candidate_reach()). Keeps a copy of options.
   CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options = {}, double reach = 0.0);
 
-  /// The admissible candidate of largest V; ties go to the lowest angle.
-  /// Candidates outside the world's bounds are never admissible.
-  /// clearance_hint: a known lower bound on world.clearance(pos); where it
-  /// exceeds reach() every candidate is reachable and inside the bounds,
-  /// and the geometric tests are skipped (same result). pos and the hint are
-  /// in map units. net and world are only read during the call (nothing is
-  /// kept); ws is scratch, and its `search` gather stays there as the cache
-  /// (SearchOptions::cache_margin): one ws per thread.
-  CandidateChoice choose(const PrbfNetwork& net, const World& world, Vec2 pos,
-                         EvalWorkspace& ws, double clearance_hint = 0.0) const;
+  /// The admissible candidate of largest V; ties go to the lowest angle:
+  /// admissible(), then choose_admissible(). net and sensor are only read
+  /// during the call (nothing is kept); ws is scratch, and its `search`
+  /// gather stays there as the cache (SearchOptions::cache_margin): one ws
+  /// per thread.
+  CandidateChoice choose(const PrbfNetwork& net, const RangeSensor& sensor, Vec2 pos, EvalWorkspace& ws,
+                         double clearance_hint = 0.0) const {
+    admissible(sensor, pos, ws, clearance_hint);
+    return choose_admissible(net, pos, ws);
+  }
+  /// The admissible candidates at pos into ws.candidate (indexes, in
+  /// order): inside the map's bounds and, with reachable_only, reached by
+  /// the sensor's ray toward them out to reach(). clearance_hint: a known
+  /// lower bound on the sensor's proximity reading at pos; where it exceeds
+  /// reach() every candidate is reachable and inside the bounds, and the
+  /// rays are not cast (same result). pos and the hint in map units.
+  void admissible(const RangeSensor& sensor, Vec2 pos, EvalWorkspace& ws, double clearance_hint = 0.0) const;
+  /// The candidate of ws.candidate of largest V (found = false if none).
+  CandidateChoice choose_admissible(const PrbfNetwork& net, Vec2 pos, EvalWorkspace& ws) const;
 
   /// k unit vectors, candidate i's at angle 2 pi i / k; valid while the search lives.
   const std::vector<Vec2>& directions() const { return directions_; }

@@ -17,6 +17,11 @@
 // again; the reward r(x) is r_n where x is within robot.reward_radius of an
 // obstacle, else 0, as online.
 //
+// What it knows of each remembered position is what the robot's sensor read
+// there when it was remembered (the robot stood there): the proximity behind
+// r(x), the rays to the candidates (which are reachable) and to the target
+// (in sight). Replays read those, never the map.
+//
 // Thread safety: one per run (its memory grows with every epoch).
 #pragma once
 
@@ -27,18 +32,20 @@
 #include "rbfnav/candidate_search.hpp"
 #include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
-#include "rbfnav/text_map.hpp"
 
 namespace rbfnav {
 
 class DynaPlanner {
  public:
-  /// Plans on `map` (copied; its world is shared) with options.learner's
-  /// planning_sweeps, planning_step, candidates, gamma and rewards.
-  DynaPlanner(const MapSpec& map, const ExperimentOptions& options);
+  /// Plans toward `target` with what `sensor` (kept by reference: it must
+  /// outlive the planner) reads at the remembered positions, with
+  /// options.learner's planning_sweeps, planning_step, candidates, gamma
+  /// and rewards.
+  DynaPlanner(const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options);
 
   /// Remembers the positions (map units) an epoch passed through: the first
-  /// of each neuron cell (nearest neuron) of net is kept.
+  /// of each neuron cell (nearest neuron) of net is kept, with the sensor's
+  /// readings there.
   void remember(const std::vector<Vec2>& positions, const PrbfNetwork& net);
   /// Runs options.learner.planning_sweeps sweeps over the memory; returns
   /// the backups made.
@@ -51,10 +58,18 @@ class DynaPlanner {
   void restore(std::vector<Vec2> memory, const PrbfNetwork& net);
 
  private:
-  MapSpec map_;
+  const RangeSensor& sensor_;
+  Vec2 target_;
   ExperimentOptions options_;
   CandidateSearch search_;
   std::vector<Vec2> memory_;
+  // Per remembered position, what the sensor read there: r(x), the target
+  // in sight, and the admissible candidates (candidates_[first_[k] ..
+  // first_[k + 1])).
+  std::vector<float> reward_;
+  std::vector<std::uint8_t> sees_target_;
+  std::vector<std::uint32_t> first_{0};
+  std::vector<std::int32_t> candidates_;
   std::unordered_set<std::uint32_t> cells_;
   EvalWorkspace ws_;
 };

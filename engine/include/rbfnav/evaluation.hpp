@@ -22,6 +22,9 @@ namespace rbfnav {
 /// One rollout of an evaluation. Lengths in map units.
 struct Rollout {
   EpisodeStats stats;
+  /// The path driven: the robot moves straight between these points (its
+  /// start, every learning step or heading change, every reflex, its end).
+  Trajectory path;
   double shortest = 0.0;    ///< any-angle shortest path length from the start
   double budget = 0.0;      ///< the path budget it had
   double path_ratio = 0.0;  ///< path length / (shortest - target radius), if reached
@@ -32,6 +35,9 @@ struct Rollout {
 struct EvalSummary {
   /// Rollouts: options.eval.starts.
   int starts = 0;
+  /// Rollouts that reached the target within the budget. The figures "over
+  /// successful rollouts" mean nothing without one (0 here, null in JSON).
+  int successes = 0;
   /// Successes / starts, in [0, 1].
   double success_rate = 0.0;
   double mean_path_length = 0.0;     ///< over successful rollouts
@@ -43,7 +49,9 @@ struct EvalSummary {
   double mean_path_ratio = 0.0;
   double worst_path_ratio = 0.0;     ///< the largest, over successful rollouts
   double mean_reflexes = 0.0;        ///< over all rollouts
-  double min_clearance = 0.0;        ///< smallest clearance along any rollout
+  /// Smallest clearance along any rollout, exact along every segment of
+  /// its path (path_min_clearance).
+  double min_clearance = 0.0;
   double mean_min_clearance = 0.0;   ///< each rollout's smallest clearance, averaged over all
   double mean_learning_steps = 0.0;  ///< over successful rollouts
   /// `starts` entries.
@@ -62,10 +70,22 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
 EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
                                      const AnyAngleField* field = nullptr);
 
+/// The smallest clearance along the polyline (map units), exact to 1e-7
+/// along every segment (World::segment_clearance); the clearance of its one
+/// point if it has one, infinity if empty.
+double path_min_clearance(const World& world, const Trajectory& path);
+
 /// The summary's figures as a JSON object (no rollouts): starts,
-/// success_rate, mean_path_ratio, worst_path_ratio, mean_straight_ratio,
-/// mean_path_length, mean_shortest_path, mean_straight_line, mean_reflexes,
-/// min_clearance, mean_min_clearance, mean_learning_steps.
+/// successes, success_rate, mean_path_ratio, worst_path_ratio,
+/// mean_straight_ratio, mean_path_length, mean_shortest_path,
+/// mean_straight_line, mean_reflexes, min_clearance, mean_min_clearance,
+/// mean_learning_steps. Figures over successful rollouts are null where
+/// there is none.
 std::string eval_summary_json(const EvalSummary& s);
+
+/// Every rollout's path as CSV: a header line "rollout,point,x,y,success",
+/// then one line per point (rollout and point numbered from 0, x and y in
+/// map units, success 0 or 1: the rollout's).
+std::string rollout_paths_csv(const EvalSummary& s);
 
 }  // namespace rbfnav

@@ -45,4 +45,7 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 /// Distance between the closed segments [a, b] and [c, d] (0 if they meet).
 double segment_segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 
+/// Distance between the closed segment [a, b] and the closed box (0 if they meet).
+double segment_box_distance(Vec2 a, Vec2 b, const Box& box);
+
 }  // namespace rbfnav

@@ -56,6 +56,13 @@ class GridWorld final : public World {
   /// between two blocked cells that touch only there. The line of sight of
   /// the any-angle shortest paths, whose bends are cell corners.
   bool segment_clear(Vec2 a, Vec2 b) const;
+  /// Walks the cells along the ray, column by column: O(its length in
+  /// cells), no bisection. The same answer as World::ray_length's (within
+  /// its tolerance).
+  double ray_length(Vec2 from, Vec2 dir, double max) const override;
+  /// The nearest blocked square or bound, over the blocked cells within
+  /// min(below, the ends' clearances) of the segment.
+  double segment_clearance(Vec2 a, Vec2 b, double below) const override;
   /// Both points free and joined by free space (4-connected free cells).
   bool same_component(Vec2 a, Vec2 b) const override;
 

@@ -9,6 +9,13 @@
 // learner.bootstrap says: at the target the robot's position is the point
 // any search would have chosen.
 //
+// What the robot knows: a Learner holds a RangeSensor (range_sensor.hpp),
+// never the World. The ground truth moves the robot only through what the
+// sensor reports (the reflex keeps it out of obstacles), and the experimenter
+// draws each epoch's start from the map (World::sample_free, or the start
+// curriculum, which is marked as ground truth). Two maps that differ only
+// where the sensor never reaches give the same run, bit for bit.
+//
 // Thread safety: a Learner is one run's state; distinct Learners may run
 // concurrently and share their NetworkStructure.
 #pragma once
@@ -22,6 +29,7 @@
 #include "rbfnav/candidate_search.hpp"
 #include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
+#include "rbfnav/range_sensor.hpp"
 #include "rbfnav/rng.hpp"
 #include "rbfnav/td_update.hpp"
 #include "rbfnav/text_map.hpp"
@@ -40,8 +48,10 @@ struct EpisodeStats {
   int escapes = 0;                ///< stuck-detector escapes
   std::vector<Vec2> escaped_at;   ///< where each escape began (the robot was stuck there)
   bool reached = false;
-  /// Tracked in greedy and potential field rollouts only: 0 in learning epochs.
-  double min_clearance = 0.0;     ///< smallest clearance along the path
+  /// The smallest clearance along the path, exact along every segment
+  /// (World::segment_clearance): set by evaluation (score_path), 0 in
+  /// learning epochs.
+  double min_clearance = 0.0;
 };
 
 /// Positions of one episode (map units): the start, every learning step,
@@ -72,13 +82,19 @@ struct EpisodeLimits {
   double max_path_length;  ///< infinity: none
 };
 
-/// Runs one episode from `start` in `map` with `net`. learn: TD updates as
-/// the paper's section 3 (net changes); otherwise a pure greedy rollout.
-/// rng draws the reflex turns and escape directions. trajectory: appended to
-/// (not cleared) if not null. Nothing is kept after the call. scratch: a
-/// workspace to evaluate in (reused across calls, it saves their
-/// allocations; the outcome is the same), else the call's own. moved: if
-/// not null, the neurons the TD updates move are added to it.
+/// Runs one episode from `start` with `net`, the robot reading `sensor`,
+/// toward `target`. learn: TD updates as the paper's section 3 (net
+/// changes); otherwise a pure greedy rollout. rng draws the reflex turns and
+/// escape directions. trajectory: appended to (not cleared) if not null;
+/// the robot moves straight between its points, so the polyline is its
+/// path. Nothing is kept after the call. scratch: a workspace to evaluate
+/// in (reused across calls, it saves their allocations; the outcome is the
+/// same), else the call's own. moved: if not null, the neurons the TD
+/// updates move are added to it.
+EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
+                         Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
+                         EvalWorkspace* scratch = nullptr, MovedNeurons* moved = nullptr);
+/// The same with a RangeSensor on map.world (options.sensor) and map.target.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
                          Trajectory* trajectory, EvalWorkspace* scratch = nullptr,
@@ -93,14 +109,12 @@ struct CurriculumState {
 
 /// The graph planner's state between epochs (sensed_graph_planner.hpp).
 struct SensingState {
-  std::vector<Vec2> memory;        ///< the positions sensed from, in order (map units)
-  long steps_since_plan = 0;       ///< learning steps since the last plan
-  std::size_t sensed_at_plan = 0;  ///< cells sensed at the last plan
-  /// The last plan, per node (SensedGraphPlanner::Plan).
+  std::vector<Vec2> memory;         ///< the positions scanned from, in order (map units)
+  long steps_since_plan = 0;        ///< learning steps since the last plan
+  std::size_t changes_at_plan = 0;  ///< map changes at the last plan
+  std::size_t walls_at_plan = 0;    ///< walls mapped at the last plan
+  /// The last plan's value per node (SensedGraphPlanner::last_plan()).
   std::vector<double> plan_value;
-  std::vector<std::int32_t> plan_root;
-  std::vector<double> plan_seed;
-  std::size_t plan_walls = 0;
 };
 
 class StartCurriculum;
@@ -132,7 +146,8 @@ class Learner {
   /// The run's network, owned by the Learner: valid while it lives.
   const PrbfNetwork& network() const { return net_; }
   PrbfNetwork& network() { return net_; }
-  const MapSpec& map() const { return map_; }
+  /// What the robot senses the world through.
+  const RangeSensor& sensor() const { return sensor_; }
   const ExperimentOptions& options() const { return options_; }
   /// The run's generator: with the y values, its whole state between epochs
   /// (epochs start with fresh traces), which a checkpoint saves.
@@ -155,12 +170,17 @@ class Learner {
   std::optional<SensingState> sensing_state() const;
   void restore_sensing_state(const SensingState& state);
   /// The graph planner (learner.graph_planning; else null), to read: what
-  /// it has sensed (nodes(), walls(), cell()), valid while the Learner lives.
+  /// it has mapped (nodes(), walls(), cell()), valid while the Learner lives.
   const SensedGraphPlanner* graph_planner() const { return graph_planner_.get(); }
 
  private:
-  MapSpec map_;
+  // The experimenter's hand: each epoch's start is drawn from the map (the
+  // one ground-truth read besides the curriculum's; nothing learned from).
+  MapSpec drop_;
   ExperimentOptions options_;
+  RangeSensor sensor_;
+  Vec2 target_;
+  double diagonal_;  // of the map's bounds: the epoch cap's scale
   PrbfNetwork net_;
   Rng rng_;
   std::unique_ptr<StartCurriculum> curriculum_;  // null unless curriculum.enabled

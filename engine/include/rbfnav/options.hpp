@@ -1,8 +1,17 @@
 // Every parameter of an experiment, grouped by the component that uses it,
-// with its default. Two presets: `paper` (the paper's rules and values; what
-// it leaves open, as the defaults below) and `default` (the paper's rules plus
-// the named departures that make it learn; see the README's parameter table,
-// which is printed from parameters.cpp, for each one's reason and effect).
+// with its default. Three presets, named for what they learn from (the
+// README's parameter table, printed from parameters.cpp, gives each key's
+// reason and effect):
+//   paper       the paper's rules and values; what it leaves open, as the
+//               member initialisers below;
+//   model-free  the paper's robot with the departures that make TD learn
+//               (optimistic values, gradient updates with traces, reachable
+//               candidates, gamma 0.99): updates only from the robot's own
+//               transitions and rewards, no map, no planner;
+//   mapping     model-free plus graph planning: the robot builds an
+//               occupancy map from its range sensor and plans V on it,
+//               TD where it has not sensed.
+// `default` names the preset the measurements favour (options.cpp).
 //
 // Units: lengths in map units, steps in simulation steps unless named
 // "learning steps". validate() checks everything, once, at the boundary.
@@ -78,13 +87,33 @@ struct NetworkOptions {
   bool prune_deep_obstacles = false;
 };
 
+/// The robot's one range sensor (range_sensor.hpp): rays from the robot
+/// that stop at the first obstacle. Every sense of the robot reads it: the
+/// reflex's ray ahead (robot.sensor_range), the proximity behind r_n
+/// (robot.reward_radius), the rays to the candidates (reachable
+/// candidates) and the scans graph planning maps from. Each of those
+/// reaches at most `range`.
+struct SensorOptions {
+  /// How far a ray reaches (map units, > 0). Not in the paper.
+  double range = 4.0;
+  /// Rays of one scan, evenly spread over the full circle (>= 1): 120 is
+  /// 3 degrees apart, 0.21 map units between neighbouring rays at range 4.
+  int beams = 120;
+  /// true: a ray stops at the first obstacle. false, a control only: scans
+  /// see through obstacles and report every lattice cell out to `range` as
+  /// the map has it (the see-through sensing a result must not depend on);
+  /// a run with it is not a learning result.
+  bool line_of_sight = true;
+};
+
 struct RobotOptions {
   /// Distance per simulation step (constant speed; not given).
   double speed = 0.1;
   /// Simulation steps per learning step. Paper: 10.
   int steps_per_learning_step = 10;
-  /// How far ahead the sensors look for an obstacle on the way (not given);
-  /// must be >= speed so the robot never moves into an obstacle.
+  /// How far ahead the reflex's ray looks for an obstacle on the way (not
+  /// given); must be >= speed so the robot never moves into an obstacle,
+  /// and <= sensor.range.
   double sensor_range = 0.3;
   /// The reflex turn, degrees, left or right at random. Paper: 135.
   double reflex_turn_degrees = 135.0;
@@ -143,13 +172,12 @@ struct LearnerOptions {
   /// Share of the difference to its backup by which a planning backup
   /// moves V(x), (0, 1].
   double planning_step = 0.2;
-  /// Plan on the sensed graph after each epoch (sensed_graph_planner.hpp):
-  /// the network's values set from the Bellman equation on the free space
-  /// the robot has sensed.
+  /// Plan on the sensed map after each epoch (sensed_graph_planner.hpp):
+  /// the robot scans with its range sensor (sensor.*) from every lattice
+  /// cell it enters, keeps an occupancy map of the lattice cells, and the
+  /// network's values are set from the Bellman equation on the cells known
+  /// free.
   bool graph_planning = false;
-  /// Range of the robot's sensor for graph planning (map units, > 0): it
-  /// sees the lattice centres within it, blocked or in sight.
-  double sensing_radius = 4.0;
   /// Graph planning plans again once it has sensed something new and the
   /// epochs since its last plan made this many learning steps per node of
   /// its graph (sensed_graph_planner.hpp); 0: after every epoch. >= 0.
@@ -196,7 +224,11 @@ struct SearchOptions {
   long parallel_threshold = 32768;
 };
 
-/// The reverse curriculum of start points (start_curriculum.hpp).
+/// The reverse curriculum of start points (start_curriculum.hpp). GROUND
+/// TRUTH: it places starts by their shortest-path distance to the target
+/// and judges an epoch by the shortest-path budget, both from the map
+/// itself, as a teacher would; a run with it on is not learning from the
+/// robot's senses alone, and every table that uses it says so.
 struct CurriculumOptions {
   /// Starts near the target first, farther out as epochs succeed.
   bool enabled = false;
@@ -216,7 +248,7 @@ struct OutputOptions {
 };
 
 /// All parameters. The member initialisers are the `paper` preset;
-/// preset_options("default") applies the departures of the default preset.
+/// preset_options() applies the departures of the others.
 struct ExperimentOptions {
   std::string preset = "paper";
   /// Learning epochs of a run.
@@ -225,6 +257,7 @@ struct ExperimentOptions {
   std::uint64_t seed = 1;
   MapOptions map;
   NetworkOptions network;
+  SensorOptions sensor;
   RobotOptions robot;
   LearnerOptions learner;
   EvalOptions eval;
@@ -247,7 +280,14 @@ struct ExperimentOptions {
   long max_epoch_simulation_steps(double diagonal) const;
 };
 
-/// The named preset ("default" or "paper"); throws OptionError otherwise.
+/// The presets, in the order help texts list them.
+inline constexpr const char* kPresetNames[] = {"default", "paper", "model-free", "mapping"};
+
+/// The preset `default` stands for.
+inline constexpr const char* kDefaultPreset = "mapping";
+
+/// The named preset (kPresetNames); throws OptionError otherwise. "default"
+/// gives kDefaultPreset's options, with preset "default".
 ExperimentOptions preset_options(const std::string& name);
 
 /// The point of a map.target of the form "X,Y"; nullopt for "auto". Throws

@@ -22,7 +22,9 @@ Vec2 potential_field_force(const MapSpec& map, const PotentialFieldOptions& opti
 /// reflex turns. Fills the same statistics as a learner's greedy rollout
 /// (learning_steps counts heading updates: every simulation step outside the
 /// straight run after a reflex). trajectory: appended to if not null (the
-/// start, each reflex, every steps_per_learning_step steps, the end).
+/// start, each reflex, every simulation step, the end: the robot moves
+/// straight between them). The field reads the ground-truth map: a baseline
+/// that knows the map, not a learner.
 EpisodeStats potential_field_rollout(const MapSpec& map, const ExperimentOptions& options, Vec2 start,
                                      const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory);
 

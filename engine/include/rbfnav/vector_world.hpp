@@ -9,6 +9,9 @@
 // Thread safety: immutable after construction; const queries are safe concurrently.
 #pragma once
 
+#include <cstdint>
+#include <memory>
+#include <mutex>
 #include <variant>
 #include <vector>
 
@@ -43,13 +46,36 @@ class VectorWorld final : public World {
   bool blocked(Vec2 p) const override;
   bool segment_free(Vec2 a, Vec2 b) const override;
   double clearance(Vec2 p) const override;
+  /// The nearest obstacle (exact distances to rectangles, discs and polygon
+  /// edges) or bound.
+  double segment_clearance(Vec2 a, Vec2 b, double below) const override;
+  /// Both points free and joined through free space, as seen on a raster
+  /// of 400 nodes along the larger side (built on the first call, once,
+  /// thread-safely): nodes are the free raster points, joined to their 8
+  /// neighbours by free segments, and a point belongs to the region of a
+  /// node of its raster cell it sees. A passage narrower than about two
+  /// raster spacings (0.1 units on a 20 x 20 map) may be missed: the two
+  /// sides then count as apart, so no start is drawn beyond it, never the
+  /// other way round.
+  bool same_component(Vec2 a, Vec2 b) const override;
 
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
 
  private:
+  struct Regions {
+    Vec2 origin;  // node (0, 0)
+    double spacing = 1.0;
+    int nx = 0, ny = 0;
+    std::vector<std::int32_t> label;  // per node, -1: blocked
+  };
+  const Regions& regions() const;
+  std::int32_t region_of(Vec2 p) const;  // -1: blocked, or sees no node of its cell
+
   Box bounds_;
   std::vector<Obstacle> obstacles_;
   std::vector<Box> boxes_;  // obstacles_[i] lies inside boxes_[i]
+  mutable std::once_flag regions_once_;
+  mutable std::unique_ptr<Regions> regions_;
 };
 
 /// The smallest axis-aligned box holding the obstacle.

@@ -34,9 +34,21 @@ class World {
   /// A lower bound on the distance from p to free space (0 if p is free).
   /// The default, 0, never claims depth (vector worlds).
   virtual double obstacle_depth_lower_bound(Vec2 /*p*/) const { return 0.0; }
-  /// True if a and b are free and a path through free space joins them. The
-  /// default (vector worlds) assumes the free space is connected.
-  virtual bool same_component(Vec2 a, Vec2 b) const { return !blocked(a) && !blocked(b); }
+  /// True if a and b are free and a path through free space joins them.
+  virtual bool same_component(Vec2 a, Vec2 b) const = 0;
+  /// How far a ray from `from` along the unit vector `dir` runs before it
+  /// touches an obstacle or a bound, up to `max` (map units, >= 0): the
+  /// largest L <= max with segment_free(from, from + L dir), to within
+  /// 1e-9 max; 0 if `from` is blocked. The default bisects on
+  /// segment_free (about 30 tests for a ray that hits); grid worlds walk
+  /// the cells along the ray.
+  virtual double ray_length(Vec2 from, Vec2 dir, double max) const;
+  /// The smallest clearance along the closed segment [a, b] (map units),
+  /// exact (the distance from the segment to the nearest obstacle or
+  /// bound, up to rounding), or `below` if that is smaller: a caller after
+  /// a minimum passes the best so far, and farther obstacles are not read.
+  /// 0 if the segment touches an obstacle.
+  virtual double segment_clearance(Vec2 a, Vec2 b, double below) const = 0;
 
   /// A uniformly drawn free point with clearance >= min_clearance, joined
   /// to `avoid` by free space (same_component) and at least min_distance

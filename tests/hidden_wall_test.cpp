@@ -1,0 +1,97 @@
+// What the robot may know: two maps that differ only where its sensor can
+// never reach (a free pocket inside a ring of walls in one, solid rock in
+// the other; both unreachable from the target) must give byte-identical
+// training outputs, for every preset and the options that build on them.
+// The control: with the sensor's line of sight off (scans see through walls,
+// as graph planning's did before it mapped from rays), they must differ.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "rbfnav/experiment.hpp"
+#include "rbfnav/options.hpp"
+#include "rbfnav/text_map.hpp"
+#include "file_helpers.hpp"
+
+namespace rbfnav {
+namespace {
+
+using testing::slurp;
+
+// env1's room and wall, and the ring (walls 1 thick) around [5, 9] x [5, 9].
+const char* kRoom = "bounds 0 0 20 20\ntarget 17 10\nrect 11 5 13 15\n";
+const char* kRing = "rect 3 3 10 4\nrect 3 9 10 10\nrect 3 3 4 10\nrect 9 3 10 10\n";
+
+MapSpec pocket_map() { return parse_text_map(std::string("name hidden\n") + kRoom + kRing, "pocket"); }
+MapSpec rock_map() {
+  return parse_text_map(std::string("name hidden\n") + kRoom + kRing + "rect 4 4 9 9\n", "rock");
+}
+
+const char* const kOutputs[] = {"metrics.csv", "trajectories.csv", "value_before.csv", "value_after.csv", "model.bin"};
+
+// Trains both maps with o into fresh folders; true if every output is the same.
+bool same_outputs(const ExperimentOptions& o, const std::string& tag, std::string* first_difference) {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::temp_directory_path() / ("rbfnav_hidden_" + tag);
+  fs::remove_all(base);
+  run_training(pocket_map(), o, (base / "pocket").string());
+  run_training(rock_map(), o, (base / "rock").string());
+  bool same = true;
+  for (const char* f : kOutputs) {
+    const std::string a = slurp(base / "pocket" / f), b = slurp(base / "rock" / f);
+    EXPECT_GT(a.size(), 10u) << tag << " " << f;
+    if (a != b && same) {
+      same = false;
+      if (first_difference) *first_difference = f;
+    }
+  }
+  fs::remove_all(base);
+  return same;
+}
+
+TEST(HiddenWall, MapsThatDifferOnlyOutOfSightTrainTheSame) {
+  ASSERT_FALSE(pocket_map().world->blocked({6.5, 6.5}));
+  ASSERT_TRUE(rock_map().world->blocked({6.5, 6.5}));
+  struct Variant {
+    const char* preset;
+    const char* tag;
+    void (*tweak)(ExperimentOptions&);
+  };
+  const Variant variants[] = {
+      {"paper", "paper", [](ExperimentOptions&) {}},
+      {"model-free", "model-free", [](ExperimentOptions&) {}},
+      {"mapping", "mapping", [](ExperimentOptions&) {}},
+      {"default", "default", [](ExperimentOptions&) {}},
+      {"mapping", "mapping-dyna", [](ExperimentOptions& o) { o.learner.planning_sweeps = 1; }},
+      {"model-free", "model-free-curriculum", [](ExperimentOptions& o) { o.curriculum.enabled = true; }},
+  };
+  for (const Variant& v : variants) {
+    ExperimentOptions o = preset_options(v.preset);
+    o.epochs = 12;
+    o.seed = 7;
+    o.eval.starts = 10;
+    v.tweak(o);
+    validate(o);
+    std::string differs;
+    EXPECT_TRUE(same_outputs(o, v.tag, &differs)) << v.tag << ": " << differs << " differs";
+  }
+}
+
+TEST(HiddenWall, SeeingThroughWallsTellsThemApart) {
+  // The control: with the sensor's line of sight off, scans report the
+  // ring's inside as the map has it, and the mapping preset's values differ.
+  ExperimentOptions o = preset_options("mapping");
+  o.epochs = 12;
+  o.seed = 7;
+  o.eval.starts = 10;
+  o.sensor.line_of_sight = false;
+  validate(o);
+  std::string differs;
+  EXPECT_FALSE(same_outputs(o, "see-through", &differs));
+}
+
+}  // namespace
+}  // namespace rbfnav

@@ -1,0 +1,153 @@
+// The robot's one sensor and the world queries under it: rays that stop at
+// the first obstacle (grid worlds walk their cells, and must agree with the
+// bisection on segment_free every world has), the exact clearance along a
+// segment that scoring uses, and regions of free space on vector maps (no
+// start is drawn where the target cannot be reached).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "rbfnav/grid_world.hpp"
+#include "rbfnav/range_sensor.hpp"
+#include "rbfnav/rng.hpp"
+#include "rbfnav/text_map.hpp"
+#include "rbfnav/vector_world.hpp"
+
+namespace rbfnav {
+namespace {
+
+// A 40 x 30 grid with random blocks, and walls touching only at corners.
+std::shared_ptr<GridWorld> random_grid(std::uint64_t seed) {
+  Rng rng(seed);
+  const int w = 40, h = 30;
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(w) * h, 0);
+  for (auto& c : cells) c = rng.uniform(0.0, 1.0) < 0.2;
+  cells[static_cast<std::size_t>(15) * w + 20] = 0;
+  return std::make_shared<GridWorld>(w, h, 0.5, Vec2{-3.0, 2.0}, std::move(cells));
+}
+
+TEST(RangeSensor, GridRaysStopWhereSegmentFreeEnds) {
+  // The cell walk against World::ray_length's bisection on segment_free:
+  // the same length within the bisection's tolerance, on random rays
+  // (axis-parallel and diagonal ones among them, which run along cell
+  // edges and through corners).
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto grid = random_grid(seed);
+    const World& world = *grid;
+    Rng rng(seed + 10);
+    int hits = 0, misses = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const Box b = grid->bounds();
+      Vec2 p{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
+      if (k % 5 == 0) p = {b.lo.x + 0.5 * std::round((p.x - b.lo.x) / 0.5), p.y};  // on a grid line
+      if (grid->blocked(p)) continue;
+      double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
+      if (k % 4 == 0) angle = std::numbers::pi / 4 * std::round(angle / (std::numbers::pi / 4));
+      const Vec2 d = direction(angle);
+      const double max = rng.uniform(0.1, 8.0);
+      const double walked = grid->ray_length(p, d, max);
+      const double bisected = world.World::ray_length(p, d, max);
+      ASSERT_NEAR(walked, bisected, 1e-7 * max) << "seed " << seed << " ray " << k;
+      ASSERT_TRUE(grid->segment_free(p, p + walked * d));
+      if (walked < max) {
+        ++hits;
+        ASSERT_FALSE(grid->segment_free(p, p + (walked + 1e-6) * d));
+      } else {
+        ++misses;
+      }
+    }
+    EXPECT_GT(hits, 500);
+    EXPECT_GT(misses, 200);
+  }
+}
+
+TEST(RangeSensor, ReadingsStopAtTheFirstObstacleAndNeverPassTheRange) {
+  // A wall 2 ahead of the robot: a ray stops at its face, whatever lies
+  // behind it; readings longer than the range are refused.
+  const MapSpec map = parse_text_map("name w\nbounds 0 0 20 10\ntarget 18 5\nrect 6 0 7 10\nrect 8 4 9 6\n", "w");
+  SensorOptions so;
+  so.range = 4.0;
+  so.beams = 8;
+  const RangeSensor sensor(map.world, so);
+  EXPECT_NEAR(sensor.ray({4.0, 5.0}, {1.0, 0.0}, 10.0), 2.0, 1e-8);
+  EXPECT_NEAR(sensor.ray({4.0, 5.0}, {-1.0, 0.0}, 10.0), 4.0, 0.0);  // the range
+  EXPECT_NEAR(sensor.ray({4.0, 5.0}, {0.0, 1.0}, 3.0), 3.0, 0.0);    // as far as asked
+  std::vector<double> scan;
+  sensor.scan({4.0, 5.0}, scan);
+  ASSERT_EQ(scan.size(), 8u);
+  EXPECT_NEAR(scan[0], 2.0, 1e-8);  // beam 0 points along +x
+  EXPECT_NEAR(scan[4], 4.0, 0.0);
+  EXPECT_TRUE(sensor.reaches({4.0, 5.0}, {5.9, 5.0}));
+  EXPECT_FALSE(sensor.reaches({4.0, 5.0}, {6.5, 5.0}));
+  EXPECT_THROW(sensor.reaches({1.0, 5.0}, {5.5, 5.0}), std::logic_error);
+  EXPECT_NEAR(sensor.proximity({5.5, 5.0}, 1.0), 0.5, 1e-12);
+  EXPECT_THROW(sensor.proximity({5.5, 5.0}, 5.0), std::logic_error);
+  EXPECT_NEAR(sensor.proximity({2.0, 5.0}, 1.0), 2.0, 1e-12);  // >= the reach: here the bound, 2 away
+}
+
+TEST(World, GridSegmentClearanceIsExactBetweenSamples) {
+  // The same on a grid: against 20000 samples along random segments, never
+  // above any of them, and within rounding of the best.
+  const auto grid = random_grid(4);
+  Rng rng(5);
+  int tested = 0;
+  for (int k = 0; k < 400 && tested < 150; ++k) {
+    const Box b = grid->bounds();
+    const Vec2 p{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
+    const Vec2 q = p + rng.uniform(0.2, 2.0) * direction(rng.uniform(0.0, 6.3));
+    if (!grid->segment_free(p, q)) continue;
+    ++tested;
+    const double exact = grid->segment_clearance(p, q, 1e9);
+    double fine = 1e9;
+    for (int s = 0; s <= 20000; ++s) fine = std::min(fine, grid->clearance(p + (s / 20000.0) * (q - p)));
+    ASSERT_LE(exact, fine + 1e-9) << k;
+    ASSERT_GE(exact, fine - 2.0 * distance(p, q) / 20000.0) << k;
+  }
+  EXPECT_EQ(tested, 150);
+}
+
+TEST(World, SegmentClearanceIsExactBetweenSamples) {
+  // A segment passing a box corner at 0.001: samples every 0.1 along it
+  // never come nearer than about 0.03; the exact minimum is found.
+  const MapSpec map = parse_text_map("name c\nbounds 0 0 10 10\ntarget 9 9\nrect 4 4 5 5\n", "c");
+  // The line x + y = 10 + delta sqrt 2 passes the corner (5, 5) at delta.
+  const double delta = 0.002;
+  const Vec2 a{3.0, 7.0 + delta * std::sqrt(2.0)}, b{7.0, 3.0 + delta * std::sqrt(2.0)};
+  const Vec2 d = b - a;
+  const double exact = map.world->segment_clearance(a, b, 1e9);
+  EXPECT_NEAR(exact, delta, 1e-12);
+  EXPECT_EQ(map.world->segment_clearance(a, b, 1e-4), 1e-4);  // below: the caller's bound
+  double sampled = 1e9;  // 35 samples, none at the corner's foot
+  for (int k = 0; k <= 35; ++k) sampled = std::min(sampled, map.world->clearance(a + (k / 35.0) * d));
+  EXPECT_GT(sampled, 20 * exact);
+  EXPECT_EQ(map.world->segment_clearance({3.0, 4.5}, {6.0, 4.5}, 1e9), 0.0);  // through the box
+}
+
+TEST(VectorWorld, AnEnclosedPocketIsApartFromTheTarget) {
+  // A ring of walls around a free pocket: the pocket's points are free but
+  // not joined to the target, so no start is ever drawn there.
+  const MapSpec map = parse_text_map(
+      "name ring\nbounds 0 0 20 20\ntarget 17 10\nrect 4 4 10 5\nrect 4 9 10 10\nrect 4 4 5 10\nrect 9 4 10 10\n", "r");
+  const Vec2 inside{7.0, 7.0};
+  ASSERT_FALSE(map.world->blocked(inside));
+  EXPECT_FALSE(map.world->same_component(inside, map.target));
+  EXPECT_TRUE(map.world->same_component({2.0, 2.0}, map.target));
+  EXPECT_TRUE(map.world->same_component({7.0, 2.0}, {7.0, 15.0}));
+  Rng rng(3);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 p = map.world->sample_free(rng, 0.0, map.target, 0.0);
+    ASSERT_FALSE(p.x > 5.0 && p.x < 9.0 && p.y > 5.0 && p.y < 9.0) << p.x << "," << p.y;
+  }
+  // A gap in the ring joins them.
+  const MapSpec open = parse_text_map(
+      "name gap\nbounds 0 0 20 20\ntarget 17 10\nrect 4 4 10 5\nrect 4 9 10 10\nrect 4 4 5 10\nrect 9 4 10 6\nrect 9 7 10 10\n",
+      "g");
+  EXPECT_TRUE(open.world->same_component(inside, open.target));
+}
+
+}  // namespace
+}  // namespace rbfnav
