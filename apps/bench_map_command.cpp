@@ -1,10 +1,15 @@
 // rbfnav bench-map: learn and score on a benchmark map. For each of G
 // targets (goals of the scenario file, or sampled), learn N epochs from a
 // fresh network, then evaluate M seeded starts joined to the target, with
-// the learned policy and with the potential field baseline, both scored
-// against the any-angle shortest path.
+// the learned policy and with the potential field baseline; and the D*
+// Lite baseline (dstar_lite_robot.hpp), driven over as many training starts
+// as the learner's epochs, then evaluated from the same starts on its first
+// traversal (knowing nothing) and with what it mapped. All scored against
+// the any-angle shortest path.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -15,6 +20,7 @@
 #include "eval_summary_json.hpp"
 #include "experiment_flags.hpp"
 #include "rbfnav/atomic_file.hpp"
+#include "rbfnav/dstar_lite_robot.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/evaluation.hpp"
 #include "rbfnav/map_loader.hpp"
@@ -41,11 +47,29 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Decisions (learning steps: greedy searches, or D* Lite replans) of an
+// evaluation's rollouts.
+double decisions(const EvalSummary& s) {
+  double n = 0;
+  for (const Rollout& r : s.rollouts) n += static_cast<double>(r.stats.learning_steps);
+  return n;
+}
+
+// An evaluation, timed: its summary JSON with decisions per second.
+nlohmann::ordered_json timed_json(const EvalSummary& s, double seconds) {
+  nlohmann::ordered_json j = summary_json(s);
+  j["eval_seconds"] = seconds;
+  j["decisions_per_second"] = seconds > 0 ? decisions(s) / seconds : 0.0;
+  return j;
+}
+
 // Pools per-target summaries (equal starts each) into one.
 struct Pool {
   double starts = 0, successes = 0, path_ratio_sum = 0, worst = 0, reflexes = 0, min_clearance = 1e300;
-  double train_seconds = 0, learning_steps = 0;
-  void add(const EvalSummary& s) {
+  double train_seconds = 0, learning_steps = 0, train_distance = 0, eval_seconds = 0, eval_decisions = 0;
+  void add(const EvalSummary& s, double seconds) {
+    eval_seconds += seconds;
+    eval_decisions += decisions(s);
     const double ok = s.success_rate * s.starts;
     starts += s.starts;
     successes += ok;
@@ -62,8 +86,10 @@ struct Pool {
     j["worst_path_ratio"] = successes > 0 ? nlohmann::ordered_json(worst) : nlohmann::ordered_json();
     j["mean_reflexes"] = starts > 0 ? reflexes / starts : 0.0;
     j["min_clearance"] = min_clearance;
+    j["eval_decisions_per_second"] = eval_seconds > 0 ? eval_decisions / eval_seconds : 0.0;
     if (learned) {
       j["train_seconds"] = train_seconds;
+      j["train_distance"] = train_distance;
       j["learning_steps_per_second"] = train_seconds > 0 ? learning_steps / train_seconds : 0.0;
     }
     return j;
@@ -75,7 +101,7 @@ struct Pool {
 Command add_bench_map_command(CLI::App& app) {
   auto f = std::make_shared<BenchMapFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "bench-map", "learn on a benchmark map for G targets, score RL and the potential field; JSON to stdout");
+      "bench-map", "learn on a benchmark map for G targets, score RL, the potential field and D* Lite; JSON to stdout");
   cmd->add_option("--map", f->map, "map file (MovingAI .map, ROS .yaml, text .map) or name")->required();
   cmd->add_option("--scen", f->scen, "MovingAI scenario file: targets are its goals (default: sampled)");
   cmd->add_option("--goals", f->goals, "targets G")->check(CLI::PositiveNumber)->capture_default_str();
@@ -106,7 +132,7 @@ Command add_bench_map_command(CLI::App& app) {
       for (int g = 0; g < f->goals; ++g)
         targets.push_back(g == 0 ? base.target : base.world->sample_free(rng, o.learner.start_clearance, base.target, 0.0));
     }
-    Pool rl, pf;
+    Pool rl, pf, dstar_first, dstar_mapped;
     nlohmann::ordered_json per_target = nlohmann::ordered_json::array();
     std::size_t neurons = 0, network_bytes = 0;
     for (std::size_t t = 0; t < targets.size(); ++t) {
@@ -120,35 +146,82 @@ Command add_bench_map_command(CLI::App& app) {
       network_bytes = structure->memory_bytes() + neurons * sizeof(double);
       Learner learner(map, structure, o);
       long steps = 0;
+      double train_distance = 0;
       const auto t_train = std::chrono::steady_clock::now();
       int reached = 0;
       for (int e = 0; e < o.epochs; ++e) {
         const EpisodeStats s = learner.run_epoch();
         steps += s.learning_steps;
+        train_distance += s.path_length;
         reached += s.reached;
       }
       const double train_seconds = seconds_since(t_train);
       const std::uint64_t eval_seed = f->seed * 1000 + t;
+      auto t_eval = std::chrono::steady_clock::now();
       const EvalSummary r = evaluate(learner.network(), map, o, eval_seed, &field);
+      const double r_seconds = seconds_since(t_eval);
       const EvalSummary p = evaluate_potential_field(map, o, eval_seed, &field);
-      rl.add(r);
+      rl.add(r, r_seconds);
       rl.train_seconds += train_seconds;
       rl.learning_steps += static_cast<double>(steps);
-      pf.add(p);
+      rl.train_distance += train_distance;
+      pf.add(p, 0.0);
+
+      // D* Lite over as many training starts (drawn as epochs draw them),
+      // then from the evaluation's starts: first traversal and mapped.
+      const ExperimentOptions run_options = options_for_map(o, map);
+      const RangeSensor sensor(map.world, run_options.sensor);
+      DStarLiteRobot dstar(sensor, map.target, run_options);
+      const Box bounds = map.world->bounds();
+      const EpisodeLimits epoch_limits{run_options.max_epoch_simulation_steps(std::hypot(bounds.width(), bounds.height())),
+                                       std::numeric_limits<double>::infinity()};
+      Rng dstar_rng(f->seed, /*stream=*/11 + t);
+      double dstar_distance = 0;
+      int dstar_reached = 0;
+      const auto t_dstar = std::chrono::steady_clock::now();
+      for (const Vec2& start : draw_starts(map, run_options, o.epochs, f->seed * 1000 + 500 + t)) {
+        const EpisodeStats s = dstar.run(start, epoch_limits, dstar_rng);
+        dstar_distance += s.path_length;
+        dstar_reached += s.reached;
+      }
+      const double dstar_train_seconds = seconds_since(t_dstar);
+      t_eval = std::chrono::steady_clock::now();
+      const EvalSummary d_first = evaluate_dstar_lite(map, run_options, eval_seed, &field);
+      const double first_seconds = seconds_since(t_eval);
+      t_eval = std::chrono::steady_clock::now();
+      const EvalSummary d_mapped = evaluate_dstar_lite(map, run_options, eval_seed, &field, &dstar);
+      const double mapped_seconds = seconds_since(t_eval);
+      dstar_first.add(d_first, first_seconds);
+      dstar_mapped.add(d_mapped, mapped_seconds);
+      dstar_mapped.train_seconds += dstar_train_seconds;
+      dstar_mapped.train_distance += dstar_distance;
+
       nlohmann::ordered_json j;
       j["target"] = {map.target.x, map.target.y};
       j["epochs_reached"] = reached;
-      j.update(summary_json(r));
+      j.update(timed_json(r, r_seconds));
       j["train_seconds"] = train_seconds;
+      j["train_distance"] = train_distance;
       j["learning_steps_per_second"] = train_seconds > 0 ? steps / train_seconds : 0.0;
       j["shortest_path_seconds"] = field_seconds;
       j["potential_field"] = summary_json(p);
+      nlohmann::ordered_json d;
+      d["train_epochs_reached"] = dstar_reached;
+      d["train_distance"] = dstar_distance;
+      d["train_seconds"] = dstar_train_seconds;
+      d["blocked_cells"] = dstar.blocked_cells();
+      d["expansions"] = dstar.expansions();
+      d["first_traversal"] = timed_json(d_first, first_seconds);
+      d["after_training"] = timed_json(d_mapped, mapped_seconds);
+      j["dstar_lite"] = d;
       per_target.push_back(j);
       if (!f->quiet)
         std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, "
-                     "potential field success %.2f path ratio %.3f, %.1f s\n",
+                     "potential field success %.2f path ratio %.3f, D* Lite first %.2f / %.3f, mapped %.2f / %.3f, "
+                     "%.1f s\n",
                      t + 1, targets.size(), map.target.x, map.target.y, reached, o.epochs, r.success_rate,
-                     r.mean_path_ratio, p.success_rate, p.mean_path_ratio, train_seconds);
+                     r.mean_path_ratio, p.success_rate, p.mean_path_ratio, d_first.success_rate,
+                     d_first.mean_path_ratio, d_mapped.success_rate, d_mapped.mean_path_ratio, train_seconds);
     }
     nlohmann::ordered_json j;
     j["map"] = base.path;
@@ -170,6 +243,12 @@ Command add_bench_map_command(CLI::App& app) {
     j.update(rl.json(true));
     j["targets"] = per_target;
     j["potential_field"] = pf.json(false);
+    nlohmann::ordered_json d;
+    d["first_traversal"] = dstar_first.json(false);
+    d["after_training"] = dstar_mapped.json(false);
+    d["train_seconds"] = dstar_mapped.train_seconds;
+    d["train_distance"] = dstar_mapped.train_distance;
+    j["dstar_lite"] = d;
     const std::string text = j.dump(2) + "\n";
     if (!f->out.empty()) write_file_atomic(f->out, text);
     std::fputs(text.c_str(), stdout);

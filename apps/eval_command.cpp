@@ -37,11 +37,12 @@ Command add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "eval", "greedy rollouts of a learned network, without learning; JSON to stdout");
   cmd->add_option("--model", f->model, "a `rbfnav train` output folder (its map and parameters)");
-  cmd->add_option("--policy", f->policy, "learned (greedy on the model's V) or potential_field (the baseline)")
-      ->check(CLI::IsMember({"learned", "potential_field"}))
+  cmd->add_option("--policy", f->policy, "learned (greedy on the model's V), potential_field (the baseline) or dstar_lite (the "
+                  "incremental planner baseline, on its first traversal from each start)")
+      ->check(CLI::IsMember({"learned", "potential_field", "dstar_lite"}))
       ->capture_default_str();
   cmd->add_option("--map", f->map,
-                  "with --policy potential_field and no --model: the map (default parameters, --set any key)");
+                  "with a baseline policy and no --model: the map (default parameters, --set any key)");
   f->starts_flag = cmd->add_option("--starts", f->starts, "random free starts (default: eval.starts, 100)");
   cmd->add_option("--seed", f->seed, "seed of the starts and the rollouts")
       ->check(unsigned_integer())
@@ -84,8 +85,10 @@ Command add_eval_command(CLI::App& app) {
       const PrbfNetwork net = f->initial ? make_initial_network(m->network.shared_structure(), map, options)
                                          : m->network;
       s = evaluate(net, map, options, f->seed);
-    } else {
+    } else if (f->policy == "potential_field") {
       s = evaluate_potential_field(map, options, f->seed);
+    } else {
+      s = evaluate_dstar_lite(map, options, f->seed);
     }
     nlohmann::ordered_json j;
     j["map"] = map.path;

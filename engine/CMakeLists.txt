@@ -19,6 +19,8 @@ add_library(rbfnav_engine STATIC
   src/options.cpp
   src/parameters.cpp
   src/potential_field.cpp
+  src/dstar_lite.cpp
+  src/dstar_lite_robot.cpp
   src/prbf_network.cpp
   src/range_sensor.cpp
   src/rng.cpp

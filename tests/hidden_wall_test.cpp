@@ -11,8 +11,13 @@
 #include <sstream>
 #include <string>
 
+#include <limits>
+
+#include "rbfnav/dstar_lite_robot.hpp"
+#include "rbfnav/evaluation.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/options.hpp"
+#include "rbfnav/rng.hpp"
 #include "rbfnav/text_map.hpp"
 #include "file_helpers.hpp"
 
@@ -91,6 +96,35 @@ TEST(HiddenWall, SeeingThroughWallsTellsThemApart) {
   validate(o);
   std::string differs;
   EXPECT_FALSE(same_outputs(o, "see-through", &differs));
+}
+
+// The D* Lite baseline's paths over 30 training starts and 10 evaluation
+// starts, with what it mapped, as one string.
+std::string dstar_lite_paths(const MapSpec& map, const ExperimentOptions& o) {
+  const RangeSensor sensor(map.world, o.sensor);
+  DStarLiteRobot robot(sensor, map.target, o);
+  Rng rng(3, 0);
+  std::string out;
+  Trajectory path;
+  for (const Vec2& start : draw_starts(map, o, 30, 9)) {
+    const EpisodeStats s = robot.run(start, {200000, std::numeric_limits<double>::infinity()}, rng, &path);
+    out += std::to_string(s.reached) + " " + std::to_string(s.reflexes) + "\n";
+  }
+  for (const Vec2& p : path) out += std::to_string(p.x) + "," + std::to_string(p.y) + "\n";
+  out += rollout_paths_csv(evaluate_dstar_lite(map, o, 4, nullptr, &robot));
+  return out + std::to_string(robot.blocked_cells());
+}
+
+TEST(HiddenWall, DStarLiteBaselineSensesOnlyWhatItSees) {
+  ExperimentOptions o = preset_options("mapping");
+  o.eval.starts = 10;
+  const std::string pocket = dstar_lite_paths(pocket_map(), o), rock = dstar_lite_paths(rock_map(), o);
+  EXPECT_GT(pocket.size(), 1000u);
+  EXPECT_EQ(pocket, rock);
+  // The control: seeing through walls, it blocks the rock's inside too.
+  o.sensor.line_of_sight = false;
+  const std::string pocket_seen = dstar_lite_paths(pocket_map(), o), rock_seen = dstar_lite_paths(rock_map(), o);
+  EXPECT_NE(pocket_seen.substr(pocket_seen.rfind('\n')), rock_seen.substr(rock_seen.rfind('\n')));
 }
 
 }  // namespace

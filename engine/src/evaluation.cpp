@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rbfnav/dstar_lite_robot.hpp"
 #include "rbfnav/potential_field.hpp"
 
 namespace rbfnav {
@@ -86,6 +87,17 @@ EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions
                                      const AnyAngleField* field) {
   return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng, Trajectory* path) {
     return potential_field_rollout(map, options, start, limits, rng, path);
+  });
+}
+
+EvalSummary evaluate_dstar_lite(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
+                                const AnyAngleField* field, const DStarLiteRobot* mapped) {
+  const RangeSensor sensor(map.world, options.sensor);
+  std::optional<DStarLiteRobot> fresh;
+  if (!mapped) fresh.emplace(sensor, map.target, options);
+  return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng, Trajectory* path) {
+    DStarLiteRobot robot = mapped ? *mapped : *fresh;  // each rollout from the same knowledge
+    return robot.run(start, limits, rng, path);
   });
 }
 

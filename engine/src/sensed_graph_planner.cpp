@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "indexed_max_heap.hpp"
+#include "rbfnav/grid_walk.hpp"
 
 namespace rbfnav {
 
@@ -82,30 +83,8 @@ std::int32_t SensedGraphPlanner::neuron_of(std::uint32_t slot) const {
 
 template <class F>
 void SensedGraphPlanner::cells_on_segment(Vec2 a, Vec2 b, F&& f) const {
-  // Amanatides and Woo's walk over the cells, in cell coordinates (cell i
-  // spans [i - 1/2, i + 1/2] around its centre).
   const Lattice& l = structure_->layout().lattice();
-  const double u0 = (a.x - l.origin.x) / l.spacing + 0.5, v0 = (a.y - l.origin.y) / l.spacing + 0.5;
-  const double u1 = (b.x - l.origin.x) / l.spacing + 0.5, v1 = (b.y - l.origin.y) / l.spacing + 0.5;
-  int i = static_cast<int>(std::floor(u0)), j = static_cast<int>(std::floor(v0));
-  const int i_end = static_cast<int>(std::floor(u1)), j_end = static_cast<int>(std::floor(v1));
-  const double du = u1 - u0, dv = v1 - v0;
-  const int si = du > 0 ? 1 : -1, sj = dv > 0 ? 1 : -1;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double step_u = du != 0.0 ? 1.0 / std::abs(du) : kInf, step_v = dv != 0.0 ? 1.0 / std::abs(dv) : kInf;
-  double next_u = du > 0 ? (i + 1 - u0) * step_u : du < 0 ? (u0 - i) * step_u : kInf;
-  double next_v = dv > 0 ? (j + 1 - v0) * step_v : dv < 0 ? (v0 - j) * step_v : kInf;
-  const int cells = std::abs(i_end - i) + std::abs(j_end - j) + 1;
-  for (int n = 0; n < cells; ++n) {
-    f(i, j);
-    if (next_u < next_v) {
-      i += si;
-      next_u += step_u;
-    } else {
-      j += sj;
-      next_v += step_v;
-    }
-  }
+  for_each_cell_on_segment(l.origin, l.spacing, a, b, std::forward<F>(f));
 }
 
 void SensedGraphPlanner::mark_free(std::uint32_t s) {

@@ -1,6 +1,6 @@
 // Evaluation of a policy, without learning, from seeded random free starts:
-// the learned greedy policy on V, or the potential field baseline, on the
-// same starts. Each start is scored against the any-angle shortest path to
+// the learned greedy policy on V, the potential field baseline or the D*
+// Lite baseline, on the same starts. Each start is scored against the any-angle shortest path to
 // the target (shortest_path.hpp). A rollout succeeds only if it reaches the
 // target within a path budget: budget_factor * shortest + budget_extra_steps
 // * R (options.eval), so a robot that wanders and arrives late counts as a
@@ -69,6 +69,16 @@ EvalSummary evaluate(const PrbfNetwork& net, const MapSpec& map, const Experimen
 /// The same starts and scoring, under the potential field baseline.
 EvalSummary evaluate_potential_field(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
                                      const AnyAngleField* field = nullptr);
+
+class DStarLiteRobot;
+
+/// The same starts and scoring, under the D* Lite baseline
+/// (dstar_lite_robot.hpp). mapped: null, every rollout is a first traversal
+/// (a robot that knows nothing of the map); else every rollout starts from
+/// a copy of *mapped (what it mapped before: for instance over the training
+/// starts), which is left unchanged. *mapped must read map's world.
+EvalSummary evaluate_dstar_lite(const MapSpec& map, const ExperimentOptions& options, std::uint64_t seed,
+                                const AnyAngleField* field = nullptr, const DStarLiteRobot* mapped = nullptr);
 
 /// The smallest clearance along the polyline (map units), exact to 1e-7
 /// along every segment (World::segment_clearance); the clearance of its one
