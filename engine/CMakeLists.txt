@@ -3,6 +3,7 @@ add_library(rbfnav_engine STATIC
   src/candidate_search.cpp
   src/dyna_planner.cpp
   src/sensed_graph_planner.cpp
+  src/scan_schedule.cpp
   src/evaluation.cpp
   src/experiment.cpp
   src/experiment_config.cpp

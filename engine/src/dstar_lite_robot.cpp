@@ -41,10 +41,10 @@ DStarLiteRobot::DStarLiteRobot(const RangeSensor& sensor, Vec2 target, const Exp
               sensor.bounds().lo.y + 0.5 * options.network.lattice_spacing},
       spacing_(options.network.lattice_spacing),
       steps_per_decision_(options.robot.steps_per_learning_step),
-      dstar_(make_dstar(sensor, target, options.network.lattice_spacing)) {
+      dstar_(make_dstar(sensor, target, options.network.lattice_spacing)),
+      scans_(sensor.bounds(), options.sensor.scan_spacing) {
   nx_ = dstar_.nx();
   ny_ = dstar_.ny();
-  scanned_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
 }
 
 std::int64_t DStarLiteRobot::cell_of(Vec2 p) const {
@@ -58,10 +58,8 @@ Vec2 DStarLiteRobot::centre(std::uint32_t cell) const {
 }
 
 bool DStarLiteRobot::scan_if_new(Vec2 p) {
-  const std::int64_t c = cell_of(p);
-  if (c < 0 || scanned_[static_cast<std::size_t>(c)]) return false;
-  scanned_[static_cast<std::size_t>(c)] = 1;
-  ++scans_;
+  if (!scans_.first_visit(p)) return false;
+  ++scan_count_;
   bool blocked = false;
   auto block = [&](std::int64_t cell) {
     if (cell >= 0 && dstar_.block(static_cast<std::uint32_t>(cell))) {

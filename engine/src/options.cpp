@@ -86,6 +86,8 @@ void validate(const ExperimentOptions& o) {
   const SensorOptions& sn = o.sensor;
   check(std::isfinite(sn.range) && sn.range > 0, "sensor.range", "must be > 0 (map units), got " + format_double(sn.range));
   check(sn.beams >= 1 && sn.beams <= 100000, "sensor.beams", "must be in [1, 100000], got " + std::to_string(sn.beams));
+  check(std::isfinite(sn.scan_spacing) && sn.scan_spacing > 0, "sensor.scan_spacing",
+        "must be > 0 (map units), got " + format_double(sn.scan_spacing));
   check(r.speed > 0, "robot.speed", "must be > 0, got " + format_double(r.speed));
   check(r.steps_per_learning_step >= 1, "robot.steps_per_learning_step",
         "must be >= 1, got " + std::to_string(r.steps_per_learning_step));

@@ -146,6 +146,9 @@ const std::vector<Entry>& entries() {
             RBFNAV_FIELD(sensor.range)),
       entry("sensor.beams", "rays of one scan of the range sensor, evenly over the circle (graph planning maps from them)",
             "", RBFNAV_FIELD(sensor.beams)),
+      entry("sensor.scan_spacing",
+            "scans are taken from the first position in each square of this side (map units; graph planning and D* Lite)",
+            "", RBFNAV_FIELD(sensor.scan_spacing)),
       entry("sensor.line_of_sight",
             "true: rays stop at the first obstacle; false, a control only: scans see through obstacles (not a learning "
             "result)",

@@ -37,7 +37,8 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
       reward_radius_(options.robot.reward_radius),
       target_reach_(options.search_radius() + options.robot.target_radius),
       replan_steps_per_node_(options.learner.replan_steps_per_node),
-      full_writes_(options.learner.planning_sweeps > 0) {
+      full_writes_(options.learner.planning_sweeps > 0),
+      scans_(sensor.bounds(), options.sensor.scan_spacing) {
   const double h = structure_->layout().lattice().spacing;
   const auto nx = static_cast<std::int64_t>(structure_->layout().lattice().nx);
   for (int k = 0; k < 16; ++k) {
@@ -46,7 +47,6 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
   }
   const std::size_t slots = structure_->layout().lattice_size();
   state_.assign(slots, kUnknown);
-  scanned_.assign(slots, 0);
   near_hit_.assign(slots, 0);
   node_of_.assign(slots, kNone);
   heap_ = std::make_unique<detail::IndexedMaxHeap>();
@@ -170,9 +170,7 @@ void SensedGraphPlanner::scan_from(Vec2 x) {
 
 void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
   for (const Vec2& p : positions) {
-    const std::int64_t s = slot_of(p);
-    if (s < 0 || scanned_[static_cast<std::size_t>(s)]) continue;
-    scanned_[static_cast<std::size_t>(s)] = 1;
+    if (!scans_.first_visit(p)) continue;
     memory_.push_back(p);
     scan_from(p);
   }
@@ -181,7 +179,7 @@ void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
 void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, std::vector<double> plan) {
   const std::vector<Vec2> from = memory;  // may be memory() itself
   std::fill(state_.begin(), state_.end(), kUnknown);
-  std::fill(scanned_.begin(), scanned_.end(), 0);
+  scans_.clear();
   std::fill(near_hit_.begin(), near_hit_.end(), 0);
   std::fill(node_of_.begin(), node_of_.end(), kNone);
   node_slot_.clear();

@@ -5,8 +5,9 @@
 // decision cadence).
 //
 // Mapping, from the same range sensor as graph planning
-// (sensed_graph_planner.hpp): from the first position in each grid cell it
-// enters, the robot scans (sensor.beams rays out to sensor.range); the cell
+// (sensed_graph_planner.hpp): from the first position in each square of
+// sensor.scan_spacing it enters (scan_schedule.hpp), the robot scans
+// (sensor.beams rays out to sensor.range); the cell
 // just past where a ray stopped short of the range is blocked, for good.
 // Nothing else is known; unknown cells are free to the planner. The grid:
 // squares of side network.lattice_spacing from the map bounds' lower corner
@@ -36,6 +37,7 @@
 #include "rbfnav/learner.hpp"
 #include "rbfnav/range_sensor.hpp"
 #include "rbfnav/rng.hpp"
+#include "rbfnav/scan_schedule.hpp"
 
 namespace rbfnav {
 
@@ -56,7 +58,7 @@ class DStarLiteRobot {
 
   /// Cells blocked so far, scans and rays cast, D* Lite expansions.
   std::size_t blocked_cells() const { return blocked_cells_; }
-  std::size_t scans() const { return scans_; }
+  std::size_t scans() const { return scan_count_; }
   std::size_t rays() const { return rays_; }
   std::uint64_t expansions() const { return dstar_.expansions(); }
   /// The planner and its grid (cell (i, j): the square of side
@@ -66,7 +68,7 @@ class DStarLiteRobot {
  private:
   std::int64_t cell_of(Vec2 p) const;  // -1 off the grid
   Vec2 centre(std::uint32_t cell) const;
-  bool scan_if_new(Vec2 p);  // scans from p if its cell was not scanned from; true if it blocked a cell
+  bool scan_if_new(Vec2 p);  // scans from p if the schedule says so; true if it blocked a cell
   bool line_clear(Vec2 a, Vec2 b) const;  // no blocked cell on [a, b]
   bool decide(Vec2 pos, double& heading);  // false: no path known
 
@@ -78,9 +80,9 @@ class DStarLiteRobot {
   int steps_per_decision_;
   std::uint32_t nx_ = 0, ny_ = 0;
   DStarLite dstar_;
-  std::vector<std::uint8_t> scanned_;
+  ScanSchedule scans_;
   std::vector<double> scan_;
-  std::size_t blocked_cells_ = 0, scans_ = 0, rays_ = 0;
+  std::size_t blocked_cells_ = 0, scan_count_ = 0, rays_ = 0;
 };
 
 }  // namespace rbfnav

@@ -96,9 +96,15 @@ struct NetworkOptions {
 struct SensorOptions {
   /// How far a ray reaches (map units, > 0). Not in the paper.
   double range = 4.0;
-  /// Rays of one scan, evenly spread over the full circle (>= 1): 120 is
-  /// 3 degrees apart, 0.21 map units between neighbouring rays at range 4.
-  int beams = 120;
+  /// Rays of one scan, evenly spread over the full circle (>= 1): 64 are
+  /// 5.6 degrees apart, 0.39 map units between neighbouring rays at range
+  /// 4, below the mapping preset's lattice spacing (0.5), so no cell within
+  /// range falls between two rays.
+  int beams = 64;
+  /// Scans are taken from the first position in each square of this side
+  /// (map units, > 0; scan_schedule.hpp): 1 is R, one learning step's
+  /// travel. Not in the paper.
+  double scan_spacing = 1.0;
   /// true: a ray stops at the first obstacle. false, a control only: scans
   /// see through obstacles and report every lattice cell out to `range` as
   /// the map has it (the see-through sensing a result must not depend on);

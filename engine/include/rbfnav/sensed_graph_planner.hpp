@@ -1,8 +1,8 @@
 // Planning on the map the robot's sensor builds (learner.graph_planning).
 //
-// Mapping: from the first position it has in each lattice cell of its
-// network, the robot scans with its range sensor (range_sensor.hpp:
-// sensor.beams rays out to sensor.range). It keeps an occupancy map of the
+// Mapping: from the first position it has in each square of
+// sensor.scan_spacing (scan_schedule.hpp), the robot scans with its range
+// sensor (range_sensor.hpp: sensor.beams rays out to sensor.range). It keeps an occupancy map of the
 // lattice cells (the square of side h around each centre):
 //   - a cell a ray ran through is free (known free), unless it is a wall;
 //   - the cell just past where a ray stopped short of the range is a wall,
@@ -74,6 +74,7 @@
 #include "rbfnav/options.hpp"
 #include "rbfnav/prbf_network.hpp"
 #include "rbfnav/range_sensor.hpp"
+#include "rbfnav/scan_schedule.hpp"
 
 namespace rbfnav {
 
@@ -92,7 +93,7 @@ class SensedGraphPlanner {
   ~SensedGraphPlanner();
 
   /// Scans from the positions of an epoch (map units): from the first
-  /// position in each lattice cell not scanned from before.
+  /// position in each square of the scan schedule not scanned from before.
   void sense(const std::vector<Vec2>& positions);
   /// Solves the graph and writes it into net (of the planner's structure);
   /// returns the nodes valued.
@@ -197,7 +198,7 @@ class SensedGraphPlanner {
 
   // The map: everything restore() rebuilds from the memory.
   std::vector<std::uint8_t> state_;     // per lattice slot
-  std::vector<std::uint8_t> scanned_;   // per lattice slot: scanned from
+  ScanSchedule scans_;  // where it scanned from
   std::vector<std::uint8_t> near_hit_;  // per lattice slot: a ray stopped within the reward radius of its centre
   std::vector<std::int32_t> node_of_;   // per lattice slot: node id (kept when the cell became a wall), or kNone
   std::vector<std::uint32_t> node_slot_;  // per node id (a node whose cell became a wall is dead)
