@@ -13,6 +13,9 @@ namespace rbfnav {
 namespace {
 
 constexpr double kMargin = 1e-9;  // rounding slack of the proximity bound (map units)
+// The obstacle is just past where a ray stopped: a hair along it (in cells),
+// so that a stop on a cell's edge blocks the cell beyond.
+constexpr double kHair = 1e-7;
 
 std::uint32_t cells_along(double length, double spacing) {
   return static_cast<std::uint32_t>(std::max(1.0, std::ceil(length / spacing)));
@@ -79,14 +82,18 @@ bool DStarLiteRobot::scan_if_new(Vec2 p) {
     return blocked;
   }
   sensor_->scan(p, scan_);
-  // The obstacle is just past where a ray stopped (a hair along it, so that
-  // a stop on a cell's edge blocks the cell beyond).
-  const double hair = 1e-7 * spacing_;
   for (int k = 0; k < static_cast<int>(scan_.size()); ++k) {
     const double length = scan_[static_cast<std::size_t>(k)];
-    if (length < range) block(cell_of(p + (length + hair) * sensor_->beam_direction(k)));
+    if (length < range) blocked |= block_at(p + (length + kHair * spacing_) * sensor_->beam_direction(k));
   }
   return blocked;
+}
+
+bool DStarLiteRobot::block_at(Vec2 q) {
+  const std::int64_t cell = cell_of(q);
+  if (cell < 0 || !dstar_.block(static_cast<std::uint32_t>(cell))) return false;
+  ++blocked_cells_;
+  return true;
 }
 
 bool DStarLiteRobot::line_clear(Vec2 a, Vec2 b) const {
@@ -156,6 +163,8 @@ EpisodeStats DStarLiteRobot::run(Vec2 start, const EpisodeLimits& limits, Rng& r
     ++s.simulation_steps;
     if (sensor_->proximity_lower_bound(pos) < robot_.sensor_range + kMargin &&
         !sensor_->reaches(pos, pos + robot_.sensor_range * dir)) {
+      // The reflex's ray is a reading too: the cell past where it stopped.
+      block_at(pos + (sensor_->ray(pos, dir, robot_.sensor_range) + kHair * spacing_) * dir);
       heading += rng.coin() ? turn : -turn;
       dir = direction(heading);
       straight_left = robot_.reflex_straight_steps;

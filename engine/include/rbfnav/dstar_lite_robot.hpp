@@ -8,7 +8,8 @@
 // (sensed_graph_planner.hpp): from the first position in each square of
 // sensor.scan_spacing it enters (scan_schedule.hpp), the robot scans
 // (sensor.beams rays out to sensor.range); the cell
-// just past where a ray stopped short of the range is blocked, for good.
+// just past where a ray stopped short of the range is blocked, for good, and
+// so is the cell past where the reflex's ray stopped.
 // Nothing else is known; unknown cells are free to the planner. The grid:
 // squares of side network.lattice_spacing from the map bounds' lower corner
 // (on a MovingAI map with lattice spacing 0.5 or 1, the map's own cell
@@ -69,6 +70,7 @@ class DStarLiteRobot {
   std::int64_t cell_of(Vec2 p) const;  // -1 off the grid
   Vec2 centre(std::uint32_t cell) const;
   bool scan_if_new(Vec2 p);  // scans from p if the schedule says so; true if it blocked a cell
+  bool block_at(Vec2 q);  // blocks q's cell (if on the grid); true if newly
   bool line_clear(Vec2 a, Vec2 b) const;  // no blocked cell on [a, b]
   bool decide(Vec2 pos, double& heading);  // false: no path known
 
