@@ -106,6 +106,9 @@ TEST(Learner, ModelFreeTdLearnsEnv1In50Epochs) {
       const EvalSummary after = evaluate(learner.network(), map, o, 1000);
       EXPECT_EQ(after.starts, 100);
       success[eta < 0.1] = after.success_rate;
+      std::printf("model-free env1 seed %llu eta %g: success %.2f path ratio %.3f path/straight %.3f reflexes %.2f\n",
+                  static_cast<unsigned long long>(seed), eta, after.success_rate, after.mean_path_ratio,
+                  after.mean_straight_ratio, after.mean_reflexes);
       if (eta < 0.1) continue;
       EXPECT_GE(after.success_rate, 0.95) << "seed " << seed;
       EXPECT_LT(after.mean_reflexes, before.mean_reflexes) << "seed " << seed;
@@ -118,8 +121,8 @@ TEST(Learner, ModelFreeTdLearnsEnv1In50Epochs) {
 }
 
 // Mapping: the occupancy map the range sensor builds, planned on, gives
-// env1's rollouts near-shortest paths (path ratio <= 1.06, measured 1.035
-// for each seed) with almost no reflexes after 50 epochs. The control: the
+// env1's rollouts near-shortest paths (path ratio <= 1.06, measured 1.043-1.044
+// over the seeds) with almost no reflexes after 50 epochs. The control: the
 // same runs with graph planning off (TD alone on the same lattice) give
 // longer paths (measured 1.10, 1.19, 1.26).
 TEST(Learner, MappingPlansEnv1ToNearShortestPaths) {
@@ -134,6 +137,9 @@ TEST(Learner, MappingPlansEnv1ToNearShortestPaths) {
       Learner learner(map, make_network_structure(map, o), o);
       for (int e = 0; e < o.epochs; ++e) learner.run_epoch();
       const EvalSummary after = evaluate(learner.network(), map, o, 1000);
+      std::printf("mapping env1 seed %llu planning %d: success %.2f path ratio %.3f path/straight %.3f reflexes %.2f\n",
+                  static_cast<unsigned long long>(seed), planning ? 1 : 0, after.success_rate, after.mean_path_ratio,
+                  after.mean_straight_ratio, after.mean_reflexes);
       if (!planning) {
         ratio_off += after.mean_path_ratio / 3.0;
         continue;

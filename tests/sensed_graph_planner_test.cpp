@@ -94,7 +94,12 @@ TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {
   EXPECT_EQ(planner.cell(slot(layout, {12, 3})), SensedGraphPlanner::Cell::Unknown);
   EXPECT_EQ(planner.cell(slot(layout, {9, 5})), SensedGraphPlanner::Cell::Free);
   EXPECT_GT(net.y(slot(layout, {10, 5})), 100.0);  // optimistic, inside the wall
-  const double beyond = net.y(slot(layout, {12, 3}));
+  // The layers behind a face: the cutoff, in cells.
+  const double h = o.network.lattice_spacing;
+  const int layers = static_cast<int>(std::ceil(net.structure().cutoff() / h));
+  ASSERT_GE(layers, 2);
+  const Vec2 deep{10 + layers * h, 3}, past{10 + (layers + 1) * h, 3};
+  const double beyond = net.y(slot(layout, past));
   // A lure: an unknown cell beyond the sensor (x = 3 is 5 from x = 8) raised
   // to 1000; its known neighbour (4, 5) is worth gamma * 1000 + r (no ray
   // stopped near it: r = 0).
@@ -104,13 +109,20 @@ TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {
   EXPECT_GT(beside, 900.0);  // the lure's way (about 0.99^6.2 * 1000), not the straight path's 208
   EXPECT_EQ(net.y(slot(layout, {10, 5})), beside);
   // (11, 3): unknown, beside a wall and no free cell: behind the walls, it
-  // takes the wall's value, so its optimism does not leak through; (12, 3),
-  // beside no wall, is left as it was.
-  EXPECT_GE(planner.behind_walls(), 5u);
+  // takes the wall's value, so its optimism does not leak through; so do
+  // the layers behind it out to the cutoff (the deepest takes at most the
+  // lowest of the layer before it); the cell past them is left as it was.
+  EXPECT_GE(planner.behind_walls(), 5u * layers);
   EXPECT_EQ(net.y(slot(layout, {11, 3})),
             std::min({net.y(slot(layout, {10, 2})), net.y(slot(layout, {10, 3})), net.y(slot(layout, {10, 4}))}));
   EXPECT_LT(net.y(slot(layout, {11, 3})), 1000.0);
-  EXPECT_EQ(net.y(slot(layout, {12, 3})), beyond);
+  const Vec2 before_deep{deep.x - h, 3};
+  EXPECT_LE(net.y(slot(layout, deep)),
+            std::min({net.y(slot(layout, {before_deep.x, 2})), net.y(slot(layout, {before_deep.x, 3})),
+                      net.y(slot(layout, {before_deep.x, 4}))}));
+  EXPECT_LT(net.y(slot(layout, deep)), 1000.0);
+  EXPECT_EQ(net.y(slot(layout, past)), beyond);
+  EXPECT_GT(beyond, 100.0);  // optimistic, untouched
   EXPECT_NEAR(net.y(slot(layout, {4, 5})), o.learner.gamma * 1000.0, 1e-9);
   EXPECT_NEAR(net.y(slot(layout, {8, 5})), std::pow(o.learner.gamma, 5.0) * 1000.0, 1e-9);
   EXPECT_EQ(net.y(slot(layout, {3, 5})), 1000.0);  // unknown: left as it was

@@ -49,6 +49,8 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
   state_.assign(slots, kUnknown);
   near_hit_.assign(slots, 0);
   node_of_.assign(slots, kNone);
+  shadow_at_.assign(slots, kNone);
+  shadow_layers_ = std::max(1, static_cast<int>(std::ceil(structure_->cutoff() / h)));
   heap_ = std::make_unique<detail::IndexedMaxHeap>();
 }
 
@@ -185,6 +187,8 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   node_slot_.clear();
   walls_.clear();
   shadows_.clear();
+  shadow_y_.clear();
+  std::fill(shadow_at_.begin(), shadow_at_.end(), kNone);
   memory_.clear();
   free_ = changes_ = rays_ = 0;
   value_.clear();
@@ -223,12 +227,17 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
 void SensedGraphPlanner::derive_graph() {
   const Lattice& l = structure_->layout().lattice();
   const std::size_t n = node_slot_.size();
-  // Behind the walls: unknown cells beside a wall and beside no free cell.
-  for (const std::uint32_t s : shadows_)
+  // Behind the walls: unknown cells beside a wall and beside no free cell
+  // (the first layer), then, layer by layer out to the network's cutoff,
+  // unknown cells beside a shadow and beside no free cell: no neuron within
+  // the cutoff of free space keeps an optimistic value behind a wall.
+  for (const std::uint32_t s : shadows_) {
     if (state_[s] == kShadow) state_[s] = kUnknown;
+    shadow_at_[s] = kNone;
+  }
   shadows_.clear();
-  for (const std::uint32_t w : walls_) {
-    const int i = static_cast<int>(w % l.nx), j = static_cast<int>(w / l.nx);
+  auto shadow_beside = [&](std::uint32_t from) {
+    const int i = static_cast<int>(from % l.nx), j = static_cast<int>(from / l.nx);
     for (int k = 0; k < 8; ++k) {
       const std::int64_t s = neighbour_of(i, j, k);
       if (s < 0 || state_[static_cast<std::size_t>(s)] != kUnknown) continue;
@@ -237,8 +246,15 @@ void SensedGraphPlanner::derive_graph() {
       for (int q = 0; q < 8 && !beside_free; ++q) beside_free = is_free(si + kDi[q], sj + kDj[q]);
       if (beside_free) continue;
       state_[static_cast<std::size_t>(s)] = kShadow;
+      shadow_at_[static_cast<std::size_t>(s)] = static_cast<std::int32_t>(shadows_.size());
       shadows_.push_back(static_cast<std::uint32_t>(s));
     }
+  };
+  for (const std::uint32_t w : walls_) shadow_beside(w);
+  for (int layer = 2, begin = 0; layer <= shadow_layers_; ++layer) {
+    const int end = static_cast<int>(shadows_.size());
+    for (int a = begin; a < end; ++a) shadow_beside(shadows_[static_cast<std::size_t>(a)]);
+    begin = end;
   }
   edges_.assign(n, 0);
   frontier_.assign(n, 0);
@@ -350,19 +366,27 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
   }
   for (const std::uint32_t s : walls_)
     if (const std::int32_t p = neuron_of(s); p != kNone) y[p] = wall_value(s);
-  for (const std::uint32_t s : shadows_)
-    if (const std::int32_t p = neuron_of(s); p != kNone) y[p] = shadow_value(s);
+  shadow_y_.resize(shadows_.size());
+  for (std::size_t a = 0; a < shadows_.size(); ++a) {
+    shadow_y_[a] = shadow_value(shadows_[a]);
+    if (const std::int32_t p = neuron_of(shadows_[a]); p != kNone) y[p] = shadow_y_[a];
+  }
   return valued;
 }
 
 double SensedGraphPlanner::shadow_value(std::uint32_t slot) const {
+  // The lowest of the walls beside it and of the shadows valued before it
+  // (the layers nearer the walls).
   double low = std::numeric_limits<double>::infinity();
   const Lattice& l = structure_->layout().lattice();
   const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+  const std::int32_t own = shadow_at_[slot];
   for (int k = 0; k < 8; ++k) {
     const std::int64_t s = neighbour_of(i, j, k);
-    if (s >= 0 && state_[static_cast<std::size_t>(s)] == kWall)
-      low = std::min(low, wall_value(static_cast<std::uint32_t>(s)));
+    if (s < 0) continue;
+    const auto n = static_cast<std::size_t>(s);
+    if (state_[n] == kWall) low = std::min(low, wall_value(static_cast<std::uint32_t>(s)));
+    else if (state_[n] == kShadow && shadow_at_[n] < own) low = std::min(low, shadow_y_[static_cast<std::size_t>(shadow_at_[n])]);
   }
   return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
 }
@@ -387,7 +411,8 @@ inline void SensedGraphPlanner::restore_slot(std::size_t s, std::int32_t p, doub
     return;
   }
   if (state_[s] == kShadow) {
-    y[p] = shadow_value(static_cast<std::uint32_t>(s));
+    const auto a = static_cast<std::size_t>(shadow_at_[s]);
+    if (a < shadow_y_.size()) y[p] = shadow_y_[a];
     return;
   }
   const auto a = static_cast<std::size_t>(node_of_[s]);

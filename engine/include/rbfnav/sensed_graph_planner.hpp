@@ -29,11 +29,15 @@
 //   - walls: the wall cells. The robot never learns anything else of them;
 //   - behind the walls: unknown cells beside a wall and beside no free cell
 //     (the inside of a wall one cell thick, the first row inside a thicker
-//     one). Unknown, but not where the robot could go next: they are not
-//     frontier, and their neurons get the value of the wall beside them,
-//     so the optimistic initial values there do not leak through the wall
-//     into the free space (with sigma 0.25 / 0.5 a neuron 0.6 behind a
-//     wall's face still weighs in V in front of it).
+//     one), then unknown cells beside those and beside no free cell, layer
+//     by layer out to the network's cutoff (in cells). Unknown, but not
+//     where the robot could go next: they are not frontier, and their
+//     neurons get the lowest value of the walls and nearer layers beside
+//     them, so the optimistic initial values there do not leak through the
+//     wall into the free space (with sigma 0.25 / 0.5, a neuron 1 unit
+//     behind a wall's face still weighs about 4% in V in front of it; on
+//     lak303d such leaks made V peak at wall faces, where greedy robots
+//     stuck).
 // A plan solves the Bellman equation on that graph,
 //   V(a) = r(a) + max( V_T                          (the target within R + the
 //                                                    target radius, every cell
@@ -175,7 +179,7 @@ class SensedGraphPlanner {
   void derive_graph();
   std::size_t write(PrbfNetwork& net);  // every valued node and wall
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
-  double shadow_value(std::uint32_t slot) const;  // the lowest value of the walls beside it, else 0
+  double shadow_value(std::uint32_t slot) const;  // the lowest of the walls and earlier shadows beside it, else 0
   void restore_slot(std::size_t s, std::int32_t p, double* y) const;  // known slot s, neuron p: its planned value
   void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);
   void write_moved(const std::vector<std::uint32_t>& moved, PrbfNetwork& net);
@@ -203,7 +207,10 @@ class SensedGraphPlanner {
   std::vector<std::int32_t> node_of_;   // per lattice slot: node id (kept when the cell became a wall), or kNone
   std::vector<std::uint32_t> node_slot_;  // per node id (a node whose cell became a wall is dead)
   std::vector<std::uint32_t> walls_;      // wall slots, in the order they were found
-  std::vector<std::uint32_t> shadows_;    // the cells behind the walls at the last plan
+  std::vector<std::uint32_t> shadows_;    // the cells behind the walls at the last plan, layer by layer
+  std::vector<std::int32_t> shadow_at_;   // per lattice slot: its index in shadows_, or kNone
+  std::vector<double> shadow_y_;          // per shadow: the value the last write gave it
+  int shadow_layers_ = 1;                 // layers behind a wall's face: the cutoff in cells
   std::vector<Vec2> memory_;
   std::size_t free_ = 0;
   std::size_t changes_ = 0;
