@@ -27,7 +27,46 @@ def span(v, d=2):
     return f"{fmt(mean(v), d)} ({fmt(min(v), d)}-{fmt(max(v), d)})" if v else "-"
 
 
-def main(root):
+HEADER = """<!-- written by scripts/baseline_comparison.sh (scripts/baseline_table.py): do not edit -->
+
+# Learning on real maps, against D* Lite
+
+`rbfnav bench-map` runs (scripts/baseline_comparison.sh): per run (one
+seed), 3 goals of the map's scenario file as targets; per target, the
+learner trains for the epochs given from a fresh network, then 20 seeded
+starts joined to the target are scored (success within 4 x the shortest
+path + 10 R; path ratio = path / (any-angle shortest path - target
+radius), over successful rollouts) for the learned greedy policy, the
+potential field, and D* Lite on the same range sensor (first traversal:
+knowing nothing; mapped: after driving as many training starts as the
+learner's epochs). Figures are means over runs of each run's pooled
+figure, with the range across runs.
+
+Columns: reflexes per evaluation rollout (learned policy); train distance:
+map units the learner drove over training against those D* Lite drove over
+its training starts; decisions/s: the learned policy's greedy decisions per
+second in evaluation against D* Lite's (mapped) decisions with their
+repairs, each evaluation including, for D* Lite, a copy of its mapped
+robot per rollout; learning steps/s: training, with two runs sharing the
+machine's 2 cores (not a clean timing: bench/RESULTS.md has those).
+Settings were chosen on lak303d, Berlin_0_256, maze512-32-9 and the shipped
+maps; the untuned maps (../shared/maps/movingai-untuned/) were run after,
+with the same settings, and are reported apart.
+"""
+
+
+def main(root, doc=None):
+    lines = [HEADER] if doc else []
+    emit = lines.append if doc else print
+    tables(root, emit)
+    if doc:
+        tmp = doc + ".tmp"
+        with open(tmp, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        os.replace(tmp, doc)
+
+
+def tables(root, emit):
     for preset in sorted(os.listdir(root)):
         runs = {}
         for f in sorted(glob.glob(os.path.join(root, preset, "*.json"))):
@@ -38,12 +77,12 @@ def main(root):
             names = [n for n in runs if (n not in UNTUNED) == tuned]
             if not names:
                 continue
-            print(f"\n**`{preset}` preset, {'maps the settings were chosen on' if tuned else 'untuned maps'}** "
+            emit(f"\n**`{preset}` preset, {'maps the settings were chosen on' if tuned else 'untuned maps'}** "
                   f"(seeds x 3 targets x 20 starts)\n")
-            print("| map | epochs | runs | success | path ratio | reflexes | D* Lite first: success | path ratio "
+            emit("| map | epochs | runs | success | path ratio | reflexes | D* Lite first: success | path ratio "
                   "| D* Lite mapped: success | path ratio | potential field: success | train distance RL / D* Lite "
                   "| decisions/s RL / D* Lite mapped | learning steps/s |")
-            print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+            emit("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
             for n in sorted(names):
                 rs = runs[n]
                 d1 = [r["dstar_lite"]["first_traversal"] for r in rs]
@@ -51,7 +90,7 @@ def main(root):
                 dist = mean([r["train_distance"] for r in rs]) / mean([r["dstar_lite"]["train_distance"] for r in rs])
                 dps = mean([r["eval_decisions_per_second"] for r in rs]) / mean(
                     [x["eval_decisions_per_second"] for x in d2])
-                print(f"| {n} | {rs[0]['epochs']} | {len(rs)} | {span([r['success_rate'] for r in rs])} "
+                emit(f"| {n} | {rs[0]['epochs']} | {len(rs)} | {span([r['success_rate'] for r in rs])} "
                       f"| {fmt(mean([r['mean_path_ratio'] for r in rs]))} | {fmt(mean([r['mean_reflexes'] for r in rs]), 1)} "
                       f"| {span([x['success_rate'] for x in d1])} | {fmt(mean([x['mean_path_ratio'] for x in d1]))} "
                       f"| {span([x['success_rate'] for x in d2])} | {fmt(mean([x['mean_path_ratio'] for x in d2]))} "
@@ -60,4 +99,6 @@ def main(root):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "runs/baseline-comparison")
+    args = [a for a in sys.argv[1:] if not a.startswith("--doc=")]
+    docs = [a[len("--doc="):] for a in sys.argv[1:] if a.startswith("--doc=")]
+    main(args[0] if args else "runs/baseline-comparison", docs[0] if docs else None)

@@ -6,7 +6,7 @@
 #   - the default preset without graph planning (the preset before it);
 # on env1, env2, env3 (their own targets), and arena, lak303d, Berlin_0_256
 # and maze512-32-9 (3 goals of each scenario file as targets), each at its
-# epoch count; then docs/learning_results.md (tables, from
+# epoch count; then docs/option_comparison.md (tables, from
 # scripts/learning_tables.py), the figures they use per sweep
 # (docs/learning_data/, from scripts/learning_data.py) and
 # docs/figures/learning_MAP.png.
@@ -122,6 +122,6 @@ for map in $option_maps; do
 done
 # The figures the tables use, condensed and committed: docs/learning_data/.
 python3 scripts/learning_data.py "$out" docs/learning_data
-python3 scripts/learning_tables.py "$out" docs/learning_data >docs/learning_results.md.tmp
-mv docs/learning_results.md.tmp docs/learning_results.md
-echo "docs/learning_results.md rewritten from $out" >&2
+python3 scripts/learning_tables.py "$out" docs/learning_data >docs/option_comparison.md.tmp
+mv docs/option_comparison.md.tmp docs/option_comparison.md
+echo "docs/option_comparison.md rewritten from $out" >&2

@@ -107,6 +107,9 @@ TEST(Options, ImpossibleValuesNameTheirKey) {
   EXPECT_EQ(validation_error("sensor.range", "0"), "option 'sensor.range': must be > 0 (map units), got 0");
   EXPECT_EQ(validation_error("sensor.range", "-2"), "option 'sensor.range': must be > 0 (map units), got -2");
   EXPECT_EQ(validation_error("sensor.beams", "0"), "option 'sensor.beams': must be in [1, 100000], got 0");
+  EXPECT_EQ(validation_error("sensor.scan_spacing", "0"), "option 'sensor.scan_spacing': must be > 0 (map units), got 0");
+  EXPECT_EQ(validation_error("sensor.scan_spacing", "-0.5"),
+            "option 'sensor.scan_spacing': must be > 0 (map units), got -0.5");
   EXPECT_EQ(validation_error("sensor.range", "0.2"),
             "option 'robot.sensor_range': must be <= sensor.range (0.2): the reflex reads the range sensor, got 0.3");
   EXPECT_EQ(validation_error("learner.sensing_radius", "4"),

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "rbfnav/grid_world.hpp"
+#include "rbfnav/error.hpp"
 #include "rbfnav/range_sensor.hpp"
+#include "rbfnav/scan_schedule.hpp"
 #include "rbfnav/rng.hpp"
 #include "rbfnav/text_map.hpp"
 #include "rbfnav/vector_world.hpp"
@@ -147,6 +149,19 @@ TEST(VectorWorld, AnEnclosedPocketIsApartFromTheTarget) {
       "name gap\nbounds 0 0 20 20\ntarget 17 10\nrect 4 4 10 5\nrect 4 9 10 10\nrect 4 4 5 10\nrect 9 4 10 6\nrect 9 7 10 10\n",
       "g");
   EXPECT_TRUE(open.world->same_component(inside, open.target));
+}
+
+TEST(ScanSchedule, ScansOncePerSquareOfTheSpacing) {
+  ScanSchedule schedule({{0, 0}, {10, 4}}, 1.0);
+  EXPECT_TRUE(schedule.first_visit({0.5, 0.5}));
+  EXPECT_FALSE(schedule.first_visit({0.9, 0.1}));  // the same square
+  EXPECT_TRUE(schedule.first_visit({1.0, 0.1}));   // the next: squares are [i, i + 1)
+  EXPECT_TRUE(schedule.first_visit({9.5, 3.5}));
+  EXPECT_FALSE(schedule.first_visit({-0.1, 1}));   // off the bounds: never
+  EXPECT_FALSE(schedule.first_visit({10.5, 1}));
+  schedule.clear();
+  EXPECT_TRUE(schedule.first_visit({0.5, 0.5}));
+  EXPECT_THROW(ScanSchedule({{0, 0}, {1e6, 1e6}}, 1e-2), OptionError);
 }
 
 }  // namespace
