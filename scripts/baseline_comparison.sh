@@ -6,8 +6,8 @@
 # Berlin_0_256 and maze512-32-9 500) and, reported apart, on the untuned
 # maps of ../shared/maps/movingai-untuned/ (500 epochs). Each run's JSON
 # goes to OUT/PRESET/MAP-seedS.json (kept: a rerun does what is missing);
-# then scripts/baseline_table.py prints the tables docs/learning_results.md
-# quotes.
+# then scripts/baseline_table.py writes docs/learning_results.md from every
+# run in OUT (each preset's folder).
 #   usage: scripts/baseline_comparison.sh [BUILD_DIR]
 #   env:   PRESET=mapping  SEEDS="1 2 ... 10"  OUT=runs/baseline-comparison
 #          MAPS="lak303d Berlin_0_256 maze512-32-9"
@@ -38,4 +38,4 @@ done
 for m in ${UNTUNED-den312d maze512-4-6 random512-40-5 32room_000}; do
   run movingai-untuned "$m" 500
 done
-python3 scripts/baseline_table.py "${OUT:-runs/baseline-comparison}"
+python3 scripts/baseline_table.py "${OUT:-runs/baseline-comparison}" --doc=docs/learning_results.md
