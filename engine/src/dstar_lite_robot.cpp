@@ -64,12 +64,6 @@ bool DStarLiteRobot::scan_if_new(Vec2 p) {
   if (!scans_.first_visit(p)) return false;
   ++scan_count_;
   bool blocked = false;
-  auto block = [&](std::int64_t cell) {
-    if (cell >= 0 && dstar_.block(static_cast<std::uint32_t>(cell))) {
-      ++blocked_cells_;
-      blocked = true;
-    }
-  };
   const double range = sensor_->range();
   rays_ += static_cast<std::size_t>(sensor_->beams());
   if (!sensor_->line_of_sight()) {  // the see-through control: every blocked cell centre out to the range
@@ -77,7 +71,7 @@ bool DStarLiteRobot::scan_if_new(Vec2 p) {
       for_each_cell_on_segment(origin_, spacing_, p, p + range * sensor_->beam_direction(k), [&](int i, int j) {
         if (i < 0 || j < 0 || i >= static_cast<int>(nx_) || j >= static_cast<int>(ny_)) return;
         const std::int64_t cell = static_cast<std::int64_t>(j) * nx_ + i;
-        if (sensor_->see_through_blocked(centre(static_cast<std::uint32_t>(cell)))) block(cell);
+        if (sensor_->see_through_blocked(centre(static_cast<std::uint32_t>(cell)))) blocked |= block_cell(cell);
       });
     return blocked;
   }
@@ -89,8 +83,9 @@ bool DStarLiteRobot::scan_if_new(Vec2 p) {
   return blocked;
 }
 
-bool DStarLiteRobot::block_at(Vec2 q) {
-  const std::int64_t cell = cell_of(q);
+bool DStarLiteRobot::block_at(Vec2 q) { return block_cell(cell_of(q)); }
+
+bool DStarLiteRobot::block_cell(std::int64_t cell) {
   if (cell < 0 || !dstar_.block(static_cast<std::uint32_t>(cell))) return false;
   ++blocked_cells_;
   return true;

@@ -71,6 +71,7 @@ class DStarLiteRobot {
   Vec2 centre(std::uint32_t cell) const;
   bool scan_if_new(Vec2 p);  // scans from p if the schedule says so; true if it blocked a cell
   bool block_at(Vec2 q);  // blocks q's cell (if on the grid); true if newly
+  bool block_cell(std::int64_t cell);  // the same for a cell (-1: none)
   bool line_clear(Vec2 a, Vec2 b) const;  // no blocked cell on [a, b]
   bool decide(Vec2 pos, double& heading);  // false: no path known
 
