@@ -152,6 +152,42 @@ TEST(Learner, MappingPlansEnv1ToNearShortestPaths) {
   EXPECT_GT(ratio_off, 1.08) << "planning off gave near-shortest paths too";
 }
 
+// A target in a corner (walls left of it and below it, 0.5 away): the
+// planner values the step into a target in sight, discounted by its length,
+// and writes V_T into the target's neuron again after every epoch (the online
+// update of the step into the target, bootstrapping from V there, sank it
+// epoch after epoch: den312d gave 169 against 250, V's peak 1.2 units off the
+// target); the robot takes that step (learner.target_candidate). Without the
+// step the robot circles a target it cannot aim at: the candidates toward
+// the walls are not reachable, the others overshoot.
+TEST(Learner, MappingReachesATargetInACorner) {
+  const MapSpec map = parse_text_map(
+      "name corner\nbounds 0 0 12 12\ntarget 2.5 6.5\nrect 0 0 2 12\nrect 2 7 3 8\nrect 6 3 7 9\n", "corner");
+  for (const bool step : {true, false}) {
+    double success = 0.0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      ExperimentOptions o = preset_options("mapping");
+      o.seed = seed;
+      o.eval.starts = 50;
+      o.learner.target_candidate = step;
+      Learner learner(map, make_network_structure(map, o), o);
+      for (int e = 0; e < 30; ++e) learner.run_epoch();
+      const PrbfNetwork& net = learner.network();
+      EXPECT_DOUBLE_EQ(net.y(net.structure().layout().target_index()),
+                       o.learner.reward_target / (1.0 - o.learner.gamma))
+          << "seed " << seed;
+      const EvalSummary after = evaluate(net, map, o, 1000);
+      std::printf("corner target seed %llu target_candidate %d: success %.2f path ratio %.3f\n",
+                  static_cast<unsigned long long>(seed), step ? 1 : 0, after.success_rate, after.mean_path_ratio);
+      success += after.success_rate / 3.0;
+    }
+    if (step)
+      EXPECT_GE(success, 0.99);
+    else
+      EXPECT_LE(success, 0.95) << "the corner target is reached without the target step too";
+  }
+}
+
 // A safety check, not a learning claim: model-free TD (no planner, which
 // would set the values back every epoch and hide a divergence) on env3's
 // lattice of 0.5 keeps V within 1.5 V_T, V_T = r_p / (1 - gamma) the value

@@ -67,6 +67,38 @@ TEST(RangeSensor, GridRaysStopWhereSegmentFreeEnds) {
   }
 }
 
+TEST(RangeSensor, GridScansEqualTheirRaysOneByOne) {
+  // A scan (World::ray_lengths) on a sparse grid, where most scans of range
+  // 2 have no blocked cell within reach and take the distance transform's
+  // shortcut: every reading equals the walk's and the bisection's for that
+  // ray, and a clear scan reads exactly the range.
+  Rng rng(7);
+  const int w = 60, h = 40;
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(w) * h, 0);
+  for (auto& c : cells) c = rng.uniform(0.0, 1.0) < 0.01;
+  const auto grid = std::make_shared<GridWorld>(w, h, 0.5, Vec2{1.0, -2.0}, std::move(cells));
+  std::vector<Vec2> dirs;
+  for (int k = 0; k < 64; ++k) dirs.push_back(direction(2.0 * std::numbers::pi * k / 64));
+  std::vector<double> scan(dirs.size());
+  int clear = 0, partial = 0;
+  for (int n = 0; n < 400; ++n) {
+    const Box b = grid->bounds();
+    const Vec2 p{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y)};
+    if (grid->blocked(p)) continue;
+    const double range = 2.0;
+    grid->ray_lengths(p, dirs, range, scan);
+    bool all_full = true;
+    for (std::size_t k = 0; k < dirs.size(); ++k) {
+      ASSERT_EQ(scan[k], grid->ray_length(p, dirs[k], range)) << "scan " << n << " ray " << k;
+      ASSERT_NEAR(scan[k], grid->World::ray_length(p, dirs[k], range), 1e-7 * range) << "scan " << n << " ray " << k;
+      all_full = all_full && scan[k] == range;
+    }
+    ++(all_full ? clear : partial);
+  }
+  EXPECT_GT(clear, 50);
+  EXPECT_GT(partial, 50);
+}
+
 TEST(RangeSensor, ReadingsStopAtTheFirstObstacleAndNeverPassTheRange) {
   // A wall 2 ahead of the robot: a ray stops at its face, whatever lies
   // behind it; readings longer than the range are refused.

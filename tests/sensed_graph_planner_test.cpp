@@ -41,10 +41,13 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   // No obstacle within the robot's sight: every value is the target's offer
   // V_T = r_p / (1 - gamma), discounted by gamma^(length / R) along the
   // shortest 8-neighbour lattice path to a node within R + target radius of
-  // the target. With spacing 1 and R = 1 the octile lengths are exact.
+  // the target, and from there by the straight step to the target's disk
+  // (its distance less the target radius). With spacing 1 and R = 1 the
+  // octile lengths are exact.
   const MapSpec map = parse_text_map("name open\nbounds 0 0 30 30\ntarget 15 15\n", "open");
   const ExperimentOptions o = planning_options();
   ASSERT_DOUBLE_EQ(o.search_radius(), 1.0);
+  ASSERT_DOUBLE_EQ(o.robot.target_radius, 0.3);
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const RangeSensor sensor(map.world, o.sensor);
   SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
@@ -61,17 +64,22 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   EXPECT_DOUBLE_EQ(net.y(net.structure().layout().target_index()), offer);
   const double g = o.learner.gamma;
   const NeuronLayout& layout = net.structure().layout();
-  // (16, 15): within R + 0.3 of the target, in sight: the offer itself.
-  EXPECT_NEAR(net.y(slot(layout, {16, 15})), offer, 1e-9);
+  // (15, 15): the target's own cell, in its disk: the offer itself.
+  EXPECT_NEAR(net.y(slot(layout, {15, 15})), offer, 1e-9);
+  // (16, 15): within R + 0.3 of the target, in sight: a step of 1 - 0.3.
+  EXPECT_NEAR(net.y(slot(layout, {16, 15})), std::pow(g, 0.7) * offer, 1e-9);
+  // (16, 16): sqrt 2 > 1.3 away, not in sight: a diagonal step to the
+  // target's cell (sqrt 2 < 1 + 0.7 through (16, 15)).
+  EXPECT_NEAR(net.y(slot(layout, {16, 16})), std::pow(g, std::sqrt(2.0)) * offer, 1e-9);
   // (17, 15): one step of 1 to (16, 15).
-  EXPECT_NEAR(net.y(slot(layout, {17, 15})), g * offer, 1e-9);
-  // (18, 17): the nearest node that sees the target is (16, 15), two
-  // diagonal steps away: 2 sqrt 2.
-  EXPECT_NEAR(net.y(slot(layout, {18, 17})), std::pow(g, 2.0 * std::sqrt(2.0)) * offer, 1e-9);
+  EXPECT_NEAR(net.y(slot(layout, {17, 15})), std::pow(g, 1.7) * offer, 1e-9);
+  // (18, 17): two diagonal steps to (16, 15), then its step of 0.7 (the
+  // target's cell is 2 sqrt 2 + 1 away).
+  EXPECT_NEAR(net.y(slot(layout, {18, 17})), std::pow(g, 2.0 * std::sqrt(2.0) + 0.7) * offer, 1e-9);
   // The frontier: (19, 15) is a node whose neighbour (20, 15) is unseen, so
   // the optimistic initial value y(20, 15) = V_T gamma^5 offers gamma y;
-  // below the target's way (gamma^3 offer), so the target's way wins.
-  EXPECT_NEAR(net.y(slot(layout, {19, 15})), std::pow(g, 3.0) * offer, 1e-9);
+  // below the target's way (gamma^3.7 offer), so the target's way wins.
+  EXPECT_NEAR(net.y(slot(layout, {19, 15})), std::pow(g, 3.7) * offer, 1e-9);
 }
 
 TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {

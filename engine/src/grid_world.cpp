@@ -234,7 +234,24 @@ bool GridWorld::segment_clear(Vec2 a, Vec2 b) const {
   return true;
 }
 
+bool GridWorld::nothing_within(Vec2 from, double max) const {
+  // No blocked square (nor the ring around the grid) within max of from,
+  // touch tolerance included, by the distance transform's bound: a walk
+  // would find none.
+  return max > 0.0 && clearance_lower_bound(from) > max + 1e-6 * cell_;
+}
+
 double GridWorld::ray_length(Vec2 from, Vec2 dir, double max) const {
+  return nothing_within(from, max) ? max : walk_ray(from, dir, max);
+}
+
+void GridWorld::ray_lengths(Vec2 from, std::span<const Vec2> dirs, double max, std::span<double> out) const {
+  // In open space most scans end here: one lookup, not a walk per ray.
+  const bool clear = nothing_within(from, max);
+  for (std::size_t k = 0; k < dirs.size(); ++k) out[k] = clear ? max : walk_ray(from, dirs[k], max);
+}
+
+double GridWorld::walk_ray(Vec2 from, Vec2 dir, double max) const {
   if (!(max > 0.0) || blocked(from)) return 0.0;
   // Cell coordinates; t runs in cells along the ray (dir is a unit vector).
   const double ax = (from.x - origin_.x) / cell_, ay = (from.y - origin_.y) / cell_;

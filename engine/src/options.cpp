@@ -32,6 +32,7 @@ ExperimentOptions preset_options(const std::string& name) {
   // finer, with narrower widths, so the network holds a value step across
   // walls 1 unit thick (env3).
   o.learner.graph_planning = true;
+  o.learner.target_candidate = true;  // the planner values a target in sight
   o.network.lattice_spacing = 0.5;
   o.network.sigma_negative = 0.25;
   return o;

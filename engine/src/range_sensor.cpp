@@ -47,7 +47,7 @@ bool RangeSensor::see_through_blocked(Vec2 p) const {
 
 void RangeSensor::scan(Vec2 p, std::vector<double>& lengths) const {
   lengths.resize(beam_dirs_.size());
-  for (std::size_t k = 0; k < beam_dirs_.size(); ++k) lengths[k] = world_->ray_length(p, beam_dirs_[k], range_);
+  world_->ray_lengths(p, beam_dirs_, range_, lengths);
 }
 
 }  // namespace rbfnav

@@ -35,6 +35,7 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
       reward_obstacle_(options.learner.reward_obstacle),
       reward_target_(options.learner.reward_target),
       reward_radius_(options.robot.reward_radius),
+      target_radius_(options.robot.target_radius),
       target_reach_(options.search_radius() + options.robot.target_radius),
       replan_steps_per_node_(options.learner.replan_steps_per_node),
       full_writes_(options.learner.planning_sweeps > 0),
@@ -55,6 +56,12 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
 }
 
 SensedGraphPlanner::~SensedGraphPlanner() = default;
+
+Vec2 SensedGraphPlanner::slot_centre(std::uint32_t slot) const {
+  const Lattice& l = structure_->layout().lattice();
+  return {l.origin.x + static_cast<double>(slot % l.nx) * l.spacing,
+          l.origin.y + static_cast<double>(slot / l.nx) * l.spacing};
+}
 
 std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
   const Lattice& l = structure_->layout().lattice();
@@ -220,6 +227,11 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
   else
     write_near(positions, net);
   write_new_walls(net);
+  // The target's neuron too: the online update of the step into the target
+  // bootstraps from V there, which the neurons around it pull below V_T
+  // (against a wall, well below), and repeated every epoch that sank it
+  // (den312d: 169 against V_T = 250, V's peak 1.2 units off the target).
+  if (!value_.empty()) net.set_y(structure_->layout().target_index(), target_value());
   if (!news || !paid) return 0;
   return plan(net);
 }
@@ -312,7 +324,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // V_T = r_p + gamma V_T: a step into it offers r_p + gamma V_T = V_T, and
   // the target's neuron holds it, so V peaks at the target whatever the
   // initial values were.
-  const double v_target = reward_target_ / (1.0 - gamma_);
+  const double v_target = target_value();
   const double target_offer = reward_target_ + gamma_ * v_target;
   net.set_y(structure_->layout().target_index(), v_target);
   constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
@@ -323,8 +335,16 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // the frontier (the unknown cell keeps its network value).
   for (std::size_t a = 0; a < n; ++a) {
     if (!sees_target_[a] && frontier_[a] == 0) continue;
-    double best = sees_target_[a] ? target_offer : kNoValue;
     const std::uint32_t slot = node_slot_[a];
+    // The target in sight offers the straight step to its disk, discounted
+    // by its length as an edge is: V falls off from the target, so its
+    // peak is there, not wherever a flat plateau of V_T is farthest from
+    // the walls the neurons around the target blend in.
+    double best = kNoValue;
+    if (sees_target_[a]) {
+      const double to_disk = std::max(0.0, distance(slot_centre(slot), target_) - target_radius_);
+      best = std::pow(gamma_, to_disk / step_) * target_offer;
+    }
     for (std::uint32_t open_dirs = frontier_[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
       const int k = std::countr_zero(open_dirs);
       const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + slot_step_[k]);

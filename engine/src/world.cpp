@@ -36,4 +36,8 @@ double World::ray_length(Vec2 from, Vec2 dir, double max) const {
   return lo;
 }
 
+void World::ray_lengths(Vec2 from, std::span<const Vec2> dirs, double max, std::span<double> out) const {
+  for (std::size_t k = 0; k < dirs.size(); ++k) out[k] = ray_length(from, dirs[k], max);
+}
+
 }  // namespace rbfnav

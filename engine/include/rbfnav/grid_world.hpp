@@ -60,6 +60,10 @@ class GridWorld final : public World {
   /// cells), no bisection. The same answer as World::ray_length's (within
   /// its tolerance).
   double ray_length(Vec2 from, Vec2 dir, double max) const override;
+  /// Where the distance transform's bound clears every ray's reach, each
+  /// is max without a walk; else each ray walks. The same answers as
+  /// ray_length's.
+  void ray_lengths(Vec2 from, std::span<const Vec2> dirs, double max, std::span<double> out) const override;
   /// The nearest blocked square or bound, over the blocked cells within
   /// min(below, the ends' clearances) of the segment.
   double segment_clearance(Vec2 a, Vec2 b, double below) const override;
@@ -99,6 +103,8 @@ class GridWorld final : public World {
   std::size_t memory_bytes() const;
 
  private:
+  bool nothing_within(Vec2 from, double max) const;  // no blocked square within max, by the bound
+  double walk_ray(Vec2 from, Vec2 dir, double max) const;  // ray_length by the cell walk
   // Padded grid: one ring of blocked cells around the map, index
   // (j + 1) * (width + 2) + (i + 1).
   std::size_t padded(int i, int j) const {

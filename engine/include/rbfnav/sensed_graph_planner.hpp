@@ -39,9 +39,10 @@
 //     lak303d such leaks made V peak at wall faces, where greedy robots
 //     stuck).
 // A plan solves the Bellman equation on that graph,
-//   V(a) = r(a) + max( V_T                          (the target within R + the
-//                                                    target radius, every cell
-//                                                    on the way free),
+//   V(a) = r(a) + max( gamma^(d / R) V_T   (the target within R + the target
+//                                         radius, every cell on the way
+//                                         free; d = |a T| - target radius,
+//                                         the step into the target's disk),
 //                      gamma^(|a b| / R) V(b) over a's edges and frontier b )
 // exactly, by a label-correcting best-first search from the target and the
 // frontier (V_T = r_p / (1 - gamma), the fixed point of the bootstrap at the
@@ -61,8 +62,9 @@
 // epoch). With the default 0.1 a plan's cost per learning step stays bounded
 // however large the mapped space grows; once the robot stops finding new
 // space, plans stop. Between plans the planned neurons are set back to their
-// planned values after every epoch (the online updates moved them), and the
-// cells mapped since are left to the online updates. Every plan starts from
+// planned values after every epoch (the online updates moved them; the
+// target's neuron goes back to V_T too), and the cells mapped since are left
+// to the online updates. Every plan starts from
 // nothing, so a plan is a function of the map and the network alone (a
 // resumed run plans the same bits).
 //
@@ -162,6 +164,7 @@ class SensedGraphPlanner {
   enum : std::uint8_t { kUnknown = 0, kFree = 1, kWall = 2, kShadow = 3 };
 
   std::int64_t slot_of(Vec2 p) const;  // lattice cell of p, or -1 outside
+  Vec2 slot_centre(std::uint32_t slot) const;  // map units
   std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
   // The slot in direction k from the slot in column i, row j; -1 off the lattice.
   std::int64_t neighbour_of(int i, int j, int k) const;
@@ -179,6 +182,7 @@ class SensedGraphPlanner {
   void derive_graph();
   std::size_t write(PrbfNetwork& net);  // every valued node and wall
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
+  double target_value() const { return reward_target_ / (1.0 - gamma_); }  // V_T, the target neuron's
   double shadow_value(std::uint32_t slot) const;  // the lowest of the walls and earlier shadows beside it, else 0
   void restore_slot(std::size_t s, std::int32_t p, double* y) const;  // known slot s, neuron p: its planned value
   void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);
@@ -193,6 +197,7 @@ class SensedGraphPlanner {
   double reward_obstacle_;
   double reward_target_;
   double reward_radius_;
+  double target_radius_;
   double target_reach_;  // R + target radius
   double replan_steps_per_node_;
   bool full_writes_;  // learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere

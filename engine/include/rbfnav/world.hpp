@@ -6,6 +6,7 @@
 // concurrently.
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "rbfnav/geometry.hpp"
@@ -43,6 +44,10 @@ class World {
   /// segment_free (about 30 tests for a ray that hits); grid worlds walk
   /// the cells along the ray.
   virtual double ray_length(Vec2 from, Vec2 dir, double max) const;
+  /// ray_length(from, dirs[k], max) into out[k] for every k (out must hold
+  /// dirs.size()): a scan. Grid worlds read the distance transform once for
+  /// all the rays.
+  virtual void ray_lengths(Vec2 from, std::span<const Vec2> dirs, double max, std::span<double> out) const;
   /// The smallest clearance along the closed segment [a, b] (map units),
   /// exact (the distance from the segment to the nearest obstacle or
   /// bound, up to rounding), or `below` if that is smaller: a caller after
