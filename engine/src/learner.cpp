@@ -199,7 +199,7 @@ class Episode {
       }
     }
     reflex_since_learning_ = false;
-    if (const std::optional<CandidateChoice> t = target_choice(choice)) choice = *t;
+    if (const std::optional<CandidateChoice> t = target_choice()) choice = *t;
     if (choice.found) set_heading(choice.heading);
     const bool need_nearest = learn_ && o_.learner.update == UpdateRule::Nearest;
     previous_ = Previous{pos_, need_nearest ? net_.nearest(pos_) : 0u, choice.value};
@@ -218,15 +218,18 @@ class Episode {
     }
   }
 
-  // learner.target_candidate: the target, if within R + the target radius,
-  // in the sensor's line of sight, and of V at least the circle's best.
-  std::optional<CandidateChoice> target_choice(const CandidateChoice& circle) {
+  // learner.target_candidate: the target, if within R + the target radius
+  // and in the sensor's line of sight. It wins over the circle: a step into
+  // it earns V_T, the largest value there is (the planner's Bellman equation
+  // counts on that step), though V there, a blend with the neurons around,
+  // may be below V on the circle (a thin wall beside the target pulls it
+  // down by a few units: 32room_000).
+  std::optional<CandidateChoice> target_choice() {
     if (!o_.learner.target_candidate) return std::nullopt;
     const double d = distance(pos_, target_);
     if (d > search_.radius() + o_.robot.target_radius || d <= 0.0 || !sensor_.reaches(pos_, target_))
       return std::nullopt;
     const double v = net_.covers(ws_.search, target_) ? net_.value_in(ws_.search, target_) : net_.value(target_, ws_);
-    if (circle.found && v < circle.value) return std::nullopt;
     const Vec2 to = target_ - pos_;
     const double heading = std::atan2(to.y, to.x);
     return CandidateChoice{true, -1, target_, v, heading < 0.0 ? heading + 2.0 * std::numbers::pi : heading};

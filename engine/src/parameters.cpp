@@ -176,7 +176,7 @@ const std::vector<Entry>& entries() {
             "with reachable candidates: the way to a candidate must also keep the sensor clear (no reflex on it)", "",
             RBFNAV_FIELD(learner.reflex_free_candidates)),
       entry("learner.target_candidate",
-            "the target is one more candidate where it is within R + robot.target_radius and the sensor's ray reaches it",
+            "where the target is within R + robot.target_radius and the sensor's ray reaches it, the robot steps into it, not onto the circle",
             "none (candidates on the circle only)", RBFNAV_FIELD(learner.target_candidate)),
       entry("learner.reward_obstacle", "r_n: reward near an obstacle", "-0.1",
             RBFNAV_FIELD(learner.reward_obstacle)),

@@ -141,11 +141,14 @@ struct LearnerOptions {
   /// simulation step on the way: the segment tested reaches
   /// R + sensor_range - speed, not R (ExperimentOptions::candidate_reach()).
   bool reflex_free_candidates = false;
-  /// The target itself is one more candidate where it lies within R +
-  /// robot.target_radius and the sensor's ray toward it reaches it: the
-  /// step the graph planner's Bellman equation counts on (a target in
-  /// sight). Without it a robot beside a target near a wall circles it:
-  /// the candidates toward the wall are not reachable, the others overshoot.
+  /// Where the target lies within R + robot.target_radius and the sensor's
+  /// ray toward it reaches it, the robot steps into it instead of onto the
+  /// circle: the step the graph planner's Bellman equation counts on (a
+  /// target in sight), worth V_T, the largest value there is (V at the
+  /// target, a blend with the neurons around it, can be lower than on the
+  /// circle beside a thin wall). Without it a robot beside a target near a
+  /// wall circles it: the candidates toward the wall are not reachable,
+  /// the others overshoot.
   bool target_candidate = false;
   double reward_obstacle = -0.1;  ///< r_n. Paper: -0.1.
   double reward_target = 2.5;     ///< r_p. Paper: 2.5.
