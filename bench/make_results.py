@@ -237,6 +237,24 @@ p("## A large map that learns")
 p()
 p(large)
 
+cost_file = os.path.join(out, "preset_cost.jsonl")
+if os.path.isfile(cost_file) and os.path.getsize(cost_file) > 0:
+    cost = lines("preset_cost.jsonl")
+    p()
+    p("## What a learning step costs per preset (`bench/preset_cost_benchmark`)")
+    p()
+    p("Learning steps per second over `Learner::run_epoch` alone (a fresh learner per round, the first goal of "
+      "the scenario file as the target on the MovingAI maps), the presets' rounds interleaved; median over "
+      f"{cost[0]['rounds']} rounds, and the median over rounds of each preset's rate over the paper preset's "
+      "in the same round (issue 19's target: `mapping` at least 1/3). One core. The presets learn at "
+      "different speeds, so their epochs differ in length and in how much new space they sense.")
+    p()
+    p("| map, epochs | preset | learning steps (one run) | learning steps / s | / paper |")
+    p("|---|---|---|---|---|")
+    for c in cost:
+        p(f"| {c['map']}, {c['epochs']} | {c['preset']} | {c['learning_steps']:,} | "
+          f"{c['median_steps_per_second']:,.0f} | {c['ratio_to_paper']:.2f} |")
+
 maps_dir = os.path.join(out, "maps")
 if os.path.isdir(maps_dir):
     table = subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts",

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Runs every benchmark and rewrites bench/RESULTS.md (one command):
 #   bash bench/run.sh [BUILD_DIR]        (default: build, configured Release)
-# Raw outputs go to BUILD_DIR/bench-results/. Takes about 15 minutes.
+# Raw outputs go to BUILD_DIR/bench-results/. Takes about 20 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j"$(nproc)" --target kernel_benchmark network_benchmark scaling_benchmark rbfnav
+cmake --build "$build" -j"$(nproc)" --target kernel_benchmark network_benchmark scaling_benchmark \
+  preset_cost_benchmark rbfnav
 out="$build/bench-results"
 mkdir -p "$out"
 gb=(--benchmark_format=json --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
@@ -20,6 +21,7 @@ done
 "$build/bench/scaling_benchmark" 10000000 1 runs=16 >>"$out/memory.jsonl"
 "$build/bench/scaling_benchmark" 1000000 1 runs=64 >>"$out/memory.jsonl"
 bash scripts/large_map_run.sh "$build" >"$out/large_map.txt"
+"$build/bench/preset_cost_benchmark" "${RBFNAV_SHARED_MAPS_DIR:-../shared/maps}" 5 >"$out/preset_cost.jsonl"
 if [ -d "${RBFNAV_SHARED_MAPS_DIR:-../shared/maps}" ]; then
   bash scripts/bench_maps.sh "$build" "$out/maps" >/dev/null
 fi

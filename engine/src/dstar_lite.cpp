@@ -128,13 +128,10 @@ void DStarLite::plan(std::uint32_t start) {
   // Edges into a new blocked cell and the diagonals beside it: their
   // sources are its neighbours.
   for (const std::uint32_t w : pending_)
-    for (int k = 0; k < 8; ++k) {
-      const std::int64_t s = neighbour(w, k);
-      if (s < 0 || static_cast<std::uint32_t>(s) == goal_) continue;
-      const auto u = static_cast<std::uint32_t>(s);
+    for_each_predecessor(w, [&](std::uint32_t u, int) {
       rhs_[u] = best_successor_cost(u);
       update_vertex(u);
-    }
+    });
   pending_.clear();
   Entry e;
   while (top(e)) {
@@ -153,27 +150,21 @@ void DStarLite::plan(std::uint32_t start) {
     } else if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
       in_queue_[u] = 0;
-      for (int k = 0; k < 8; ++k) {
-        const std::int64_t s = neighbour(u, k);
-        if (s < 0 || static_cast<std::uint32_t>(s) == goal_) continue;
-        const auto p = static_cast<std::uint32_t>(s);
+      for_each_predecessor(u, [&](std::uint32_t p, int k) {
         const double c = edge_cost(p, (k + 4) % 8);
         if (c < kInf && c + g_[u] < rhs_[p]) {
           rhs_[p] = c + g_[u];
           update_vertex(p);
         }
-      }
+      });
     } else {
       g_[u] = kInf;
       if (u != goal_) rhs_[u] = best_successor_cost(u);
       update_vertex(u);
-      for (int k = 0; k < 8; ++k) {
-        const std::int64_t s = neighbour(u, k);
-        if (s < 0 || static_cast<std::uint32_t>(s) == goal_) continue;
-        const auto p = static_cast<std::uint32_t>(s);
+      for_each_predecessor(u, [&](std::uint32_t p, int) {
         rhs_[p] = best_successor_cost(p);
         update_vertex(p);
-      }
+      });
     }
   }
 }

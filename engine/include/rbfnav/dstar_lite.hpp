@@ -62,6 +62,16 @@ class DStarLite {
   double heuristic(std::uint32_t a, std::uint32_t b) const;  // octile distance
   double edge_cost(std::uint32_t u, int k) const;  // from u toward direction k (infinity off the grid)
   std::int64_t neighbour(std::uint32_t u, int k) const;
+  // f(p, k) for each neighbour p of u on the grid but the goal (whose rhs
+  // stays 0): the vertices whose rhs may read u's g; k is the direction
+  // from u to p, so p's edge toward u is (k + 4) % 8.
+  template <class F>
+  void for_each_predecessor(std::uint32_t u, F&& f) const {
+    for (int k = 0; k < 8; ++k) {
+      const std::int64_t s = neighbour(u, k);
+      if (s >= 0 && static_cast<std::uint32_t>(s) != goal_) f(static_cast<std::uint32_t>(s), k);
+    }
+  }
   Key key_of(std::uint32_t s) const;
   void update_vertex(std::uint32_t u);
   double best_successor_cost(std::uint32_t u) const;  // min over v of c(u, v) + g(v)
