@@ -301,7 +301,7 @@ TEST_F(Cli, ConfigYamlRepeatsARunExactly) {
   // --set on top of a config.
   ASSERT_EQ(run("train --config " + path("a/config.yaml") + " --set learner.eta=0.6 --quiet --out " + path("c")).status, 0);
   EXPECT_NE(slurp(path("c/config.yaml")).find("learner.eta: 0.6"), std::string::npos);
-  EXPECT_NE(slurp(path("a/metrics.csv")), slurp(path("c/metrics.csv")));
+  EXPECT_NE(slurp(path("a/model.bin")), slurp(path("c/model.bin")));  // (the paths may agree: 15 epochs, no reflex)
 
   write("bad.yaml", "map: env1\nepochs: 5\nparameters:\n  learner.gama: 0.9\n");
   Result r = run("train --config " + path("bad.yaml") + " --out " + path("d"));

@@ -86,10 +86,12 @@ namespace rbfnav {
 namespace {
 
 // Model-free TD: after 50 epochs on env1 the greedy rollouts reach the
-// target within the budget from >= 95% of 100 seeded random starts, with
-// fewer reflexes than the initial policy (which runs into the wall). The
-// control: the same runs with eta 1e-6 (TD all but off) stay where the
-// initial policy was (measured: 0.48 success for each seed, against 1.00).
+// target within the budget from >= 99% of 100 seeded random starts, with
+// fewer reflexes than the initial policy (which runs into the wall), and
+// paths at most 1.15 times the straight line (issue 19's target; measured
+// 1.10-1.12, success 1.00). The control: the same runs with eta 1e-6 (TD all
+// but off) stay where the initial policy was (measured: 0.50 success for
+// each seed, path / straight line 1.58).
 TEST(Learner, ModelFreeTdLearnsEnv1In50Epochs) {
   const MapSpec map = shipped("env1");
   for (std::uint64_t seed : {1, 2, 3}) {
@@ -110,7 +112,8 @@ TEST(Learner, ModelFreeTdLearnsEnv1In50Epochs) {
                   static_cast<unsigned long long>(seed), eta, after.success_rate, after.mean_path_ratio,
                   after.mean_straight_ratio, after.mean_reflexes);
       if (eta < 0.1) continue;
-      EXPECT_GE(after.success_rate, 0.95) << "seed " << seed;
+      EXPECT_GE(after.success_rate, 0.99) << "seed " << seed;
+      EXPECT_LE(after.mean_straight_ratio, 1.15) << "seed " << seed;
       EXPECT_LT(after.mean_reflexes, before.mean_reflexes) << "seed " << seed;
       EXPECT_LT(before.success_rate, 0.8) << "seed " << seed;  // the wall holds the initial policy
       EXPECT_LT(after.mean_path_ratio, 1.3) << "seed " << seed;
