@@ -47,11 +47,24 @@ map units the learner drove over training against those D* Lite drove over
 its training starts; decisions/s: the learned policy's greedy decisions per
 second in evaluation against D* Lite's (mapped) decisions with their
 repairs, each evaluation including, for D* Lite, a copy of its mapped
-robot per rollout; learning steps/s: training, with two runs sharing the
-machine's 2 cores (not a clean timing: bench/RESULTS.md has those).
-Settings were chosen on lak303d, Berlin_0_256, maze512-32-9 and the shipped
-maps; the untuned maps (../shared/maps/movingai-untuned/) were run after,
-with the same settings, and are reported apart.
+robot per rollout; learning steps/s: training, with two or three runs
+sharing the machine's 2 cores (not a clean timing: bench/RESULTS.md has
+those). Settings were chosen on lak303d, Berlin_0_256, maze512-32-9 and the
+shipped maps; the untuned maps (../shared/maps/movingai-untuned/) were run
+after, with the same settings, and are reported apart. One defect was found
+on an untuned map and fixed (den312d, where robots stalled 1.2 units from a
+target in a corner: V's peak sat off the target, and the robot had no step
+into it; `learner.target_candidate` and the planner's discounted target
+step, README "Graph planning"): no setting was chosen there, but the untuned
+figures since are not from maps never looked at.
+
+What the learned policy cannot do that D* Lite mapped does: keep sensing.
+The evaluation is greedy on the frozen V, with the reflex only; where a
+start lies in space training never sensed (rooms of 32room_000 no training
+epoch entered), V there is still the optimistic free-space value, the robot
+heads for the target, meets walls it never mapped and stalls (32room_000
+seed 2, one target: every failure started 38-147 units from any training
+position).
 """
 
 
