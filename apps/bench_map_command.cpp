@@ -26,6 +26,7 @@
 #include "rbfnav/map_loader.hpp"
 #include "rbfnav/movingai_map.hpp"
 #include "rbfnav/rng.hpp"
+#include "rbfnav/sensed_graph_planner.hpp"
 
 namespace rbfnav::app {
 
@@ -134,6 +135,8 @@ Command add_bench_map_command(CLI::App& app) {
     }
     Pool rl, pf, dstar_first, dstar_mapped;
     nlohmann::ordered_json per_target = nlohmann::ordered_json::array();
+    int all_unsensed = 0, all_unsensed_successes = 0;  // mapping: evaluation starts training never sensed
+    bool mapped = false;
     std::size_t neurons = 0, network_bytes = 0;
     for (std::size_t t = 0; t < targets.size(); ++t) {
       MapSpec map = base;
@@ -204,6 +207,22 @@ Command add_bench_map_command(CLI::App& app) {
       j["train_distance"] = train_distance;
       j["learning_steps_per_second"] = train_seconds > 0 ? steps / train_seconds : 0.0;
       j["shortest_path_seconds"] = field_seconds;
+      if (const SensedGraphPlanner* g = learner.graph_planner()) {
+        // Where the learned policy failed: evaluation starts in cells
+        // training never sensed (V there is still the optimistic initial
+        // value) against the rest.
+        int unsensed = 0, unsensed_successes = 0;
+        for (const Rollout& roll : r.rollouts)
+          if (g->cell_at(roll.stats.start) == SensedGraphPlanner::Cell::Unknown) {
+            ++unsensed;
+            unsensed_successes += roll.success;
+          }
+        j["unsensed_starts"] = unsensed;
+        j["unsensed_successes"] = unsensed_successes;
+        all_unsensed += unsensed;
+        all_unsensed_successes += unsensed_successes;
+        mapped = true;
+      }
       j["potential_field"] = summary_json(p);
       nlohmann::ordered_json d;
       d["train_epochs_reached"] = dstar_reached;
@@ -241,6 +260,10 @@ Command add_bench_map_command(CLI::App& app) {
     j["starts_per_target"] = o.eval.starts;
     j["seed"] = f->seed;
     j.update(rl.json(true));
+    if (mapped) {
+      j["unsensed_starts"] = all_unsensed;
+      j["unsensed_successes"] = all_unsensed_successes;
+    }
     j["targets"] = per_target;
     j["potential_field"] = pf.json(false);
     nlohmann::ordered_json d;

@@ -249,10 +249,19 @@ TEST_F(Cli, BenchMapOnArenaScoresEveryTargetAgainstTheShortestPath) {
   EXPECT_LE(j["mean_path_ratio"].get<double>(), 1.3);
   EXPECT_GE(j["mean_path_ratio"].get<double>(), 0.99);  // nothing beats the shortest path by more than rounding
   EXPECT_GT(j["learning_steps_per_second"].get<double>(), 0.0);
+  int unsensed = 0;
   for (const auto& t : j["targets"]) {
     EXPECT_EQ(t["starts"], 20);
     EXPECT_TRUE(t["potential_field"].contains("mean_path_ratio"));
+    // The mapping preset: how many evaluation starts lay where training
+    // never sensed, and how many of those succeeded.
+    EXPECT_LE(t["unsensed_successes"].get<int>(), t["unsensed_starts"].get<int>());
+    EXPECT_LE(t["unsensed_starts"].get<int>(), 20);
+    unsensed += t["unsensed_starts"].get<int>();
   }
+  EXPECT_EQ(j["unsensed_starts"].get<int>(), unsensed);
+  // 20 epochs do not sense all of arena (measured: 8 of 40 starts unsensed, all 8 reached).
+  EXPECT_GT(unsensed, 0);
 }
 
 // The potential field runs on the same starts as the learned policy, and

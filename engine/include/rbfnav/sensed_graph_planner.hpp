@@ -143,6 +143,11 @@ class SensedGraphPlanner {
   /// What the robot knows of lattice slot s (row-major, the layout's lattice).
   enum class Cell : std::uint8_t { Unknown, Free, Wall };
   Cell cell(std::size_t s) const { return state_[s] == kShadow ? Cell::Unknown : static_cast<Cell>(state_[s]); }
+  /// The cell holding p (map units); Unknown outside the lattice.
+  Cell cell_at(Vec2 p) const {
+    const std::int64_t s = slot_of(p);
+    return s < 0 ? Cell::Unknown : cell(static_cast<std::size_t>(s));
+  }
   /// Unknown cells behind the walls at the last plan (above).
   std::size_t behind_walls() const { return shadows_.size(); }
 
