@@ -42,7 +42,9 @@ knowing nothing; mapped: after driving as many training starts as the
 learner's epochs). Figures are means over runs of each run's pooled
 figure, with the range across runs.
 
-Columns: reflexes per evaluation rollout (learned policy); train distance:
+Columns: reflexes per evaluation rollout (learned policy); failures
+unsensed: of the learned policy's failed rollouts (all runs), how many
+started in lattice cells training never sensed (`mapping` only); train distance:
 map units the learner drove over training against those D* Lite drove over
 its training starts; decisions/s: the learned policy's greedy decisions per
 second in evaluation against D* Lite's (mapped) decisions with their
@@ -79,6 +81,17 @@ def main(root, doc=None):
         os.replace(tmp, doc)
 
 
+def unsensed(rs):
+    """Of the learned policy's failed rollouts, how many started in cells
+    training never sensed (graph planning only; '-' where a run lacks it)."""
+    if not all("unsensed_starts" in r for r in rs):
+        return "-"
+    starts = sum(len(r["targets"]) * r["starts_per_target"] for r in rs)
+    failed = sum(round((1 - r["success_rate"]) * len(r["targets"]) * r["starts_per_target"]) for r in rs)
+    failed_unsensed = sum(r["unsensed_starts"] - r["unsensed_successes"] for r in rs)
+    return f"{failed_unsensed} of {failed}" if failed else "0 of 0"
+
+
 def tables(root, emit):
     for preset in sorted(os.listdir(root)):
         runs = {}
@@ -92,10 +105,10 @@ def tables(root, emit):
                 continue
             emit(f"\n**`{preset}` preset, {'maps the settings were chosen on' if tuned else 'untuned maps'}** "
                   f"(seeds x 3 targets x 20 starts)\n")
-            emit("| map | epochs | runs | success | path ratio | reflexes | D* Lite first: success | path ratio "
-                  "| D* Lite mapped: success | path ratio | potential field: success | train distance RL / D* Lite "
-                  "| decisions/s RL / D* Lite mapped | learning steps/s |")
-            emit("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+            emit("| map | epochs | runs | success | path ratio | reflexes | failures unsensed | D* Lite first: success "
+                  "| path ratio | D* Lite mapped: success | path ratio | potential field: success "
+                  "| train distance RL / D* Lite | decisions/s RL / D* Lite mapped | learning steps/s |")
+            emit("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
             for n in sorted(names):
                 rs = runs[n]
                 d1 = [r["dstar_lite"]["first_traversal"] for r in rs]
@@ -105,6 +118,7 @@ def tables(root, emit):
                     [x["eval_decisions_per_second"] for x in d2])
                 emit(f"| {n} | {rs[0]['epochs']} | {len(rs)} | {span([r['success_rate'] for r in rs])} "
                       f"| {fmt(mean([r['mean_path_ratio'] for r in rs]))} | {fmt(mean([r['mean_reflexes'] for r in rs]), 1)} "
+                      f"| {unsensed(rs)} "
                       f"| {span([x['success_rate'] for x in d1])} | {fmt(mean([x['mean_path_ratio'] for x in d1]))} "
                       f"| {span([x['success_rate'] for x in d2])} | {fmt(mean([x['mean_path_ratio'] for x in d2]))} "
                       f"| {fmt(mean([r['potential_field']['success_rate'] for r in rs]), 2)} "
