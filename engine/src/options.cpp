@@ -27,15 +27,15 @@ ExperimentOptions preset_options(const std::string& name) {
   o.learner.traces = TraceRule::Replacing;
   // A stuck robot escapes after 20 learning steps in place, not 500.
   o.learner.stuck_check_interval = 20;
-  // Candidates the robot reaches without a reflex: env1 path / straight line
-  // 1.10-1.13 over seeds 1-10 (1.12-1.26 without), no reflexes; lak303d the
-  // same success (0.62 over seeds 1-3), 19 reflexes per rollout, not 62.
+  // Candidates the robot reaches without a reflex. model-free: env1 path /
+  // straight line 1.10-1.13 over seeds 1-10 (1.12-1.26 without), no
+  // reflexes; lak303d the same success (0.62 over seeds 1-3), 19 reflexes
+  // per rollout, not 62. mapping: maze512-32-9 seed 1 the same success and
+  // path ratio (1.00, 1.07), 1.8 reflexes per rollout, not 31; lak303d and
+  // Berlin_0_256 seeds 1-4 the same success (0.975 / 0.996 against 0.983 /
+  // 0.996), path ratios 1.129 / 1.115 against 1.150 / 1.125.
   o.learner.reflex_free_candidates = true;
   if (rules == "model-free") return o;
-  // mapping keeps the circle's candidates reachable in a straight line only:
-  // with reflex-free ones lak303d seed 1 gave 0.95 (0.983 without),
-  // Berlin_0_256 0.983 (1.00).
-  o.learner.reflex_free_candidates = false;
   // mapping: planning on the occupancy map its sensor builds. Its lattice is
   // finer, with narrower widths, so the network holds a value step across
   // walls 1 unit thick (env3).
