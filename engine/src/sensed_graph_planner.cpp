@@ -48,6 +48,7 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
   }
   const std::size_t slots = structure_->layout().lattice_size();
   state_.assign(slots, kUnknown);
+  was_shadow_.assign(slots, 0);
   near_hit_.assign(slots, 0);
   node_of_.assign(slots, kNone);
   shadow_at_.assign(slots, kNone);
@@ -99,6 +100,7 @@ void SensedGraphPlanner::cells_on_segment(Vec2 a, Vec2 b, F&& f) const {
 void SensedGraphPlanner::mark_free(std::uint32_t s) {
   if (state_[s] == kFree || state_[s] == kWall) return;
   state_[s] = kFree;
+  dirty_.push_back(s);
   node_of_[s] = static_cast<std::int32_t>(node_slot_.size());
   node_slot_.push_back(s);
   ++free_;
@@ -112,6 +114,7 @@ void SensedGraphPlanner::mark_wall(std::uint32_t s) {
   // the next plan, which leaves the dead node out).
   if (state_[s] == kFree) --free_;
   state_[s] = kWall;
+  dirty_.push_back(s);
   walls_.push_back(s);
   ++changes_;
 }
@@ -125,7 +128,11 @@ void SensedGraphPlanner::mark_hit(Vec2 q) {
   for (int j = std::max(0, cj - r); j <= std::min(static_cast<int>(l.ny) - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(static_cast<int>(l.nx) - 1, ci + r); ++i) {
       const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
-      if (distance(c, q) < reward_radius_) near_hit_[static_cast<std::size_t>(j) * l.nx + static_cast<std::size_t>(i)] = 1;
+      const std::size_t s = static_cast<std::size_t>(j) * l.nx + static_cast<std::size_t>(i);
+      if (distance(c, q) < reward_radius_ && !near_hit_[s]) {
+        near_hit_[s] = 1;
+        dirty_.push_back(static_cast<std::uint32_t>(s));
+      }
     }
 }
 
@@ -199,6 +206,8 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   memory_.clear();
   free_ = changes_ = rays_ = 0;
   value_.clear();
+  dirty_.clear();
+  derived_nodes_ = 0;  // the next derivation visits every node
   sense(from);
   bool fits = plan.size() <= node_slot_.size() && clock.changes_at_plan <= changes_ &&
               clock.walls_at_plan <= walls_.size() && clock.steps_since_plan >= 0;
@@ -243,9 +252,13 @@ void SensedGraphPlanner::derive_graph() {
   // (the first layer), then, layer by layer out to the network's cutoff,
   // unknown cells beside a shadow and beside no free cell: no neuron within
   // the cutoff of free space keeps an optimistic value behind a wall.
-  for (const std::uint32_t s : shadows_) {
+  // Rebuilt every time (their order is the order of their values); the
+  // cells that turn shadow or stop being one are dirty for the nodes.
+  old_shadows_.swap(shadows_);
+  for (const std::uint32_t s : old_shadows_) {
     if (state_[s] == kShadow) state_[s] = kUnknown;
     shadow_at_[s] = kNone;
+    was_shadow_[s] = 1;
   }
   shadows_.clear();
   auto shadow_beside = [&](std::uint32_t from) {
@@ -268,47 +281,102 @@ void SensedGraphPlanner::derive_graph() {
     for (int a = begin; a < end; ++a) shadow_beside(shadows_[static_cast<std::size_t>(a)]);
     begin = end;
   }
-  edges_.assign(n, 0);
-  frontier_.assign(n, 0);
-  reward_.assign(n, 0.0f);
-  sees_target_.assign(n, 0);
+  for (const std::uint32_t s : shadows_)
+    if (!was_shadow_[s]) dirty_.push_back(s);  // a new one
+  for (const std::uint32_t s : old_shadows_) {
+    if (state_[s] != kShadow) dirty_.push_back(s);  // no longer one
+    was_shadow_[s] = 0;
+  }
+  // Per node: its edges and frontier read the cells within 2 of it, its
+  // reward its own, its sight of the target the cells on the way. A node
+  // none of whose cells changed since the last derivation keeps what it had.
   const std::int64_t target_slot = slot_of(target_);
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::uint32_t slot = node_slot_[a];
-    if (state_[slot] != kFree) continue;  // dead: its cell became a wall
-    const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
-    reward_[a] = near_hit_[slot] ? static_cast<float>(reward_obstacle_) : 0.0f;
-    std::uint16_t edges = 0;
-    std::uint8_t frontier = 0;
-    for (int k = 0; k < 16; ++k) {
-      const std::int64_t s = neighbour_of(i, j, k);
-      if (s < 0) continue;
-      const std::uint8_t st = state_[static_cast<std::size_t>(s)];
-      if (k < 8 && st == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
-        frontier |= static_cast<std::uint8_t>(1u << k);
-      if (st != kFree) continue;
-      // The cells the straight line crosses on the way must be free too.
-      const int di = kDi[k], dj = kDj[k];
-      bool clear = true;
-      if (std::abs(di) == 1 && std::abs(dj) == 1) {
-        clear = is_free(i + di, j) && is_free(i, j + dj);
-      } else if (std::abs(di) == 2) {
-        clear = is_free(i + sign(di), j) && is_free(i + sign(di), j + dj);
-      } else if (std::abs(dj) == 2) {
-        clear = is_free(i, j + sign(dj)) && is_free(i + di, j + sign(dj));
-      }
-      if (clear) edges |= static_cast<std::uint16_t>(1u << k);
+  if (derived_nodes_ == 0) {
+    edges_.assign(n, 0);
+    frontier_.assign(n, 0);
+    reward_.assign(n, 0.0f);
+    sees_target_.assign(n, 0);
+    for (std::size_t a = 0; a < n; ++a) derive_node(a, target_slot);
+  } else {
+    edges_.resize(n, 0);
+    frontier_.resize(n, 0);
+    reward_.resize(n, 0.0f);
+    sees_target_.resize(n, 0);
+    node_stamp_.resize(n, 0);
+    if (++stamp_ == 0) {  // wrapped: no node may look stamped
+      std::fill(node_stamp_.begin(), node_stamp_.end(), 0);
+      stamp_ = 1;
     }
-    edges_[a] = edges;
-    frontier_[a] = frontier;
-    // The target in sight: within reach, and every cell on the way free.
-    const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
-    if (target_slot >= 0 && state_[static_cast<std::size_t>(target_slot)] == kFree &&
-        distance(c, target_) <= target_reach_) {
-      bool clear = true;
-      cells_on_segment(c, target_, [&](int ii, int jj) { clear = clear && is_free(ii, jj); });
-      sees_target_[a] = clear;
+    auto touch = [&](std::int64_t slot) {
+      if (slot < 0) return;
+      const std::int32_t a = node_of_[static_cast<std::size_t>(slot)];
+      if (a == kNone || node_stamp_[static_cast<std::size_t>(a)] == stamp_) return;
+      node_stamp_[static_cast<std::size_t>(a)] = stamp_;
+      derive_node(static_cast<std::size_t>(a), target_slot);
+    };
+    const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
+    bool near_target = false;
+    const double sight = target_reach_ + l.spacing;  // a cell on the way to the target is within this of it
+    for (const std::uint32_t d : dirty_) {
+      const int i = static_cast<int>(d % l.nx), j = static_cast<int>(d / l.nx);
+      for (int jj = std::max(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+        for (int ii = std::max(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
+          touch(static_cast<std::int64_t>(jj) * nx + ii);
+      near_target = near_target || distance(slot_centre(d), target_) <= sight;
     }
+    for (std::size_t a = derived_nodes_; a < n; ++a) touch(node_slot_[a]);
+    if (near_target && target_slot >= 0) {
+      const int r = static_cast<int>(std::ceil(target_reach_ / l.spacing)) + 1;
+      const int ti = static_cast<int>(target_slot % nx), tj = static_cast<int>(target_slot / nx);
+      for (int jj = std::max(0, tj - r); jj <= std::min(ny - 1, tj + r); ++jj)
+        for (int ii = std::max(0, ti - r); ii <= std::min(nx - 1, ti + r); ++ii)
+          touch(static_cast<std::int64_t>(jj) * nx + ii);
+    }
+  }
+  dirty_.clear();
+  derived_nodes_ = n;
+}
+
+void SensedGraphPlanner::derive_node(std::size_t a, std::int64_t target_slot) {
+  const Lattice& l = structure_->layout().lattice();
+  const std::uint32_t slot = node_slot_[a];
+  edges_[a] = 0;
+  frontier_[a] = 0;
+  reward_[a] = 0.0f;
+  sees_target_[a] = 0;
+  if (state_[slot] != kFree) return;  // dead: its cell became a wall
+  const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
+  reward_[a] = near_hit_[slot] ? static_cast<float>(reward_obstacle_) : 0.0f;
+  std::uint16_t edges = 0;
+  std::uint8_t frontier = 0;
+  for (int k = 0; k < 16; ++k) {
+    const std::int64_t s = neighbour_of(i, j, k);
+    if (s < 0) continue;
+    const std::uint8_t st = state_[static_cast<std::size_t>(s)];
+    if (k < 8 && st == kUnknown && neuron_of(static_cast<std::uint32_t>(s)) != kNone)
+      frontier |= static_cast<std::uint8_t>(1u << k);
+    if (st != kFree) continue;
+    // The cells the straight line crosses on the way must be free too.
+    const int di = kDi[k], dj = kDj[k];
+    bool clear = true;
+    if (std::abs(di) == 1 && std::abs(dj) == 1) {
+      clear = is_free(i + di, j) && is_free(i, j + dj);
+    } else if (std::abs(di) == 2) {
+      clear = is_free(i + sign(di), j) && is_free(i + sign(di), j + dj);
+    } else if (std::abs(dj) == 2) {
+      clear = is_free(i, j + sign(dj)) && is_free(i + di, j + sign(dj));
+    }
+    if (clear) edges |= static_cast<std::uint16_t>(1u << k);
+  }
+  edges_[a] = edges;
+  frontier_[a] = frontier;
+  // The target in sight: within reach, and every cell on the way free.
+  const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
+  if (target_slot >= 0 && state_[static_cast<std::size_t>(target_slot)] == kFree &&
+      distance(c, target_) <= target_reach_) {
+    bool clear = true;
+    cells_on_segment(c, target_, [&](int ii, int jj) { clear = clear && is_free(ii, jj); });
+    sees_target_[a] = clear;
   }
 }
 

@@ -185,6 +185,7 @@ class SensedGraphPlanner {
   // The graph of the current map, per node: edges, frontier, reward,
   // target in sight.
   void derive_graph();
+  void derive_node(std::size_t a, std::int64_t target_slot);  // node a's entries, from the map
   std::size_t write(PrbfNetwork& net);  // every valued node and wall
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
   double target_value() const { return reward_target_ / (1.0 - gamma_); }  // V_T, the target neuron's
@@ -233,6 +234,14 @@ class SensedGraphPlanner {
   std::vector<float> reward_;
   std::vector<std::uint8_t> sees_target_;
   std::vector<double> value_;  // the last plan
+  // What changed since the last derivation (slots: a cell found free or a
+  // wall, a reward radius hit, a shadow gained or lost); the nodes it covered.
+  std::vector<std::uint32_t> dirty_;
+  std::size_t derived_nodes_ = 0;  // 0: derive every node next time
+  std::vector<std::uint32_t> node_stamp_;  // per node: stamp_ when derived this time
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> old_shadows_;  // derive_graph() scratch
+  std::vector<std::uint8_t> was_shadow_;    // per slot, derive_graph() scratch
   std::unique_ptr<detail::IndexedMaxHeap> heap_;  // kept: a fresh one's per-node positions cost every plan
   // write_near() scratch: the epoch's cells, a row's window spans.
   std::vector<std::uint32_t> cells_;
