@@ -249,11 +249,12 @@ if os.path.isfile(cost_file) and os.path.getsize(cost_file) > 0:
       "in the same round (issue 19's target: `mapping` at least 1/3). One core. The presets learn at "
       "different speeds, so their epochs differ in length and in how much new space they sense.")
     p()
-    p("| map, epochs | preset | learning steps (one run) | learning steps / s | / paper |")
-    p("|---|---|---|---|---|")
+    p("| map, epochs | preset | learning steps (one run) | learning steps / s | / paper | s per run |")
+    p("|---|---|---|---|---|---|")
     for c in cost:
         p(f"| {c['map']}, {c['epochs']} | {c['preset']} | {c['learning_steps']:,} | "
-          f"{c['median_steps_per_second']:,.0f} | {c['ratio_to_paper']:.2f} |")
+          f"{c['median_steps_per_second']:,.0f} | {c['ratio_to_paper']:.2f} | "
+          f"{c['learning_steps'] / c['median_steps_per_second']:.2f} |")
 
 maps_dir = os.path.join(out, "maps")
 if os.path.isdir(maps_dir):
