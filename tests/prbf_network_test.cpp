@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
+#include "rbfnav/error.hpp"
 #include "rbfnav/learner.hpp"
 #include "rbfnav/prbf_network.hpp"
 #include "rbfnav/rng.hpp"
@@ -181,6 +184,26 @@ TEST(Truncation, CutoffIsTheSmallestRadiusMeetingTheTolerance) {
   // Tighter tolerance, wider neurons: larger cutoff.
   EXPECT_LT(cutoff_for_tolerance(1e-3, 1, 0.5, 1), cutoff_for_tolerance(1e-9, 1, 0.5, 1));
   EXPECT_LT(cutoff_for_tolerance(1e-6, 1, 0.5, 1), cutoff_for_tolerance(1e-6, 1, 0.5, 2));
+}
+
+// Widths far too narrow or too wide for the spacing: the search ends with
+// a domain_error at once (issue 21 found it looping for ever: spacing 16
+// with width 0.25 underflows the denominator's bound to 0, a width of 1e10
+// doubled the radius without end), and a run names the key.
+TEST(Truncation, ImpossibleWidthsEndTheSearchWithAnError) {
+  EXPECT_THROW(cutoff_for_tolerance(1e-6, 16.0, 0.25, 0.5), std::domain_error);
+  EXPECT_THROW(cutoff_for_tolerance(1e-6, 0.5, 1e10, 2e10), std::domain_error);
+  EXPECT_NO_THROW(cutoff_for_tolerance(1e-6, 12.0, 0.25, 0.5));  // underflows nowhere yet
+  const MapSpec map = parse_text_map("name room\nbounds 0 0 40 40\ntarget 30 20\n", "room");
+  ExperimentOptions o = preset_options("mapping");
+  o.network.lattice_spacing = 16.0;
+  try {
+    make_network_structure(map, o);
+    ADD_FAILURE() << "spacing 16 with width 0.25 built a network";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.key(), "network.sigma_negative");
+    EXPECT_NE(std::string(e.what()).find("network.lattice_spacing 16"), std::string::npos) << e.what();
+  }
 }
 
 // Worst |truncated - dense| over random points, relative to max |y|: for the

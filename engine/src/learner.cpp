@@ -26,18 +26,26 @@ std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& ma
                       std::to_string(n.lattice_spacing) + " gives " + std::to_string(static_cast<long long>(neurons)) +
                           " neurons on " + map.name + ", more than the 4e9 a network can index");
   std::function<bool(Vec2)> keep;
-  if (n.prune_deep_obstacles) {
-    // Every query point is within R of free space: a neuron deeper than R +
-    // cutoff is outside every truncated sum (and every shared gather).
-    const double depth = options.search_radius() + options.search.cache_margin +
-                         NetworkStructure::cutoff_for(n.truncation_tolerance, n.lattice_spacing, n.sigma_negative,
-                                                      n.sigma_negative * n.positive_width_ratio);
-    const World* world = map.world.get();
-    keep = [world, depth](Vec2 c) { return world->obstacle_depth_lower_bound(c) <= depth; };
+  try {
+    if (n.prune_deep_obstacles) {
+      // Every query point is within R of free space: a neuron deeper than R +
+      // cutoff is outside every truncated sum (and every shared gather).
+      const double depth = options.search_radius() + options.search.cache_margin +
+                           NetworkStructure::cutoff_for(n.truncation_tolerance, n.lattice_spacing, n.sigma_negative,
+                                                        n.sigma_negative * n.positive_width_ratio);
+      const World* world = map.world.get();
+      keep = [world, depth](Vec2 c) { return world->obstacle_depth_lower_bound(c) <= depth; };
+    }
+    return std::make_shared<const NetworkStructure>(
+        NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target, keep),
+        n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
+  } catch (const std::domain_error& e) {  // no cutoff meets the tolerance (truncation.hpp)
+    throw OptionError("network.sigma_negative",
+                      format_double(n.sigma_negative) + " (positive widths x" + format_double(n.positive_width_ratio) +
+                          ") with network.lattice_spacing " + format_double(n.lattice_spacing) +
+                          " and network.truncation_tolerance " + format_double(n.truncation_tolerance) + ": " +
+                          e.what());
   }
-  return std::make_shared<const NetworkStructure>(
-      NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target, keep),
-      n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
 }
 
 ExperimentOptions options_for_map(ExperimentOptions options, const MapSpec& map) {

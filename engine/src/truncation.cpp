@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+
+#include "rbfnav/text_format.hpp"
 
 namespace rbfnav {
 
@@ -73,10 +76,25 @@ double lattice_min_denominator(double h, double s_min, int ring) {
 double cutoff_for_tolerance(double eps, double h, double s_min, double s_max) {
   if (!(eps > 0.0 && eps < 1.0)) throw std::invalid_argument("tolerance must be in (0, 1)");
   if (!(h > 0.0 && s_min > 0.0 && s_max >= s_min)) throw std::invalid_argument("bad widths");
+  // The search is bounded: past kMaxCells lattice cells a sum would hold
+  // millions of neurons (the widths are far too wide for the spacing), and
+  // a denominator that underflows (far too narrow) bounds nothing.
+  constexpr double kMaxCells = 512.0;
   auto smallest = [&](double d_min) {
+    if (!(d_min > 0.0) || !std::isfinite(d_min))
+      throw std::domain_error("the narrowest width " + format_double(s_min) + " is too narrow for lattice spacing " +
+                              format_double(h) + ": between the lattice points the sum of the Gaussians underflows, "
+                              "so no cutoff bounds the truncation error");
     auto ok = [&](double r) { return 2.0 * lattice_tail_bound(r, h, s_max) / d_min <= eps; };
     double hi = 2.0 * h;
-    while (!ok(hi)) hi *= 2.0;
+    while (!ok(hi)) {
+      if (hi > kMaxCells * h)
+        throw std::domain_error("no cutoff within " + std::to_string(static_cast<int>(kMaxCells)) +
+                                " lattice cells keeps the truncation error below " + format_double(eps) +
+                                " with the widest width " + format_double(s_max) + " on lattice spacing " +
+                                format_double(h) + ": the widths are too wide for the spacing");
+      hi *= 2.0;
+    }
     double lo = h;
     while (hi - lo > 1e-3 * h) {
       const double mid = 0.5 * (lo + hi);

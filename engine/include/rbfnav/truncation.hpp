@@ -55,7 +55,9 @@ double lattice_min_denominator(double h, double s_min, int ring = 1);
 /// The cutoff radius for a relative tolerance eps (0 < eps < 1), lattice
 /// spacing h and widths between s_min and s_max (map units); returns map
 /// units. Throws std::invalid_argument unless 0 < eps < 1, h > 0 and
-/// 0 < s_min <= s_max.
+/// 0 < s_min <= s_max; std::domain_error if no cutoff within 512 lattice
+/// cells meets eps, or the denominator's bound underflows (widths far too
+/// wide or too narrow for the spacing): the search always ends.
 double cutoff_for_tolerance(double eps, double h, double s_min, double s_max);
 
 }  // namespace rbfnav
