@@ -61,12 +61,18 @@ step, README "Graph planning"): no setting was chosen there, but the untuned
 figures since are not from maps never looked at.
 
 What the learned policy cannot do that D* Lite mapped does: keep sensing.
-The evaluation is greedy on the frozen V, with the reflex only; where a
-start lies in space training never sensed (rooms of 32room_000 no training
-epoch entered), V there is still the optimistic free-space value, the robot
-heads for the target, meets walls it never mapped and stalls (32room_000
-seed 2, one target: every failure started 38-147 units from any training
-position).
+The evaluation is greedy on the frozen V, with the reflex only. Where a
+start lies in space training never sensed ("failures unsensed"), V there is
+still the optimistic free-space value and the robot meets walls it never
+mapped. Where it lies in sensed space, V can still hold a local maximum the
+robot cannot leave: lak303d seed 1, target (72.5, 151.5), a start in a
+dead-end pocket 3 cells wide: V peaks at 77.6 inside it, above the 76.6 at
+its mouth, because the unknown cells inside the thick wall beside it were
+valued from the wall's other side (the corridor's walls, 78-79: a cell
+behind a wall takes the lowest value of the walls and nearer cells beside
+it, and these were reached from the corridor first), and the normalized
+sum blends them into the pocket. D* Lite resolves both by sensing at run
+time.
 """
 
 
