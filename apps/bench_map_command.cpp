@@ -105,13 +105,13 @@ Command add_bench_map_command(CLI::App& app) {
       "bench-map", "learn on a benchmark map for G targets, score RL, the potential field and D* Lite; JSON to stdout");
   cmd->add_option("--map", f->map, "map file (MovingAI .map, ROS .yaml, text .map) or name")->required();
   cmd->add_option("--scen", f->scen, "MovingAI scenario file: targets are its goals (default: sampled)");
-  cmd->add_option("--goals", f->goals, "targets G")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--epochs", f->epochs, "learning epochs per target")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--starts", f->starts, "evaluation starts per target")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--goals", f->goals, "targets G")->check(at_least(1))->capture_default_str();
+  cmd->add_option("--epochs", f->epochs, "learning epochs per target")->check(at_least(0))->capture_default_str();
+  cmd->add_option("--starts", f->starts, "evaluation starts per target")->check(at_least(1))->capture_default_str();
   cmd->add_option("--seed", f->seed, "seed of learning, sampled targets and starts")
       ->check(unsigned_integer())
       ->capture_default_str();
-  cmd->add_option("--out", f->out, "also write the JSON to this file");
+  cmd->add_option("--out", f->out, "also write the JSON to this file")->check(non_empty_path());
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   f->experiment.add_to(*cmd);
   return [f] {

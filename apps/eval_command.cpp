@@ -53,7 +53,8 @@ Command add_eval_command(CLI::App& app) {
                 "add every rollout (start, success, path length and ratio, reflexes, where it escaped) to the JSON");
   cmd->add_option("--paths", f->paths,
                   "write every rollout's path (the points it moved straight between) to this CSV file: "
-                  "rollout,point,x,y,success");
+                  "rollout,point,x,y,success")
+      ->check(non_empty_path());
   cmd->add_option("--set", f->sets,
                   "override a parameter, KEY=VALUE (repeatable): eval.* and potential.* with a model, any without");
   return [f] {

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   const rbfnav::app::Command bench_map = rbfnav::app::add_bench_map_command(app);
   const rbfnav::app::Command sweep = rbfnav::app::add_sweep_command(app);
   const rbfnav::app::Command render = rbfnav::app::add_render_command(app);
-  CLI11_PARSE(app, argc, argv);
+  if (int status = 0; !rbfnav::app::parse_command_line(app, argc, argv, &status)) return status;
   try {
     if (app.got_subcommand("train")) return train();
     if (app.got_subcommand("eval")) return eval();

@@ -26,7 +26,7 @@ Command add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "draw the figures of a train output folder, or the learning curves of a sweep folder");
   cmd->add_option("dir", f->dir, "the folder `rbfnav train` or `rbfnav sweep` wrote")->required();
-  cmd->add_option("--out", f->out, "where the figures go (default: DIR itself)");
+  cmd->add_option("--out", f->out, "where the figures go (default: DIR itself)")->check(non_empty_path());
   cmd->add_flag("--no-value-path", f->no_value_path, "leave the last path off the value heat map");
   return [f] {
     namespace fs = std::filesystem;

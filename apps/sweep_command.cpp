@@ -60,14 +60,14 @@ Command add_sweep_command(CLI::App& app) {
   f->map_flag = cmd->add_option("--map", f->map, "map file or name")->capture_default_str();
   f->epochs_flag = cmd->add_option("--epochs", f->epochs, "epochs per run (default: the preset's, 50)");
   f->seeds_flag = cmd->add_option("--seeds", f->seeds, "seeds A-B (inclusive) or one seed A")->capture_default_str();
-  cmd->add_option("--threads", f->threads, "threads (default: all cores; 1 runs inline)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", f->threads, "threads (default: all cores; 1 runs inline)")->check(at_least(0));
   cmd->add_option("--grid", f->grid, "KEY=V1,V2,... : one axis of the parameter grid (repeatable)");
   cmd->add_option("--scen", f->scen,
                   "MovingAI scenario file of the map: adds a map.target axis of its goals (see --goals)");
   cmd->add_option("--goals", f->goals, "targets taken from --scen, spread over its problems")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least(1))
       ->capture_default_str();
-  cmd->add_option("--out", f->out, "output folder");
+  cmd->add_option("--out", f->out, "output folder")->check(non_empty_path());
   cmd->add_option("--resume", f->resume, "finish the sweep in this folder (its sweep.json): only missing runs");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   f->experiment.add_to(*cmd);

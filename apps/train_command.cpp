@@ -47,13 +47,13 @@ Command add_train_command(CLI::App& app) {
   f->epochs_flag = cmd->add_option("--epochs", f->epochs, "learning epochs (default: the preset's, 50)");
   f->seed_flag = cmd->add_option("--seed", f->seed, "seed of the run, an unsigned integer (default: 1)")
                     ->check(unsigned_integer());
-  cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)");
+  cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)")->check(non_empty_path());
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   cmd->add_flag("--no-figures", f->no_figures,
                 "skip the figures (trajectories, value, learning_curves .png/.svg; `rbfnav render` draws them later)");
   cmd->add_option("--checkpoint-every", f->checkpoint_every,
                   "save a checkpoint every N epochs (Ctrl-C always saves one and stops)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(at_least(0));
   cmd->add_option("--resume", f->resume, "continue the stopped run in this folder from its checkpoint");
   f->experiment.add_to(*cmd);
   return [f] {

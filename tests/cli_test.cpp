@@ -109,6 +109,29 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
   EXPECT_EQ(run("train --preset fast --out " + path("out")).out,
             "rbfnav: error: option 'preset': unknown preset 'fast' (default, paper, model-free or mapping)\n");
   EXPECT_NE(run("train --epochs abc").status, 0);
+  // The command line's own errors (CLI11's): exit 1 and one line naming the
+  // option, as every other error; numbers out of range refused, not clamped.
+  const struct {
+    const char* args;
+    const char* message;
+  } flags[] = {
+      {"train --epochs nan", "Could not convert: --epochs = nan (rbfnav train --help)"},
+      {"train --epochs 2147483648", "Could not convert: --epochs = 2147483648 (rbfnav train --help)"},
+      {"train --seed -1", "--seed: expected an unsigned integer, got '-1' (rbfnav train --help)"},
+      {"train --seed 18446744073709551616",
+       "--seed: out of range: 18446744073709551616 is more than 18446744073709551615 (rbfnav train --help)"},
+      {"bench-map --map env1 --goals 0", "--goals: must be >= 1, got 0 (rbfnav bench-map --help)"},
+      {"sweep --threads -2", "--threads: must be >= 0, got -2 (rbfnav sweep --help)"},
+      {"train --bogus", "The following argument was not expected: --bogus (rbfnav train --help)"},
+      {"train --out ''", "--out: must not be empty (rbfnav train --help)"},
+  };
+  for (const auto& c : flags) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.status, 1) << c.args;
+    EXPECT_EQ(r.out, std::string("rbfnav: error: ") + c.message + "\n") << c.args;
+  }
+  EXPECT_EQ(run("train --seed 18446744073709551615 --epochs 1 --quiet --no-figures --out " + path("max")).status, 0);
+  EXPECT_EQ(run("train --help").status, 0);
   EXPECT_EQ(run("train --epochs -3 --out " + path("out")).out,
             "rbfnav: error: option 'epochs': must be >= 1, got -3\n");
   EXPECT_NE(run("train --seed -5 --out " + path("out")).status, 0);  // not silently seed 1
