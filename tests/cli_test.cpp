@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -87,34 +88,21 @@ TEST_F(Cli, MalformedMapNamesFileAndLine) {
 }
 
 TEST_F(Cli, ImpossibleParametersNameTheOption) {
-  const struct {
-    const char* set;
-    const char* message;
-  } cases[] = {
-      {"learner.eta=1.5", "option 'learner.eta': must be in (0, 1], got 1.5"},
-      {"learner.eta=0", "option 'learner.eta': must be in (0, 1], got 0"},
-      {"learner.gamma=1", "option 'learner.gamma': must be in [0, 1), got 1"},
-      {"network.lattice_spacing=0", "option 'network.lattice_spacing': must be > 0, got 0"},
-      {"learner.nope=1", "option 'learner.nope': unknown parameter (`rbfnav params` lists them)"},
-      {"learner.eta", "option 'learner.eta': --set needs KEY=VALUE"},
-      {"network.lattice_spacing=0.0001",
+  // Each: the arguments, and the one line it must print (exit 1).
+  const std::string out = " --out " + path("out");
+  const std::pair<std::string, std::string> cases[] = {
+      {"train --set learner.eta=1.5" + out, "option 'learner.eta': must be in (0, 1], got 1.5"},
+      {"train --set learner.eta=0" + out, "option 'learner.eta': must be in (0, 1], got 0"},
+      {"train --set learner.gamma=1" + out, "option 'learner.gamma': must be in [0, 1), got 1"},
+      {"train --set network.lattice_spacing=0" + out, "option 'network.lattice_spacing': must be > 0, got 0"},
+      {"train --set learner.nope=1" + out, "option 'learner.nope': unknown parameter (`rbfnav params` lists them)"},
+      {"train --set learner.eta" + out, "option 'learner.eta': --set needs KEY=VALUE"},
+      {"train --set network.lattice_spacing=0.0001" + out,
        "option 'network.lattice_spacing': 0.000100 gives 40000400001 neurons on env1, more than the 4e9 a network "
        "can index"},
-  };
-  for (const auto& c : cases) {
-    const Result r = run(std::string("train --set ") + c.set + " --out " + path("out"));
-    EXPECT_EQ(r.status, 1) << c.set;
-    EXPECT_EQ(r.out, std::string("rbfnav: error: ") + c.message + "\n");
-  }
-  EXPECT_EQ(run("train --preset fast --out " + path("out")).out,
-            "rbfnav: error: option 'preset': unknown preset 'fast' (default, paper, model-free or mapping)\n");
-  EXPECT_NE(run("train --epochs abc").status, 0);
-  // The command line's own errors (CLI11's): exit 1 and one line naming the
-  // option, as every other error; numbers out of range refused, not clamped.
-  const struct {
-    const char* args;
-    const char* message;
-  } flags[] = {
+      {"train --preset fast" + out, "option 'preset': unknown preset 'fast' (default, paper, model-free or mapping)"},
+      // The command line's own errors (CLI11's), as every other error;
+      // numbers out of range refused, not clamped.
       {"train --epochs nan", "Could not convert: --epochs = nan (rbfnav train --help)"},
       {"train --epochs 2147483648", "Could not convert: --epochs = 2147483648 (rbfnav train --help)"},
       {"train --seed -1", "--seed: expected an unsigned integer, got '-1' (rbfnav train --help)"},
@@ -125,11 +113,12 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
       {"train --bogus", "The following argument was not expected: --bogus (rbfnav train --help)"},
       {"train --out ''", "--out: must not be empty (rbfnav train --help)"},
   };
-  for (const auto& c : flags) {
-    const Result r = run(c.args);
-    EXPECT_EQ(r.status, 1) << c.args;
-    EXPECT_EQ(r.out, std::string("rbfnav: error: ") + c.message + "\n") << c.args;
+  for (const auto& [args, message] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_EQ(r.out, "rbfnav: error: " + message + "\n") << args;
   }
+  EXPECT_NE(run("train --epochs abc").status, 0);
   EXPECT_EQ(run("train --seed 18446744073709551615 --epochs 1 --quiet --no-figures --out " + path("max")).status, 0);
   EXPECT_EQ(run("train --help").status, 0);
   EXPECT_EQ(run("train --epochs -3 --out " + path("out")).out,
