@@ -6,9 +6,11 @@
 #include <png.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "rbfnav/error.hpp"
 #include "rbfnav/map_loader.hpp"
@@ -134,6 +136,30 @@ std::string pgm(int w, int h, const std::vector<unsigned char>& px) {
   return s;
 }
 
+// A PNG that declares width x height pixels and holds almost none: its
+// header chunk, an empty compressed stream and the end (the reader must
+// refuse it from the header alone).
+std::string png_header_only(std::uint32_t width, std::uint32_t height) {
+  auto crc32 = [](const std::string& bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (const unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+  };
+  auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+  };
+  const std::string ihdr = be32(width) + be32(height) + std::string{8, 0, 0, 0, 0};  // 8-bit grey
+  const std::string empty_zlib("\x78\x01\x01\x00\x00\xff\xff\x00\x00\x00\x01", 11);  // no bytes at all
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", empty_zlib) + chunk("IEND", "");
+}
+
 TEST(RosMap, TrinaryImageWithOriginAndRowsUpsideDown) {
   TempDir d;
   // Top row: free, occupied; bottom row: unknown (205), free.
@@ -198,7 +224,25 @@ TEST(RosMap, MalformedFilesNameTheKey) {
   d.write("bad.pgm", "P5\n4 4\n255\n\x01\x02");
   d.write("y.yaml", "image: bad.pgm\n" + ok_rest);
   EXPECT_EQ(error_of([&] { load_ros_map(y); }),
-            (d.path() / "bad.pgm").string() + ": truncated PGM: 2 bytes of pixels, expected 16");
+            (d.path() / "bad.pgm").string() + ": truncated PGM: 2 bytes of pixels cannot hold 4 x 4 values");
+  // Declared sizes are checked before anything that size is allocated: past
+  // the documented maximum, or more than the file holds (binary and ASCII).
+  d.write("bad.pgm", "P5\n100000000 20\n255\n" + std::string(6000, '\0'));
+  EXPECT_EQ(error_of([&] { load_ros_map(y); }), (d.path() / "bad.pgm").string() +
+                                                   ": PGM of 100000000 x 20 pixels: more than the 268435456 (2^28) a "
+                                                   "map image may have");
+  d.write("bad.pgm", "P5\n10000 10000\n255\n" + std::string(6000, '\0'));
+  EXPECT_EQ(error_of([&] { load_ros_map(y); }),
+            (d.path() / "bad.pgm").string() + ": truncated PGM: 6000 bytes of pixels cannot hold 10000 x 10000 values");
+  d.write("big.png", png_header_only(20000, 20000));
+  d.write("y.yaml", "image: big.png\n" + ok_rest);
+  EXPECT_EQ(error_of([&] { load_ros_map(y); }), (d.path() / "big.png").string() +
+                                                   ": PNG of 20000 x 20000 pixels: more than the 268435456 (2^28) a "
+                                                   "map image may have");
+  d.write("y.yaml", "image: bad.pgm\n" + ok_rest);
+  d.write("bad.pgm", "P2\n10000 10000\n255\n0 0 0\n");
+  EXPECT_EQ(error_of([&] { load_ros_map(y); }),
+            (d.path() / "bad.pgm").string() + ": truncated PGM: 7 bytes of pixels cannot hold 10000 x 10000 values");
 }
 
 TEST(RosMap, EveryShippedMapLoads) {

@@ -39,6 +39,13 @@ struct PgmReader {
   }
 };
 
+void check_image_size(const std::string& path, const char* kind, long width, long height) {
+  if (static_cast<double>(width) * static_cast<double>(height) > static_cast<double>(kMaxImagePixels))
+    throw InputError(path, 0, std::string(kind) + " of " + std::to_string(width) + " x " + std::to_string(height) +
+                                  " pixels: more than the " + std::to_string(kMaxImagePixels) +
+                                  " (2^28) a map image may have");
+}
+
 OccupancyImage read_pgm(const std::string& path, const std::string& data) {
   const bool binary = data[1] == '5';
   PgmReader r{path, data, 2};
@@ -49,6 +56,14 @@ OccupancyImage read_pgm(const std::string& path, const std::string& data) {
   if (img.width <= 0 || img.height <= 0 || maxval <= 0 || maxval > 65535)
     throw InputError(path, 0, "malformed PGM: width, height and maximum value must be positive (maximum <= 65535)");
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
+  check_image_size(path, "PGM", img.width, img.height);
+  // The pixels must fit in what is left of the file, before they are
+  // allocated (a 6 KB file declaring 100000000 x 20 pixels is refused here).
+  const std::size_t left = data.size() - std::min(data.size(), r.pos + (binary ? 1 : 0));
+  const std::size_t bytes = binary ? (maxval < 256 ? 1 : 2) : 0;
+  if (binary ? left < n * bytes : left + 1 < 2 * n)  // ASCII: a digit and a separator per value
+    throw InputError(path, 0, "truncated PGM: " + std::to_string(left) + " bytes of pixels cannot hold " +
+                                  std::to_string(img.width) + " x " + std::to_string(img.height) + " values");
   img.value.resize(n);
   img.alpha.assign(n, 255);
   auto scale = [&](long v) -> std::uint8_t {
@@ -57,10 +72,6 @@ OccupancyImage read_pgm(const std::string& path, const std::string& data) {
   };
   if (binary) {
     ++r.pos;  // the single whitespace after maxval
-    const std::size_t bytes = maxval < 256 ? 1 : 2;
-    if (data.size() < r.pos + n * bytes)
-      throw InputError(path, 0, "truncated PGM: " + std::to_string(data.size() - r.pos) + " bytes of pixels, expected " +
-                                    std::to_string(n * bytes));
     const auto* p = reinterpret_cast<const unsigned char*>(data.data() + r.pos);
     for (std::size_t k = 0; k < n; ++k)
       img.value[k] = scale(bytes == 1 ? p[k] : (long{p[2 * k]} << 8) | p[2 * k + 1]);
@@ -76,6 +87,12 @@ OccupancyImage read_png(const std::string& path, const std::string& data) {
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&image, data.data(), data.size()))
     throw InputError(path, 0, std::string("unreadable PNG: ") + image.message);
+  try {
+    check_image_size(path, "PNG", static_cast<long>(image.width), static_cast<long>(image.height));
+  } catch (...) {
+    png_image_free(&image);
+    throw;
+  }
   image.format = PNG_FORMAT_RGBA;
   std::vector<png_byte> rgba(PNG_IMAGE_SIZE(image));
   if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {

@@ -4,6 +4,7 @@
 // Thread safety: reentrant.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,8 +21,14 @@ struct OccupancyImage {
   std::vector<std::uint8_t> alpha;  ///< width * height, row-major
 };
 
+/// The most pixels an image may have: 2^28 (its value and alpha take 512 MiB;
+/// a ROS map that large at 5 cm per pixel covers 819 km^2).
+inline constexpr std::size_t kMaxImagePixels = std::size_t{1} << 28;
+
 /// Reads a PGM or PNG (chosen by content, not name). Throws InputError
-/// naming the file on anything unreadable or malformed.
+/// naming the file on anything unreadable or malformed, and on an image of
+/// more than kMaxImagePixels pixels or whose declared size the file cannot
+/// hold, before anything that size is allocated.
 OccupancyImage read_occupancy_image(const std::string& path);
 
 }  // namespace rbfnav
