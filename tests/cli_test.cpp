@@ -200,6 +200,20 @@ TEST_F(Cli, TrainThenEval) {
   EXPECT_NE(bad.out.find(path("run/model.bin") + ": holds"), std::string::npos) << bad.out;
   EXPECT_EQ(run("eval --model " + path("nowhere")).out,
             "rbfnav: error: " + path("nowhere/model.json") + ": cannot open the file\n");
+  // A neuron count that is no count is refused before it sizes anything
+  // (issue 21: 0 with an empty model.bin passed a null pointer to memcpy,
+  // 1e308 was cast undefined).
+  const std::string json = slurp(path("run/model.json"));
+  const std::size_t at = json.find("\"neurons\":");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = json.find_first_of(",}", at);
+  for (const std::string count : {"0", "1e308", "-3", "\"12\""}) {
+    std::ofstream(path("run/model.json"), std::ios::binary)
+        << json.substr(0, at) << "\"neurons\": " << count << json.substr(end);
+    EXPECT_EQ(run("eval --model " + path("run")).out, "rbfnav: error: " + path("run/model.json") +
+                                                          ": 'neurons' must be a count from 1 to 4000000001, got " +
+                                                          (count == "1e308" ? "1e+308" : count) + "\n");
+  }
 }
 
 TEST_F(Cli, TrainDrawsItsFiguresAndRenderRedrawsThemByteForByte) {

@@ -73,13 +73,28 @@ LoadedModel load_model(const std::string& dir) {
     throw InputError(json_path, 0, e.what());
   }
   validate(options);
-  MapSpec map = load_map(j.at("map").get<std::string>(), options.map);
+  std::string map_path, checksum;
+  std::size_t n = 0;
+  try {
+    map_path = j.at("map").get<std::string>();
+    checksum = j.at("values_fnv1a64").get<std::string>();
+    // Checked before it sizes anything: a count, 1 .. the most a layout holds
+    // (+ the target's neuron).
+    const nlohmann::json& count = j.at("neurons");
+    const auto most = static_cast<std::uint64_t>(NeuronLayout::kMaxLatticeSize) + 1;
+    if (!count.is_number_unsigned() || count.get<std::uint64_t>() == 0 || count.get<std::uint64_t>() > most)
+      throw InputError(json_path, 0,
+                       "'neurons' must be a count from 1 to " + std::to_string(most) + ", got " + count.dump());
+    n = static_cast<std::size_t>(count.get<std::uint64_t>());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(json_path, 0, std::string("bad model: ") + e.what());
+  }
+  MapSpec map = load_map(map_path, options.map);
   const std::string bin = read_file(bin_path);
-  const std::size_t n = j.at("neurons").get<std::size_t>();
   if (bin.size() != n * sizeof(double))
     throw InputError(bin_path, 0, "holds " + std::to_string(bin.size()) + " bytes, expected " +
                                       std::to_string(n * sizeof(double)));
-  if (hex(fnv1a(bin)) != j.at("values_fnv1a64").get<std::string>())
+  if (hex(fnv1a(bin)) != checksum)
     throw InputError(bin_path, 0, "checksum does not match model.json");
   std::vector<double> y(n);
   std::memcpy(y.data(), bin.data(), bin.size());
