@@ -345,5 +345,13 @@ TEST_F(Cli, ConfigYamlRepeatsARunExactly) {
   write("bad2.yaml", "map: env1\nepoch: 5\n");
   r = run("train --config " + path("bad2.yaml") + " --out " + path("d"));
   EXPECT_NE(r.out.find(path("bad2.yaml") + ":2: unknown key 'epoch'"), std::string::npos) << r.out;
+  // A key given twice is refused at its second line (the last one won
+  // silently), at the top and among the parameters.
+  write("twice.yaml", "map: env1\nepochs: 5\nepochs: 7\n");
+  EXPECT_EQ(run("train --config " + path("twice.yaml") + " --out " + path("d")).out,
+            "rbfnav: error: " + path("twice.yaml") + ":3: key 'epochs' given twice\n");
+  write("twice.yaml", "map: env1\nparameters:\n  learner.eta: 0.3\n  learner.eta: 0.4\n");
+  EXPECT_EQ(run("train --config " + path("twice.yaml") + " --out " + path("d")).out,
+            "rbfnav: error: " + path("twice.yaml") + ":4: key 'learner.eta' given twice\n");
   EXPECT_FALSE(fs::exists(path("d")));
 }

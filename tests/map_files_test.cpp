@@ -221,6 +221,8 @@ TEST(RosMap, MalformedFilesNameTheKey) {
   EXPECT_NE(error_of([&] { load_ros_map(y); }).find("not valid YAML"), std::string::npos);
   d.write("y.yaml", "image: m.pgm\n" + ok_rest + "mode: fuzzy\n");
   EXPECT_EQ(error_of([&] { load_ros_map(y); }), y + ":7: key 'mode' must be trinary, scale or raw, got 'fuzzy'");
+  d.write("y.yaml", "image: m.pgm\n" + ok_rest + "resolution: 0.1\n");  // the first one won
+  EXPECT_EQ(error_of([&] { load_ros_map(y); }), y + ":7: key 'resolution' given twice");
   d.write("bad.pgm", "P5\n4 4\n255\n\x01\x02");
   d.write("y.yaml", "image: bad.pgm\n" + ok_rest);
   EXPECT_EQ(error_of([&] { load_ros_map(y); }),

@@ -9,7 +9,8 @@
 
 namespace rbfnav {
 
-/// Parses a YAML file (InputError: unreadable, or "not valid YAML" at the line).
+/// Parses a YAML file (InputError: unreadable, "not valid YAML" at the line,
+/// or a key given twice in one mapping, at its second line).
 YAML::Node load_yaml_file(const std::string& path);
 /// The 1-based line of a node.
 inline int yaml_line(const YAML::Node& n) { return n.Mark().line + 1; }
