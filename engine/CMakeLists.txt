@@ -38,6 +38,7 @@ add_library(rbfnav_engine STATIC
   src/truncation.cpp
   src/vector_world.cpp
   src/world.cpp
+  src/json_input.cpp
   src/yaml_input.cpp)
 add_library(rbfnav::engine ALIAS rbfnav_engine)
 target_include_directories(rbfnav_engine PUBLIC

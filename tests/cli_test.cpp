@@ -214,6 +214,10 @@ TEST_F(Cli, TrainThenEval) {
                                                           ": 'neurons' must be a count from 1 to 4000000001, got " +
                                                           (count == "1e308" ? "1e+308" : count) + "\n");
   }
+  // A key given twice is refused (nlohmann kept the last one silently).
+  std::ofstream(path("run/model.json"), std::ios::binary) << "{\"preset\": \"paper\", " << json.substr(1);
+  EXPECT_EQ(run("eval --model " + path("run")).out,
+            "rbfnav: error: " + path("run/model.json") + ": key 'preset' given twice in one object\n");
 }
 
 TEST_F(Cli, TrainDrawsItsFiguresAndRenderRedrawsThemByteForByte) {

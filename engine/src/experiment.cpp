@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "json_input.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/map_loader.hpp"
@@ -229,7 +230,7 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
   Learner learner(map, make_network_structure(map, config.options), config.options);
   RunState st;
   try {
-    const nlohmann::json j = nlohmann::json::parse(read_file(json_path));
+    const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
     if (j.value("format", "") != "rbfnav-checkpoint")
       throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 2)");
     if (j.value("version", 0) != 2)

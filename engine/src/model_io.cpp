@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "json_input.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/learner.hpp"
@@ -54,12 +55,7 @@ void save_model(const std::string& dir, const MapSpec& map, const ExperimentOpti
 LoadedModel load_model(const std::string& dir) {
   const std::string json_path = (std::filesystem::path(dir) / "model.json").string();
   const std::string bin_path = (std::filesystem::path(dir) / "model.bin").string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(json_path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(json_path, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
   if (!j.is_object() || j.value("format", "") != "rbfnav-model" || j.value("version", 0) != 1)
     throw InputError(json_path, 0, "not an rbfnav model (format rbfnav-model, version 1)");
   ExperimentOptions options;

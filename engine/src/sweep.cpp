@@ -14,6 +14,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "json_input.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/evaluation.hpp"
@@ -119,7 +120,7 @@ std::string sweep_spec_json(const SweepSpec& s) {
 SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
   SweepSpec s;
   try {
-    const nlohmann::json j = nlohmann::json::parse(text);
+    const nlohmann::json j = parse_json_input(text, source);
     if (j.value("format", "") != "rbfnav-sweep" || j.value("version", 0) != 1)
       throw InputError(source, 0, "not an rbfnav sweep (format rbfnav-sweep, version 1)");
     s.map = j.at("map").get<std::string>();
