@@ -134,6 +134,13 @@ TEST_F(Sweep, RefusesAFolderHoldingAnotherSweep) {
   // The same sweep again: nothing to run, the same summary.
   EXPECT_EQ(run("sweep --map env1 --epochs 2 --grid learner.eta=0.3,0.5 --threads 1 --quiet --out " + out), 0);
   EXPECT_EQ(slurp(dir_ / "s" / "summary.csv"), summary);
+  // A train run's folder is no sweep's: refused, left as it was (the sweep
+  // wrote its summary among the run's files).
+  const std::string train = (dir_ / "t").string();
+  ASSERT_EQ(run("train --map env1 --epochs 2 --quiet --no-figures --out " + train), 0);
+  EXPECT_EQ(run("sweep --map env1 --epochs 2 --threads 1 --quiet --out " + train), 1);
+  EXPECT_FALSE(fs::exists(dir_ / "t" / "sweep.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "t" / "runs"));
 }
 
 TEST_F(Sweep, BadGridNamesTheKey) {

@@ -222,6 +222,21 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
   if (fs::is_regular_file(spec_path) && read_file(spec_path.string()) != sweep_spec_json(spec))
     throw InputError(spec_path.string(), 0,
                      "the folder holds a different sweep: give a new --out, or --resume " + dir + " to finish that one");
+  // A folder holding anything else (a train run's outputs): the sweep would
+  // mix into it. Only what a sweep writes may be there already.
+  if (fs::is_directory(dir)) {
+    static const char* const kSweepFiles[] = {"sweep.json", "runs", "summary.csv", "final.json",
+                                              "learning_curves.png", "learning_curves.svg"};
+    std::string foreign;  // the first in name order, so the message is the same every time
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (name.front() == '.' || std::find(std::begin(kSweepFiles), std::end(kSweepFiles), name) != std::end(kSweepFiles))
+        continue;
+      if (foreign.empty() || name < foreign) foreign = name;
+    }
+    if (!foreign.empty())
+      throw InputError(dir, 0, "holds " + foreign + ", which no sweep writes (not a sweep folder): give a new or empty --out");
+  }
   fs::create_directories(runs_dir(dir));
   if (share.part == 0) write_file_atomic(spec_path.string(), sweep_spec_json(spec));
   // Leftovers of this share's runs that were stopped or killed: never complete.
