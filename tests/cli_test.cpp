@@ -349,6 +349,9 @@ TEST_F(Cli, ConfigYamlRepeatsARunExactly) {
   write("bad2.yaml", "map: env1\nepoch: 5\n");
   r = run("train --config " + path("bad2.yaml") + " --out " + path("d"));
   EXPECT_NE(r.out.find(path("bad2.yaml") + ":2: unknown key 'epoch'"), std::string::npos) << r.out;
+  // A folder given for a file.
+  EXPECT_EQ(run("train --config " + path("") + " --out " + path("d")).out,
+            "rbfnav: error: " + path("") + ": a folder, not a YAML file\n");
   // A key given twice is refused at its second line (the last one won
   // silently), at the top and among the parameters.
   write("twice.yaml", "map: env1\nepochs: 5\nepochs: 7\n");

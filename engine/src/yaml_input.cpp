@@ -1,5 +1,7 @@
 #include "yaml_input.hpp"
 
+#include <filesystem>
+#include <ios>
 #include <set>
 
 #include "rbfnav/error.hpp"
@@ -28,6 +30,7 @@ void refuse_duplicate_keys(const std::string& path, const YAML::Node& node) {
 }  // namespace
 
 YAML::Node load_yaml_file(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path, 0, "a folder, not a YAML file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -35,6 +38,8 @@ YAML::Node load_yaml_file(const std::string& path) {
     throw InputError(path, 0, "cannot read the file");
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, "not valid YAML: " + e.msg);
+  } catch (const std::ios_base::failure& e) {  // a read that fails midway
+    throw InputError(path, 0, std::string("cannot read the file: ") + e.what());
   }
   refuse_duplicate_keys(path, root);
   return root;
