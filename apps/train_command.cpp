@@ -2,18 +2,42 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
 #include "progress.hpp"
+#include "rbfnav/error.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/experiment_config.hpp"
 #include "rbfnav/map_loader.hpp"
 #include "rbfnav/run_figures.hpp"
 
 namespace rbfnav::app {
+
+namespace {
+
+// A run goes into a new or empty folder: an older run's files left beside
+// its own (figures of another map, say) would pass for its own, and `eval
+// --model` would read the mix. Refused, never cleared (--out may be wrong).
+void refuse_used_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(out)) return;
+  if (!fs::is_directory(out)) throw OptionError("--out", out + " is a file, not a folder");
+  std::string first;
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    if (first.empty() || name < first) first = name;
+  }
+  if (!first.empty())
+    throw OptionError("--out", out + " is not empty (it holds " + first +
+                                   "): give a new or empty folder, or `rbfnav train --resume " + out +
+                                   "` to finish a stopped run");
+}
+
+}  // namespace
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -47,7 +71,7 @@ Command add_train_command(CLI::App& app) {
   f->epochs_flag = cmd->add_option("--epochs", f->epochs, "learning epochs (default: the preset's, 50)");
   f->seed_flag = cmd->add_option("--seed", f->seed, "seed of the run, an unsigned integer (default: 1)")
                     ->check(unsigned_integer());
-  cmd->add_option("--out", f->out, "output folder (default: runs/MAP-seedS)")->check(non_empty_path());
+  cmd->add_option("--out", f->out, "output folder, new or empty (default: runs/MAP-seedS)")->check(non_empty_path());
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   cmd->add_flag("--no-figures", f->no_figures,
                 "skip the figures (trajectories, value, learning_curves .png/.svg; `rbfnav render` draws them later)");
@@ -92,6 +116,7 @@ Command add_train_command(CLI::App& app) {
     const MapSpec map = load_map(map_name, o.map);
     const std::string out =
         f->out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f->out;
+    refuse_used_folder(out);
     int reached = 0;
     long steps = 0;
     double seconds = 0.0;

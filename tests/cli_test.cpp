@@ -349,6 +349,15 @@ TEST_F(Cli, ConfigYamlRepeatsARunExactly) {
   write("bad2.yaml", "map: env1\nepoch: 5\n");
   r = run("train --config " + path("bad2.yaml") + " --out " + path("d"));
   EXPECT_NE(r.out.find(path("bad2.yaml") + ":2: unknown key 'epoch'"), std::string::npos) << r.out;
+  // Training into a folder that holds anything (an older run) is refused,
+  // the folder left as it was: never a mix of two runs.
+  ASSERT_EQ(run("train --map env1 --epochs 2 --quiet --no-figures --out " + path("used")).status, 0);
+  const std::string model = slurp(path("used/model.bin"));
+  EXPECT_EQ(run("train --map env2 --epochs 3 --quiet --no-figures --out " + path("used")).out,
+            "rbfnav: error: option '--out': " + path("used") +
+                " is not empty (it holds config.yaml): give a new or empty folder, or `rbfnav train --resume " +
+                path("used") + "` to finish a stopped run\n");
+  EXPECT_EQ(slurp(path("used/model.bin")), model);
   // A folder given for a file.
   EXPECT_EQ(run("train --config " + path("") + " --out " + path("d")).out,
             "rbfnav: error: " + path("") + ": a folder, not a YAML file\n");
