@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "process_helpers.hpp"
 
@@ -91,6 +96,19 @@ TEST_F(TrainResume, InterruptSavesACheckpointAndExits130) {
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_TRUE(fs::exists(out / "checkpoint.json"));
   EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+  // Counts out of range in a damaged copy are refused before they size or
+  // index anything (issue 21: 1e308 as neurons was cast undefined).
+  const nlohmann::json checkpoint = nlohmann::json::parse(slurp(out / "checkpoint.json"));
+  for (const auto& [key, bad] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"neurons", 1e308}, {"neurons", -3}, {"epochs_done", 1e308}, {"epochs_done", -1}, {"epochs_done", "7"}}) {
+    const fs::path copy = dir_ / "damaged";
+    fs::remove_all(copy);
+    fs::copy(out, copy, fs::copy_options::recursive);
+    nlohmann::json j = checkpoint;
+    j[key] = bad;
+    std::ofstream(copy / "checkpoint.json", std::ios::binary) << j.dump();
+    EXPECT_EQ(run("train --resume " + copy.string()), 1) << key << " " << bad.dump();
+  }
   ASSERT_EQ(run("train --resume " + out.string()), 0);
   expect_same_outputs(out);
   EXPECT_EQ(run("train --resume " + out.string()), 1);  // finished: nothing to resume

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -216,6 +217,9 @@ TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStruct
 }
 
 TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch, const TrainControl& control) {
+  // Bounds of a checkpoint's counts (checked before they size or index anything).
+  constexpr int kMaxCount = std::numeric_limits<int>::max();
+  constexpr std::size_t kMaxCells = std::size_t{1} << 40;  // map changes, walls, plan nodes: far past any lattice
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(out_dir);
@@ -236,14 +240,14 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     if (j.value("version", 0) != 2)
       throw InputError(json_path, 0, "a checkpoint of version " + j.value("version", nlohmann::json(0)).dump() +
                                          ", written by an older rbfnav: this one resumes version 2 only");
-    st.epochs_done = j.at("epochs_done").get<int>();
+    st.epochs_done = json_integer<int>(j, "epochs_done", 0, config.options.epochs, json_path);
     st.metrics_rows = j.at("metrics_rows").get<std::string>();
     st.timing_rows = j.at("timing_rows").get<std::string>();
     st.trajectory_rows = j.at("trajectory_rows").get<std::string>();
     std::array<std::uint64_t, 4> rng{};
     for (int k = 0; k < 4; ++k) rng[k] = std::stoull(j.at("rng").at(k).get<std::string>(), nullptr, 16);
     const std::string bin = read_file((dir / j.at("values_file").get<std::string>()).string());
-    const std::size_t n = j.at("neurons").get<std::size_t>();
+    const auto n = json_integer<std::size_t>(j, "neurons", 1, learner.network().size(), json_path);
     if (n != learner.network().size() || bin.size() != n * sizeof(double))
       throw InputError(json_path, 0, "the checkpoint's " + std::to_string(n) + " values do not fit the run's " +
                                          std::to_string(learner.network().size()) + " neurons");
@@ -252,7 +256,8 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     std::optional<CurriculumState> curriculum;
     if (j.contains("curriculum")) {
       const auto& c = j.at("curriculum");
-      curriculum = CurriculumState{c.at("radius").get<double>(), c.at("epochs").get<int>(), c.at("successes").get<int>()};
+      curriculum = CurriculumState{c.at("radius").get<double>(), json_integer<int>(c, "epochs", 0, kMaxCount, json_path),
+                                   json_integer<int>(c, "successes", 0, kMaxCount, json_path)};
     }
     if (curriculum.has_value() != config.options.curriculum.enabled)
       throw InputError(json_path, 0, "the checkpoint's curriculum state does not fit the run's curriculum.enabled");
@@ -265,12 +270,12 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
       const auto& s = j.at("sensing");
       SensingState state;
       state.memory = parse_points_text(s.at("memory").get<std::string>());
-      state.steps_since_plan = s.at("steps_since_plan").get<long>();
-      state.changes_at_plan = s.at("changes_at_plan").get<std::size_t>();
-      state.walls_at_plan = s.at("walls_at_plan").get<std::size_t>();
+      state.steps_since_plan = json_integer<long>(s, "steps_since_plan", 0, kMaxCount, json_path);
+      state.changes_at_plan = json_integer<std::size_t>(s, "changes_at_plan", 0, kMaxCells, json_path);
+      state.walls_at_plan = json_integer<std::size_t>(s, "walls_at_plan", 0, kMaxCells, json_path);
       const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
       const std::string plan = read_file(plan_path);
-      const std::size_t nodes = s.at("plan_nodes").get<std::size_t>();
+      const auto nodes = json_integer<std::size_t>(s, "plan_nodes", 0, kMaxCells, json_path);
       if (plan.size() % sizeof(double) != 0 || plan.size() / sizeof(double) != nodes)
         throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
                                            std::to_string(nodes) + " nodes' graph plan the checkpoint names");

@@ -4,7 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
+
+#include "rbfnav/error.hpp"
 
 namespace rbfnav {
 
@@ -13,5 +16,22 @@ namespace rbfnav {
 /// given twice" where one object names a key twice (nlohmann keeps the last
 /// one silently).
 nlohmann::json parse_json_input(const std::string& text, const std::string& source);
+
+/// j[key] as an integer in [lo, hi], checked before the cast (1e308 or -3
+/// read into a count is undefined, or wraps): InputError naming the source
+/// and the key otherwise.
+template <class T>
+T json_integer(const nlohmann::json& j, const char* key, T lo, T hi, const std::string& source) {
+  const nlohmann::json& v = j.at(key);
+  const bool fits = v.is_number_integer() &&
+                    (v.is_number_unsigned() ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
+                                                  static_cast<long double>(v.get<std::uint64_t>()) >= static_cast<long double>(lo)
+                                            : v.get<std::int64_t>() >= static_cast<std::int64_t>(lo) &&
+                                                  static_cast<long double>(v.get<std::int64_t>()) <= static_cast<long double>(hi));
+  if (!fits)
+    throw InputError(source, 0, std::string("'") + key + "' must be an integer from " + std::to_string(lo) + " to " +
+                                    std::to_string(hi) + ", got " + v.dump());
+  return v.get<T>();
+}
 
 }  // namespace rbfnav
