@@ -241,6 +241,14 @@ TEST_F(Cli, TrainDrawsItsFiguresAndRenderRedrawsThemByteForByte) {
   const Result bad = run("render " + path("nowhere"));
   EXPECT_EQ(bad.status, 1);
   EXPECT_EQ(bad.out, "rbfnav: error: " + path("nowhere") + ": not a finished rbfnav run: no config.yaml\n");
+  // A count out of range in metrics.csv is refused at its line, not cast.
+  std::string metrics = slurp(path("bare/metrics.csv"));
+  const std::size_t row = metrics.find("\n1,") + 3;
+  metrics.replace(row, metrics.find(',', row) - row, "1.8e20");
+  std::ofstream(path("bare/metrics.csv"), std::ios::binary) << metrics;
+  EXPECT_EQ(run("render " + path("bare")).out,
+            "rbfnav: error: " + path("bare/metrics.csv") +
+                ":3: learning_steps must be a whole number from 0 to 9007199254740992, got 1.8e+20\n");
 }
 
 TEST_F(Cli, ParamsListsEveryKey) {

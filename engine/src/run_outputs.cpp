@@ -10,6 +10,7 @@
 #include "rbfnav/error.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/map_loader.hpp"
+#include "rbfnav/text_format.hpp"
 
 namespace rbfnav {
 
@@ -44,6 +45,16 @@ std::vector<std::vector<double>> read_number_rows(const std::string& path, const
   return rows;
 }
 
+// A count field: a whole number in [0, most], checked before the cast (a
+// metrics.csv holding 1.8e20 was cast undefined).
+long whole(const std::string& path, std::size_t row, double v, const char* what,
+           double most = 9007199254740992.0 /* 2^53 */) {
+  if (!(v >= 0.0 && v <= most && v == std::floor(v)))
+    throw InputError(path, static_cast<int>(row) + 2, std::string(what) + " must be a whole number from 0 to " +
+                                                          format_double(most) + ", got " + format_double(v));
+  return static_cast<long>(v);
+}
+
 }  // namespace
 
 std::vector<EpochMetrics> read_metrics_csv(const std::string& path) {
@@ -53,8 +64,9 @@ std::vector<EpochMetrics> read_metrics_csv(const std::string& path) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto& f = rows[k];
     if (f[0] != static_cast<double>(k)) throw InputError(path, static_cast<int>(k) + 2, "epochs out of order");
-    out.push_back({static_cast<int>(f[0]), static_cast<long>(f[1]), static_cast<long>(f[2]), f[3],
-                   static_cast<long>(f[4]), static_cast<long>(f[5]), f[6] > 0.5, {f[7], f[8]}, f[9]});
+    out.push_back({static_cast<int>(k), whole(path, k, f[1], "learning_steps"), whole(path, k, f[2], "simulation_steps"),
+                   f[3], whole(path, k, f[4], "reflexes"), whole(path, k, f[5], "escapes"), f[6] > 0.5, {f[7], f[8]},
+                   f[9]});
   }
   return out;
 }
@@ -63,7 +75,7 @@ std::vector<RecordedPath> read_trajectories_csv(const std::string& path) {
   const auto rows = read_number_rows(path, kTrajectoriesCsvHeader, 4);
   std::vector<RecordedPath> out;
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const int epoch = static_cast<int>(rows[k][0]);
+    const int epoch = static_cast<int>(whole(path, k, rows[k][0], "epoch", 2147483647.0));
     if (out.empty() || out.back().epoch != epoch) {
       if (!out.empty() && epoch < out.back().epoch)
         throw InputError(path, static_cast<int>(k) + 2, "epochs out of order");
