@@ -98,7 +98,7 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
       {"train --set learner.nope=1" + out, "option 'learner.nope': unknown parameter (`rbfnav params` lists them)"},
       {"train --set learner.eta" + out, "option 'learner.eta': --set needs KEY=VALUE"},
       {"train --set network.lattice_spacing=0.0001" + out,
-       "option 'network.lattice_spacing': 0.000100 gives 40000400001 neurons on env1, more than the 4e9 a network "
+       "option 'network.lattice_spacing': 1e-04 gives 40000400001 neurons on env1, more than the 4e9 a network "
        "can index"},
       {"train --preset fast" + out, "option 'preset': unknown preset 'fast' (default, paper, model-free or mapping)"},
       // The command line's own errors (CLI11's), as every other error;

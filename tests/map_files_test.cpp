@@ -212,6 +212,9 @@ TEST(RosMap, MalformedFilesNameTheKey) {
   EXPECT_EQ(error_of([&] { load_ros_map(y); }), y + ":1: image file " + (d.path() / "missing.pgm").string() + " not found");
   d.write("y.yaml", "image: m.pgm\nresolution: fine\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
   EXPECT_EQ(error_of([&] { load_ros_map(y); }), y + ":2: key 'resolution' must be a number (metres per pixel)");
+  d.write("y.yaml", "image: m.pgm\nresolution: 1e308\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  EXPECT_EQ(error_of([&] { load_ros_map(y); }),
+            y + ":2: key 'resolution' must be from 1e-06 to 1000 metres per pixel, got 1e+308");
   d.write("y.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
   EXPECT_EQ(error_of([&] { load_ros_map(y); }), y + ":3: key 'origin' must be a list of 3 numbers [x, y, yaw]");
   d.write("y.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nfree_thresh: 0.2\n");

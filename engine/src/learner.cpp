@@ -23,8 +23,8 @@ std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& ma
   const double neurons = NeuronLayout::lattice_size_for(map.world->bounds(), n.lattice_spacing);
   if (neurons >= NeuronLayout::kMaxLatticeSize)
     throw OptionError("network.lattice_spacing",
-                      std::to_string(n.lattice_spacing) + " gives " + std::to_string(static_cast<long long>(neurons)) +
-                          " neurons on " + map.name + ", more than the 4e9 a network can index");
+                      format_double(n.lattice_spacing) + " gives " + format_double(neurons) + " neurons on " +
+                          map.name + ", more than the 4e9 a network can index");
   std::function<bool(Vec2)> keep;
   try {
     if (n.prune_deep_obstacles) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "rbfnav/error.hpp"
+#include "rbfnav/text_format.hpp"
 #include "rbfnav/occupancy_image.hpp"
 #include "yaml_input.hpp"
 
@@ -30,8 +31,11 @@ std::shared_ptr<const GridWorld> load_ros_map(const std::string& yaml_path) {
   if (!root.IsMap()) throw InputError(yaml_path, 0, "expected a YAML mapping of map_server keys");
   const std::string image = scalar<std::string>(yaml_path, root, "image", "the image file name");
   const double resolution = scalar<double>(yaml_path, root, "resolution", "a number (metres per pixel)");
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw InputError(yaml_path, yaml_line(root["resolution"]), "key 'resolution' must be > 0");
+  // 1 um to 1 km per pixel: beyond, the map's extent under- or overflows
+  // what the lattice and the geometry can hold (1e308 made it infinite).
+  if (!(resolution >= 1e-6 && resolution <= 1e3))
+    throw InputError(yaml_path, yaml_line(root["resolution"]),
+                     "key 'resolution' must be from 1e-06 to 1000 metres per pixel, got " + format_double(resolution));
   const YAML::Node origin = root["origin"];
   if (!origin) throw InputError(yaml_path, 0, "missing key 'origin' ([x, y, yaw])");
   std::vector<double> o;
