@@ -102,7 +102,11 @@ TEST(Options, ImpossibleValuesNameTheirKey) {
             "option 'network.lattice_spacing': must be > 0, got -2");
   EXPECT_EQ(validation_error("robot.sensor_range", "0.05"),
             "option 'robot.sensor_range': must be >= robot.speed (0.1), got 0.05");
-  EXPECT_EQ(validation_error("learner.candidates", "0"), "option 'learner.candidates': must be >= 1, got 0");
+  EXPECT_EQ(validation_error("learner.candidates", "0"), "option 'learner.candidates': must be from 1 to 4096, got 0");
+  EXPECT_EQ(validation_error("learner.candidates", "100000"),
+            "option 'learner.candidates': must be from 1 to 4096, got 100000");
+  EXPECT_EQ(validation_error("output.value_grid_points", "100000"),
+            "option 'output.value_grid_points': must be from 2 to 4096, got 100000");
   EXPECT_EQ(validation_error("learner.horizon", "-1"), "option 'learner.horizon': must be >= 0, got -1");
   EXPECT_EQ(validation_error("sensor.range", "0"), "option 'sensor.range': must be > 0 (map units), got 0");
   EXPECT_EQ(validation_error("sensor.range", "-2"), "option 'sensor.range': must be > 0 (map units), got -2");

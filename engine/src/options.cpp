@@ -114,7 +114,11 @@ void validate(const ExperimentOptions& o) {
         "must be <= sensor.range (" + format_double(sn.range) + "): r_n comes from the range sensor, got " +
             format_double(r.reward_radius));
   check(r.target_radius > 0, "robot.target_radius", "must be > 0, got " + format_double(r.target_radius));
-  check(l.candidates >= 1, "learner.candidates", "must be >= 1, got " + std::to_string(l.candidates));
+  // Upper bounds: each figure sizes work or memory per step or per run, and
+  // past these nothing gains (a circle of R = 1 with 4096 candidates puts
+  // them 0.0015 apart; a value grid of 4096 x 4096 is 16.8 million points).
+  check(l.candidates >= 1 && l.candidates <= 4096, "learner.candidates",
+        "must be from 1 to 4096, got " + std::to_string(l.candidates));
   check(l.eta > 0 && l.eta <= 1, "learner.eta", "must be in (0, 1], got " + format_double(l.eta));
   check(l.gamma >= 0 && l.gamma < 1, "learner.gamma", "must be in [0, 1), got " + format_double(l.gamma));
   check(!l.reflex_free_candidates || l.reachable_candidates, "learner.reflex_free_candidates",
@@ -157,8 +161,8 @@ void validate(const ExperimentOptions& o) {
   check(c.window >= 1, "curriculum.window", "must be >= 1, got " + std::to_string(c.window));
   check(c.success_rate > 0 && c.success_rate <= 1, "curriculum.success_rate",
         "must be in (0, 1], got " + format_double(c.success_rate));
-  check(o.output.value_grid_points >= 2, "output.value_grid_points",
-        "must be >= 2, got " + std::to_string(o.output.value_grid_points));
+  check(o.output.value_grid_points >= 2 && o.output.value_grid_points <= 4096, "output.value_grid_points",
+        "must be from 2 to 4096, got " + std::to_string(o.output.value_grid_points));
 }
 
 }  // namespace rbfnav

@@ -231,8 +231,11 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
                                               "learning_curves.png", "learning_curves.svg"};
     std::string foreign;  // the first in name order, so the message is the same every time
     for (const auto& e : fs::directory_iterator(dir)) {
-      const std::string name = e.path().filename().string();
-      if (name.front() == '.' || std::find(std::begin(kSweepFiles), std::end(kSweepFiles), name) != std::end(kSweepFiles))
+      std::string name = e.path().filename().string();
+      // (another rank's write of one in progress: NAME.tmp-PID, atomic_file.hpp)
+      if (const std::size_t tmp = name.find(".tmp-"); tmp != std::string::npos) name.resize(tmp);
+      if (name.empty() || name.front() == '.' ||
+          std::find(std::begin(kSweepFiles), std::end(kSweepFiles), name) != std::end(kSweepFiles))
         continue;
       if (foreign.empty() || name < foreign) foreign = name;
     }
