@@ -66,13 +66,13 @@ start lies in space training never sensed ("failures unsensed"), V there is
 still the optimistic free-space value and the robot meets walls it never
 mapped. Where it lies in sensed space, V can still hold a local maximum the
 robot cannot leave: lak303d seed 1, target (72.5, 151.5), a start in a
-dead-end pocket 3 cells wide: V peaks at 77.6 inside it, above the 76.6 at
-its mouth, because the unknown cells inside the thick wall beside it were
-valued from the wall's other side (the corridor's walls, 78-79: a cell
-behind a wall takes the lowest value of the walls and nearer cells beside
-it, and these were reached from the corridor first), and the normalized
-sum blends them into the pocket. D* Lite resolves both by sensing at run
-time.
+dead-end pocket 3 cells wide, where V peaks at 77.6 inside it, above the
+76.6 at its mouth. The pocket was mapped after the last plan (a plan is due
+only after 0.1 learning steps per node since the one before), so its cells
+hold the online values, not planned ones; one more plan after the last
+epoch (measured with a driver, not yet in the learner) gives 1.00 on that
+target instead of 0.95, and lak303d seeds 1-3 0.967, 0.967, 0.983 against
+0.950, 0.967, 0.983. D* Lite resolves both by sensing at run time.
 """
 
 
