@@ -211,7 +211,7 @@ TEST_F(Cli, TrainThenEval) {
     std::ofstream(path("run/model.json"), std::ios::binary)
         << json.substr(0, at) << "\"neurons\": " << count << json.substr(end);
     EXPECT_EQ(run("eval --model " + path("run")).out, "rbfnav: error: " + path("run/model.json") +
-                                                          ": 'neurons' must be a count from 1 to 4000000001, got " +
+                                                          ": 'neurons' must be an integer from 1 to 4000000001, got " +
                                                           (count == "1e308" ? "1e+308" : count) + "\n");
   }
   // A key given twice is refused (nlohmann kept the last one silently).

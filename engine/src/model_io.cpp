@@ -74,14 +74,10 @@ LoadedModel load_model(const std::string& dir) {
   try {
     map_path = j.at("map").get<std::string>();
     checksum = j.at("values_fnv1a64").get<std::string>();
-    // Checked before it sizes anything: a count, 1 .. the most a layout holds
-    // (+ the target's neuron).
-    const nlohmann::json& count = j.at("neurons");
-    const auto most = static_cast<std::uint64_t>(NeuronLayout::kMaxLatticeSize) + 1;
-    if (!count.is_number_unsigned() || count.get<std::uint64_t>() == 0 || count.get<std::uint64_t>() > most)
-      throw InputError(json_path, 0,
-                       "'neurons' must be a count from 1 to " + std::to_string(most) + ", got " + count.dump());
-    n = static_cast<std::size_t>(count.get<std::uint64_t>());
+    // Checked before it sizes anything: 1 .. the most a layout holds (+ the
+    // target's neuron).
+    n = json_integer<std::size_t>(j, "neurons", 1, static_cast<std::size_t>(NeuronLayout::kMaxLatticeSize) + 1,
+                                  json_path);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad model: ") + e.what());
   }

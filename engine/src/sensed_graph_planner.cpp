@@ -371,7 +371,7 @@ void SensedGraphPlanner::derive_node(std::size_t a, std::int64_t target_slot) {
   edges_[a] = edges;
   frontier_[a] = frontier;
   // The target in sight: within reach, and every cell on the way free.
-  const Vec2 c{l.origin.x + i * l.spacing, l.origin.y + j * l.spacing};
+  const Vec2 c = slot_centre(slot);
   if (target_slot >= 0 && state_[static_cast<std::size_t>(target_slot)] == kFree &&
       distance(c, target_) <= target_reach_) {
     bool clear = true;

@@ -4,9 +4,9 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -128,11 +128,11 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
     s.preset = j.at("preset").get<std::string>();
     s.sets = j.at("sets").get<std::vector<std::string>>();
     s.epochs = json_integer<int>(j, "epochs", 1, std::numeric_limits<int>::max(), source);
-    const nlohmann::json seeds = {{"seeds[0]", j.at("seeds").at(0)}, {"seeds[1]", j.at("seeds").at(1)}};
-    s.first_seed = json_integer<std::uint64_t>(seeds, "seeds[0]", 0, std::numeric_limits<std::uint64_t>::max(), source);
-    s.last_seed = json_integer<std::uint64_t>(seeds, "seeds[1]", 0, std::numeric_limits<std::uint64_t>::max(), source);
+    constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
+    s.first_seed = integer_value<std::uint64_t>(j.at("seeds").at(0), "seeds[0]", 0, kMaxSeed, source);
+    s.last_seed = integer_value<std::uint64_t>(j.at("seeds").at(1), "seeds[1]", 0, kMaxSeed, source);
     for (const auto& a : j.at("grid")) s.grid.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
-    s.eval_seed = json_integer<std::uint64_t>(j, "eval_seed", 0, std::numeric_limits<std::uint64_t>::max(), source);
+    s.eval_seed = json_integer<std::uint64_t>(j, "eval_seed", 0, kMaxSeed, source);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, 0, std::string("bad sweep definition: ") + e.what());
   }
