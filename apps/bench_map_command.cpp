@@ -158,6 +158,7 @@ Command add_bench_map_command(CLI::App& app) {
         train_distance += s.path_length;
         reached += s.reached;
       }
+      learner.finish_training();
       const double train_seconds = seconds_since(t_train);
       const std::uint64_t eval_seed = f->seed * 1000 + t;
       auto t_eval = std::chrono::steady_clock::now();

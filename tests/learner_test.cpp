@@ -11,6 +11,7 @@
 #include "rbfnav/evaluation.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/learner.hpp"
+#include "rbfnav/sensed_graph_planner.hpp"
 #include "rbfnav/text_map.hpp"
 #include "file_helpers.hpp"
 
@@ -190,6 +191,41 @@ TEST(Learner, MappingReachesATargetInACorner) {
     else
       EXPECT_LE(success, 0.95) << "the corner target is reached without the target step too";
   }
+}
+
+// The plan after the last epoch: with plans never due during training
+// (learner.replan_steps_per_node far beyond the steps made), nothing is
+// planned until finish_training() plans every node sensed, writes the plan
+// into the network and sets the clock; a second call has nothing new. (What
+// it changes in learning figures, measured: lak303d 10 seeds success
+// 0.975 -> 0.980, Berlin_0_256 path ratio 1.112 -> 1.105; docs/learning.md.)
+TEST(Learner, FinishTrainingPlansWhatWasSensedSinceTheLastPlan) {
+  const MapSpec map = shipped("env3");
+  ExperimentOptions o = preset_options("mapping");
+  o.seed = 1;
+  o.learner.replan_steps_per_node = 1e9;
+  Learner learner(map, make_network_structure(map, o), o);
+  for (int e = 0; e < 10; ++e) learner.run_epoch();
+  const SensedGraphPlanner& g = *learner.graph_planner();
+  ASSERT_TRUE(g.last_plan().empty());
+  ASSERT_GT(g.nodes(), 500u);
+  const std::vector<double> online(learner.network().ys().begin(), learner.network().ys().end());
+  EXPECT_EQ(learner.finish_training(), g.nodes());
+  EXPECT_GE(g.last_plan().size(), g.nodes());  // (with the cells behind walls)
+  EXPECT_EQ(g.clock().changes_at_plan, g.changes());
+  const std::vector<double> planned(learner.network().ys().begin(), learner.network().ys().end());
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < online.size(); ++k) moved += online[k] != planned[k];
+  EXPECT_GT(moved, g.nodes() / 2) << "the plan was not written into the network";
+  EXPECT_EQ(learner.finish_training(), 0u);
+  const std::vector<double> again(learner.network().ys().begin(), learner.network().ys().end());
+  EXPECT_EQ(again, planned);
+  // With plans at their cadence, the last epoch's plan may leave nothing new.
+  ExperimentOptions d = preset_options("mapping");
+  Learner cadence(map, make_network_structure(map, d), d);
+  for (int e = 0; e < 30; ++e) cadence.run_epoch();
+  const bool news = cadence.graph_planner()->changes() > cadence.graph_planner()->clock().changes_at_plan;
+  EXPECT_EQ(cadence.finish_training() > 0, news);
 }
 
 // A safety check, not a learning claim: model-free TD (no planner, which

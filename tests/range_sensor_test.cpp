@@ -67,6 +67,58 @@ TEST(RangeSensor, GridRaysStopWhereSegmentFreeEnds) {
   }
 }
 
+TEST(RangeSensor, VectorRaysStopWhereSegmentFreeEnds) {
+  // The exact ray cast of vector worlds (slabs, discs, polygon edges)
+  // against World::ray_length's bisection on segment_free, on a map with
+  // every kind of obstacle (a non-convex polygon, rectangles, discs). Rays
+  // along polygon edges and rectangle sides (to within rounding) are
+  // among them: there segment_free itself is not monotone in the length
+  // (an end that rounds onto an edge touches it, a longer segment may not),
+  // so the bisection's answer is one of several; those rays must keep the
+  // contract (free up to the length, not just beyond it), the others must
+  // also agree with the bisection.
+  const MapSpec map = parse_text_map(
+      "name kinds\nbounds 0 0 20 20\ntarget 18 10\n"
+      "polygon 8 6 14 6 14 14 8 14 8 13 13 13 13 7 8 7\n"
+      "polygon 15 15 19 15 19 16 16 16 16 18.5 15 18.5\n"
+      "rect 16 2.5 17 7\nrect 3 1 5 5\ncircle 4.5 16 1.5\ncircle 3 10 1\n"
+      "polygon 5.5 8.5 7 11 5.5 12\n",
+      "kinds");
+  const World& world = *map.world;
+  Rng rng(7);
+  int hits = 0, misses = 0, grazing = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Vec2 p{rng.uniform(0.0, 20.0), rng.uniform(0.0, 20.0)};
+    const bool on_edge = k % 7 < 2;
+    if (k % 7 == 0) p.y = 6.0;   // on the line of the cup's lower edge
+    if (k % 7 == 1) p.x = 16.0;  // on the line of a rectangle's side
+    if (world.blocked(p)) continue;
+    double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    const bool snapped = k % 3 == 0;
+    if (snapped) angle = std::numbers::pi / 4 * std::round(angle / (std::numbers::pi / 4));
+    const Vec2 d = direction(angle);
+    const double max = rng.uniform(0.1, 12.0);
+    const double cast = world.ray_length(p, d, max);
+    ASSERT_TRUE(world.segment_free(p, p + cast * d)) << "ray " << k;
+    if (on_edge && snapped) {
+      ++grazing;
+    } else {
+      ASSERT_NEAR(cast, world.World::ray_length(p, d, max), 2e-9 * max) << "ray " << k;
+    }
+    const double to_bounds = std::min({d.x > 1e-12 ? (20.0 - p.x) / d.x : d.x < -1e-12 ? -p.x / d.x : 1e300,
+                                       d.y > 1e-12 ? (20.0 - p.y) / d.y : d.y < -1e-12 ? -p.y / d.y : 1e300});
+    if (cast < std::min(max, to_bounds) - 1e-9) {
+      ++hits;
+      ASSERT_FALSE(world.segment_free(p, p + (cast + 2e-9 * max) * d)) << "ray " << k;
+    } else {
+      ++misses;
+    }
+  }
+  EXPECT_GT(hits, 3000);
+  EXPECT_GT(misses, 3000);
+  EXPECT_GT(grazing, 500);
+}
+
 TEST(RangeSensor, GridScansEqualTheirRaysOneByOne) {
   // A scan (World::ray_lengths) on a sparse grid, where most scans of range
   // 2 have no blocked cell within reach and take the distance transform's

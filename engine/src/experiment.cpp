@@ -185,6 +185,7 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
       save_checkpoint(out_dir, st, learner);
     if (stopping && st.epochs_done < options.epochs) throw TrainingInterrupted(st.epochs_done);
   }
+  learner.finish_training();
   write_file_atomic(file("value_after.csv"), value_grid_csv(learner.network(), map, options));
   write_file_atomic(file("trajectories.csv"), std::string(kTrajectoriesCsvHeader) + '\n' + st.trajectory_rows);
   write_file_atomic(file("timing.csv"), "epoch,seconds\n" + st.timing_rows);

@@ -52,4 +52,21 @@ double segment_box_distance(Vec2 a, Vec2 b, const Box& box) {
   return d;
 }
 
+double ray_box_entry(Vec2 from, Vec2 dir, const Box& box, double tmax) {
+  double t0 = 0.0, t1 = tmax;
+  auto slab = [&](double a, double d, double lo, double hi) {
+    if (d == 0.0) {
+      if (a < lo || a > hi) t1 = -1.0;
+      return;
+    }
+    double s0 = (lo - a) / d, s1 = (hi - a) / d;
+    if (s0 > s1) std::swap(s0, s1);
+    t0 = std::max(t0, s0);
+    t1 = std::min(t1, s1);
+  };
+  slab(from.x, dir.x, box.lo.x, box.hi.x);
+  slab(from.y, dir.y, box.lo.y, box.hi.y);
+  return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace rbfnav

@@ -261,21 +261,7 @@ double GridWorld::walk_ray(Vec2 from, Vec2 dir, double max) const {
   // The parameter where the ray enters cell (i, j)'s closed square, widened
   // by the touch tolerance as every other query has it (the slab method).
   auto entry = [&](int i, int j) {
-    double t0 = 0.0, t1 = tmax;
-    auto slab = [&](double a, double d, int k) {
-      const double lo = k - kTouch, hi = k + 1 + kTouch;
-      if (d == 0.0) {
-        if (a < lo || a > hi) t1 = -1.0;
-        return;
-      }
-      double s0 = (lo - a) / d, s1 = (hi - a) / d;
-      if (s0 > s1) std::swap(s0, s1);
-      t0 = std::max(t0, s0);
-      t1 = std::min(t1, s1);
-    };
-    slab(ax, dx, i);
-    slab(ay, dy, j);
-    return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+    return ray_box_entry({ax, ay}, {dx, dy}, Box{{i - kTouch, j - kTouch}, {i + 1 + kTouch, j + 1 + kTouch}}, tmax);
   };
   const double bx = ax + tmax * dx;
   // The columns the ray touches, in its order; within a column, the rows.

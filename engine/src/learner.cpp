@@ -358,6 +358,11 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   return s;
 }
 
+std::size_t Learner::finish_training() {
+  if (!graph_planner_ || graph_planner_->changes() == graph_planner_->clock().changes_at_plan) return 0;
+  return graph_planner_->plan(net_);
+}
+
 std::vector<Vec2> Learner::planning_memory() const { return planner_ ? planner_->memory() : std::vector<Vec2>{}; }
 
 void Learner::restore_planning_memory(std::vector<Vec2> memory) {

@@ -20,7 +20,10 @@ struct Overloaded : Fs... {
 bool polygon_contains(const std::vector<Vec2>& v, Vec2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-    if (point_segment_distance(p, v[j], v[i]) == 0.0) return true;
+    // On the edge: only where p lies in the edge's box (a cheap test first).
+    if (std::min(v[i].x, v[j].x) <= p.x && p.x <= std::max(v[i].x, v[j].x) && std::min(v[i].y, v[j].y) <= p.y &&
+        p.y <= std::max(v[i].y, v[j].y) && point_segment_distance(p, v[j], v[i]) == 0.0)
+      return true;
     if ((v[i].y > p.y) != (v[j].y > p.y)) {
       const double x_cross = v[j].x + (p.y - v[j].y) * (v[i].x - v[j].x) / (v[i].y - v[j].y);
       if (p.x < x_cross) inside = !inside;
@@ -51,6 +54,41 @@ double box_distance(const Box& b, Vec2 p) {
 // True if the boxes are apart (no common point).
 bool boxes_apart(const Box& a, const Box& b) {
   return a.hi.x < b.lo.x || b.hi.x < a.lo.x || a.hi.y < b.lo.y || b.hi.y < a.lo.y;
+}
+
+// The smallest t >= 0 where from + t dir (dir a unit vector) touches the
+// obstacle (closed), infinity if it never does. from is outside it.
+double ray_entry(const Obstacle& o, Vec2 from, Vec2 dir) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  return std::visit(
+      Overloaded{
+          [&](const RectObstacle& r) { return ray_box_entry(from, dir, r.box, kNever); },
+          [&](const CircleObstacle& c) {
+            const Vec2 f = from - c.centre;
+            const double b = dot(f, dir), disc = b * b - (norm_sq(f) - c.radius * c.radius);
+            if (disc < 0.0) return kNever;
+            const double t = -b - std::sqrt(disc);
+            return t >= 0.0 ? t : kNever;
+          },
+          [&](const PolygonObstacle& g) {
+            double best = kNever;
+            const auto& v = g.vertices;
+            for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+              const Vec2 e = v[i] - v[j], w = v[j] - from;
+              const double den = cross(dir, e);
+              if (den == 0.0) {  // parallel: a hit only if on the ray's line, at the nearer end
+                if (cross(w, dir) != 0.0) continue;
+                for (const Vec2 q : {v[j], v[i]})
+                  if (const double t = dot(q - from, dir); t >= 0.0) best = std::min(best, t);
+                continue;
+              }
+              const double t = cross(w, e) / den, s = cross(w, dir) / den;
+              if (t >= 0.0 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
+            }
+            return best;
+          },
+      },
+      o);
 }
 
 }  // namespace
@@ -143,6 +181,31 @@ bool VectorWorld::segment_free(Vec2 a, Vec2 b) const {
   for (std::size_t i = 0; i < obstacles_.size(); ++i)
     if (!boxes_apart(span, boxes_[i]) && obstacle_meets_segment(obstacles_[i], a, b)) return false;
   return true;
+}
+
+double VectorWorld::ray_length(Vec2 from, Vec2 dir, double max) const {
+  if (!(max > 0.0) || blocked(from)) return 0.0;
+  // Where the ray leaves the bounds, then the first obstacle it touches
+  // before that, among those whose box the ray's span meets.
+  double out = std::numeric_limits<double>::infinity();
+  if (dir.x != 0.0) out = std::min(out, ((dir.x > 0.0 ? bounds_.hi.x : bounds_.lo.x) - from.x) / dir.x);
+  if (dir.y != 0.0) out = std::min(out, ((dir.y > 0.0 ? bounds_.hi.y : bounds_.lo.y) - from.y) / dir.y);
+  const double reach = std::min(max, out);
+  const Vec2 end = from + reach * dir;
+  const Box span{{std::min(from.x, end.x), std::min(from.y, end.y)}, {std::max(from.x, end.x), std::max(from.y, end.y)}};
+  double hit = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    if (!boxes_apart(span, boxes_[i])) hit = std::min(hit, ray_entry(obstacles_[i], from, dir));
+  // segment_free holds up to the bounds' edge, and not at an obstacle's
+  // touching point: stop just short of that.
+  const double length = hit > reach ? reach : std::max(0.0, hit - 1e-12 * max);
+  // A ray that grazes an edge (along it, or through a vertex, to within
+  // rounding) may be judged otherwise by segment_free, which rounds the
+  // segment's end: checked, and then bisected as World does.
+  if (segment_free(from, from + length * dir) &&
+      (length == reach || !segment_free(from, from + std::min(reach, length + 2e-9 * max) * dir)))
+    return length;
+  return World::ray_length(from, dir, max);
 }
 
 double VectorWorld::clearance(Vec2 p) const {

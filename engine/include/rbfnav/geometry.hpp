@@ -48,4 +48,9 @@ double segment_segment_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 /// Distance between the closed segment [a, b] and the closed box (0 if they meet).
 double segment_box_distance(Vec2 a, Vec2 b, const Box& box);
 
+/// The smallest t in [0, tmax] with from + t dir in the closed box (the slab
+/// method; a component of dir that is exactly 0 runs along its slab),
+/// infinity if there is none.
+double ray_box_entry(Vec2 from, Vec2 dir, const Box& box, double tmax);
+
 }  // namespace rbfnav

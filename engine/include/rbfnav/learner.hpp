@@ -142,6 +142,12 @@ class Learner {
   /// (sensed_graph_planner.hpp). trajectory: appended to if not null. Throws
   /// std::runtime_error if no start can be drawn (World::sample_free).
   EpisodeStats run_epoch(Trajectory* trajectory = nullptr);
+  /// After the last epoch: with learner.graph_planning, if the map changed
+  /// since the last plan, plans once more (the replan cadence waits for
+  /// learning steps that no longer come), so the trained network holds the
+  /// values of all it sensed. Returns the nodes valued (0: no plan). Every
+  /// run that ends (train, sweep, bench-map) calls it once, resumed or not.
+  std::size_t finish_training();
 
   /// The run's network, owned by the Learner: valid while it lives.
   const PrbfNetwork& network() const { return net_; }

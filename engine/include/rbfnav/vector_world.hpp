@@ -46,6 +46,13 @@ class VectorWorld final : public World {
   bool blocked(Vec2 p) const override;
   bool segment_free(Vec2 a, Vec2 b) const override;
   double clearance(Vec2 p) const override;
+  /// The first point of the bounds or an obstacle the ray touches, cast
+  /// exactly (slabs for rectangles, the quadratic for discs, every edge for
+  /// polygons), less 1e-12 max; checked with two segment_free tests (free up
+  /// to it, not 2e-9 max beyond), else (a ray grazing an edge, where
+  /// rounding decides) World's bisection. The same as the bisection to
+  /// within its tolerance, at 1-2 segment tests instead of about 30.
+  double ray_length(Vec2 from, Vec2 dir, double max) const override;
   /// The nearest obstacle (exact distances to rectangles, discs and polygon
   /// edges) or bound.
   double segment_clearance(Vec2 a, Vec2 b, double below) const override;
