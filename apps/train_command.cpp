@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdint>
@@ -5,10 +6,12 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
 #include "progress.hpp"
+#include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
 #include "rbfnav/experiment.hpp"
 #include "rbfnav/experiment_config.hpp"
@@ -78,7 +81,7 @@ Command add_train_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", f->checkpoint_every,
                   "save a checkpoint every N epochs (Ctrl-C always saves one and stops)")
       ->check(at_least(0));
-  cmd->add_option("--resume", f->resume, "continue the stopped run in this folder from its checkpoint");
+  cmd->add_option("--resume", f->resume, "continue the stopped run in this folder from its checkpoint (a finished run without its figures: draw them)");
   f->experiment.add_to(*cmd);
   return [f] {
     std::signal(SIGINT, on_train_interrupt);
@@ -90,6 +93,19 @@ Command add_train_command(CLI::App& app) {
       return 130;
     };
     if (!f->resume.empty()) {
+      // A run killed while its figures were drawn has finished without them.
+      const std::filesystem::path dir(f->resume);
+      if (!f->no_figures && !std::filesystem::exists(dir / "checkpoint.json") &&
+          std::filesystem::is_regular_file(dir / "metrics.csv")) {
+        const std::vector<std::string> names = run_figure_names();
+        if (std::any_of(names.begin(), names.end(),
+                        [&](const std::string& n) { return !std::filesystem::exists(dir / n); })) {
+          remove_interrupted_writes(f->resume);
+          write_run_figures(load_run_outputs(f->resume), f->resume);
+          std::printf("the run had finished without its figures: drew them in %s/\n", f->resume.c_str());
+          return 0;
+        }
+      }
       try {
         const TrainResult r = resume_training(f->resume, {}, control);
         if (!f->no_figures) write_run_figures(load_run_outputs(f->resume), f->resume);

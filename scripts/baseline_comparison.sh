@@ -12,6 +12,8 @@
 #   env:   PRESET=mapping  SEEDS="1 2 ... 10"  OUT=runs/baseline-comparison
 #          MAPS="lak303d Berlin_0_256 maze512-32-9"
 #          UNTUNED="den312d maze512-4-6 random512-40-5 32room_000"
+#          SET="KEY=VALUE ..." (each passed as --set KEY=VALUE)
+#          DOC=docs/learning_results.md (DOC= : no table written)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -21,6 +23,9 @@ out=${OUT:-runs/baseline-comparison}/$preset
 maps_dir=${RBFNAV_SHARED_MAPS_DIR:-$(cd .. && pwd)/shared/maps}
 [ -d "$maps_dir" ] || { echo "baseline_comparison: no maps at $maps_dir (set RBFNAV_SHARED_MAPS_DIR)" >&2; exit 1; }
 mkdir -p "$out"
+sets=()
+for kv in ${SET-}; do sets+=(--set "$kv"); done
+doc=${DOC-docs/learning_results.md}
 run() {  # folder map epochs
   local folder=$1 map=$2 epochs=$3
   for s in $seeds; do
@@ -28,7 +33,7 @@ run() {  # folder map epochs
     [ -s "$f" ] && continue
     echo "baseline_comparison: $preset $map seed $s" >&2
     "$build/apps/rbfnav" bench-map --map "$maps_dir/$folder/$map.map" --scen "$maps_dir/$folder/$map.map.scen" \
-      --goals 3 --epochs "$epochs" --starts 20 --seed "$s" --preset "$preset" --quiet --out "$f" >/dev/null
+      --goals 3 --epochs "$epochs" --starts 20 --seed "$s" --preset "$preset" "${sets[@]}" --quiet --out "$f" >/dev/null
   done
 }
 for m in ${MAPS-lak303d Berlin_0_256 maze512-32-9}; do
@@ -38,4 +43,4 @@ done
 for m in ${UNTUNED-den312d maze512-4-6 random512-40-5 32room_000}; do
   run movingai-untuned "$m" 500
 done
-python3 scripts/baseline_table.py "${OUT:-runs/baseline-comparison}" --doc=docs/learning_results.md
+[ -z "$doc" ] || python3 scripts/baseline_table.py "${OUT:-runs/baseline-comparison}" --doc="$doc"

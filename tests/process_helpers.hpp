@@ -30,6 +30,16 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The same, with what it printed on stderr in `err`.
+[[maybe_unused]] int run(const std::string& args, std::string& err) {
+  const fs::path file = fs::temp_directory_path() / ("rbfnav_stderr_" + std::to_string(::getpid()));
+  const int status =
+      std::system((std::string(RBFNAV_BINARY) + " " + args + " >/dev/null 2>" + file.string()).c_str());
+  err = slurp(file);
+  fs::remove(file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 // Starts `rbfnav ARGS` in the background; returns its pid.
 pid_t spawn(const std::vector<std::string>& args) {
   const pid_t pid = fork();

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <algorithm>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -52,6 +54,41 @@ class TrainResume : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out / "checkpoint.json"));  // a finished run drops its checkpoint
   }
 
+  // A copy of the checkpointed run in `out`, damaged by `damage` (given the
+  // copy's folder): resuming it must fail, exit 1, with one line naming
+  // `named` (a file of the copy).
+  void expect_damage_refused(const fs::path& out, const std::string& what, const std::string& named,
+                             const std::function<void(const fs::path&)>& damage) {
+    const fs::path copy = dir_ / "damaged";
+    fs::remove_all(copy);
+    fs::copy(out, copy, fs::copy_options::recursive);
+    damage(copy);
+    std::string err;
+    EXPECT_EQ(run("train --resume " + copy.string(), err), 1) << what;
+    EXPECT_NE(err.find((copy / named).string()), std::string::npos) << what << ": " << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << what << ": " << err;
+    EXPECT_FALSE(fs::exists(copy / "metrics.csv")) << what;
+  }
+  // The file of `dir` whose name starts with `prefix` and ends with `suffix`.
+  static fs::path file_like(const fs::path& dir, const std::string& prefix, const std::string& suffix) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind(prefix, 0) == 0 && n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+        return e.path();
+    }
+    return {};
+  }
+  // Flips a bit of the byte at `at` (modulo the size); an empty file gets
+  // 8 bytes instead.
+  static void flip_byte(const fs::path& file, std::size_t at) {
+    std::string bytes = slurp(file);
+    if (bytes.empty())
+      bytes.assign(8, '\0');
+    else
+      bytes[at % bytes.size()] ^= 0x10;
+    std::ofstream(file, std::ios::binary) << bytes;
+  }
+
   std::vector<std::string> args_{"--map", "env3", "--preset", "paper", "--epochs", "200", "--seed", "3", "--quiet"};
   fs::path dir_;
 };
@@ -75,6 +112,12 @@ TEST_F(TrainResumeCurriculumPlanning, KilledRunResumesToTheSameOutputs) {
   const std::string checkpoint = slurp(out / "checkpoint.json");
   EXPECT_NE(checkpoint.find("\"curriculum\""), std::string::npos);
   EXPECT_NE(checkpoint.find("\"planning_memory\""), std::string::npos);
+  // Checkpoint files are checked against the checksums checkpoint.json
+  // gives (issue 21: 74 damaged ones resumed and exited 0).
+  const fs::path plan = file_like(out, "checkpoint-", "-plan.bin");
+  ASSERT_FALSE(plan.empty());
+  expect_damage_refused(out, "a damaged graph plan", plan.filename().string(),
+                        [&](const fs::path& copy) { flip_byte(copy / plan.filename(), 12345); });
   ASSERT_EQ(run("train --resume " + out.string()), 0);
   expect_same_outputs(out);
 }
@@ -109,9 +152,39 @@ TEST_F(TrainResume, InterruptSavesACheckpointAndExits130) {
     std::ofstream(copy / "checkpoint.json", std::ios::binary) << j.dump();
     EXPECT_EQ(run("train --resume " + copy.string()), 1) << key << " " << bad.dump();
   }
+  // Damaged files are refused, named, before anything is written.
+  const fs::path values = file_like(out, "checkpoint-", ".bin");
+  ASSERT_FALSE(values.empty());
+  expect_damage_refused(out, "a flipped byte in the values", values.filename().string(),
+                        [&](const fs::path& copy) { flip_byte(copy / values.filename(), 777); });
+  expect_damage_refused(out, "the values cut short", values.filename().string(), [&](const fs::path& copy) {
+    fs::resize_file(copy / values.filename(), fs::file_size(copy / values.filename()) - 8);
+  });
+  expect_damage_refused(out, "a changed metrics row", "checkpoint.json", [&](const fs::path& copy) {
+    nlohmann::json j = checkpoint;
+    std::string rows = j["metrics_rows"];
+    const std::size_t comma = rows.find(',');
+    ASSERT_NE(comma, std::string::npos);
+    rows[comma + 1] = rows[comma + 1] == '1' ? '2' : '1';
+    j["metrics_rows"] = rows;
+    std::ofstream(copy / "checkpoint.json", std::ios::binary) << j.dump();
+  });
+  // What a write killed half-way left (NAME.tmp-PID) goes at the resume.
+  std::ofstream(out / "checkpoint.json.tmp-99999") << "{\"format\": \"rbfn";
   ASSERT_EQ(run("train --resume " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out / "checkpoint.json.tmp-99999"));
   expect_same_outputs(out);
   EXPECT_EQ(run("train --resume " + out.string()), 1);  // finished: nothing to resume
+  // A run killed while its figures were drawn finished without them: the
+  // resume draws them (the same bytes as the run in one go), once.
+  fs::remove(out / "value.png");
+  fs::remove(out / "learning_curves.svg");
+  std::ofstream(out / "value.png.tmp-99999") << "\x89PN";
+  ASSERT_EQ(run("train --resume " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out / "value.png.tmp-99999"));
+  EXPECT_EQ(slurp(out / "value.png"), slurp(dir_ / "whole" / "value.png"));
+  EXPECT_EQ(slurp(out / "learning_curves.svg"), slurp(dir_ / "whole" / "learning_curves.svg"));
+  EXPECT_EQ(run("train --resume " + out.string()), 1);
 }
 
 }  // namespace

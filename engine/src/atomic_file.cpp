@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +30,20 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(e));
   }
+}
+
+int remove_interrupted_writes(const std::string& dir) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::size_t tmp = name.rfind(".tmp-");
+    if (tmp == std::string::npos || tmp == 0 || tmp + 5 == name.size() || !e.is_regular_file()) continue;
+    if (name.find_first_not_of("0123456789", tmp + 5) != std::string::npos) continue;
+    removed += fs::remove(e.path()) ? 1 : 0;
+  }
+  return removed;
 }
 
 std::string read_file(const std::string& path) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "checksum.hpp"
 #include "json_input.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
@@ -97,10 +98,19 @@ struct RunState {
   std::string metrics_rows, timing_rows, trajectory_rows;
 };
 
-std::string hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
+// The rows a resumed run writes out as they are: a damaged character in
+// one would be a wrong figure in a file that looks finished.
+std::uint64_t rows_checksum(const RunState& st) {
+  return fnv1a64(st.metrics_rows + '\0' + st.timing_rows + '\0' + st.trajectory_rows);
+}
+
+// A binary file a checkpoint names, with the checksum it gives for it.
+std::string read_checked(const std::filesystem::path& path, const nlohmann::json& j, const char* key,
+                         const std::string& json_path) {
+  const std::string bytes = read_file(path.string());
+  if (hex64(fnv1a64(bytes)) != j.at(key).get<std::string>())
+    throw InputError(path.string(), 0, std::string("damaged: its checksum does not match ") + key + " in " + json_path);
+  return bytes;
 }
 
 void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const Learner& learner) {
@@ -112,9 +122,12 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
   write_file_atomic((dir / bin_name).string(), bin);
   nlohmann::ordered_json j;
   j["format"] = "rbfnav-checkpoint";
-  j["version"] = 2;  // 2: the range-sensor map (sensing: changes_at_plan, walls_at_plan)
+  // 2: the range-sensor map (sensing: changes_at_plan, walls_at_plan);
+  // 3: checksums of the binary files and of the rows.
+  j["version"] = 3;
   j["epochs_done"] = st.epochs_done;
   j["values_file"] = bin_name;
+  j["values_fnv1a64"] = hex64(fnv1a64(bin));
   j["neurons"] = y.size();
   nlohmann::ordered_json rng = nlohmann::ordered_json::array();
   for (const std::uint64_t w : learner.rng().state()) rng.push_back(hex64(w));
@@ -137,11 +150,13 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
                     {"changes_at_plan", s->changes_at_plan},
                     {"walls_at_plan", s->walls_at_plan},
                     {"plan_file", plan_name},
+                    {"plan_fnv1a64", hex64(fnv1a64(plan))},
                     {"plan_nodes", n}};
   }
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
+  j["rows_fnv1a64"] = hex64(rows_checksum(st));
   write_file_atomic((dir / "checkpoint.json").string(), j.dump(1) + "\n");
   for (const auto& e : fs::directory_iterator(dir)) {  // older values files: no longer referenced
     const std::string name = e.path().filename().string();
@@ -230,6 +245,8 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
                      fs::is_regular_file(dir / "metrics.csv") ? "the run has finished: nothing to resume"
                                                               : "no checkpoint.json to resume from");
   }
+  // A kill while a checkpoint (or an output) was written left NAME.tmp-PID.
+  remove_interrupted_writes(out_dir);
   const ExperimentConfig config = load_experiment_config((dir / "config.yaml").string());
   const MapSpec map = load_map(config.map, config.options.map);
   Learner learner(map, make_network_structure(map, config.options), config.options);
@@ -238,16 +255,18 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
     if (j.value("format", "") != "rbfnav-checkpoint")
       throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 2)");
-    if (j.value("version", 0) != 2)
+    if (j.value("version", 0) != 3)
       throw InputError(json_path, 0, "a checkpoint of version " + j.value("version", nlohmann::json(0)).dump() +
-                                         ", written by an older rbfnav: this one resumes version 2 only");
+                                         ", written by an older rbfnav: this one resumes version 3 only");
     st.epochs_done = json_integer<int>(j, "epochs_done", 0, config.options.epochs, json_path);
     st.metrics_rows = j.at("metrics_rows").get<std::string>();
     st.timing_rows = j.at("timing_rows").get<std::string>();
     st.trajectory_rows = j.at("trajectory_rows").get<std::string>();
+    if (hex64(rows_checksum(st)) != j.at("rows_fnv1a64").get<std::string>())
+      throw InputError(json_path, 0, "damaged: its rows do not match their checksum rows_fnv1a64");
     std::array<std::uint64_t, 4> rng{};
     for (int k = 0; k < 4; ++k) rng[k] = std::stoull(j.at("rng").at(k).get<std::string>(), nullptr, 16);
-    const std::string bin = read_file((dir / j.at("values_file").get<std::string>()).string());
+    const std::string bin = read_checked(dir / j.at("values_file").get<std::string>(), j, "values_fnv1a64", json_path);
     const auto n = json_integer<std::size_t>(j, "neurons", 1, learner.network().size(), json_path);
     if (n != learner.network().size() || bin.size() != n * sizeof(double))
       throw InputError(json_path, 0, "the checkpoint's " + std::to_string(n) + " values do not fit the run's " +
@@ -275,7 +294,7 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
       state.changes_at_plan = json_integer<std::size_t>(s, "changes_at_plan", 0, kMaxCells, json_path);
       state.walls_at_plan = json_integer<std::size_t>(s, "walls_at_plan", 0, kMaxCells, json_path);
       const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
-      const std::string plan = read_file(plan_path);
+      const std::string plan = read_checked(plan_path, s, "plan_fnv1a64", json_path);
       const auto nodes = json_integer<std::size_t>(s, "plan_nodes", 0, kMaxCells, json_path);
       if (plan.size() % sizeof(double) != 0 || plan.size() / sizeof(double) != nodes)
         throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "checksum.hpp"
 #include "json_input.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
@@ -17,21 +18,6 @@ namespace rbfnav {
 
 static_assert(std::endian::native == std::endian::little, "model.bin is little-endian");
 
-namespace {
-
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
-}
-
-std::string hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
-}  // namespace
 
 void save_model(const std::string& dir, const MapSpec& map, const ExperimentOptions& options,
                 const PrbfNetwork& net) {
@@ -43,7 +29,7 @@ void save_model(const std::string& dir, const MapSpec& map, const ExperimentOpti
   j["map"] = map.path;
   j["neurons"] = net.size();
   j["values_file"] = "model.bin";
-  j["values_fnv1a64"] = hex(fnv1a(bin));
+  j["values_fnv1a64"] = hex64(fnv1a64(bin));
   nlohmann::ordered_json params;
   for (const ParameterInfo& p : parameter_table()) params[p.key] = get_parameter(options, p.key);
   j["preset"] = options.preset;
@@ -86,7 +72,7 @@ LoadedModel load_model(const std::string& dir) {
   if (bin.size() != n * sizeof(double))
     throw InputError(bin_path, 0, "holds " + std::to_string(bin.size()) + " bytes, expected " +
                                       std::to_string(n * sizeof(double)));
-  if (hex(fnv1a(bin)) != checksum)
+  if (hex64(fnv1a64(bin)) != checksum)
     throw InputError(bin_path, 0, "checksum does not match model.json");
   std::vector<double> y(n);
   std::memcpy(y.data(), bin.data(), bin.size());

@@ -204,6 +204,13 @@ void draw_values(cairo_t* cr, const RunOutputs& run, const ValueFigureLayout& l,
 
 }  // namespace
 
+std::vector<std::string> run_figure_names() {
+  std::vector<std::string> names;
+  for (const char* base : {"trajectories", "value", "learning_curves"})
+    for (const char* ext : {".png", ".svg"}) names.push_back(std::string(base) + ext);
+  return names;
+}
+
 std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir,
                                            const RunFigureOptions& options) {
   namespace fs = std::filesystem;

@@ -12,6 +12,11 @@ namespace rbfnav {
 /// are. Throws std::runtime_error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// Removes what interrupted writes left in `dir` (files named
+/// NAME.tmp-PID, not in subfolders); returns how many. For a folder one
+/// process writes at a time (a run's), at its start.
+int remove_interrupted_writes(const std::string& dir);
+
 /// Reads a whole file, bytes as they are (binary); throws InputError naming
 /// the path if it cannot.
 std::string read_file(const std::string& path);

@@ -51,6 +51,10 @@ struct RunFigureOptions {
   bool path_on_value = true;
 };
 
+/// The files write_run_figures writes, by name: a run folder without one of
+/// them has not got its figures (`train --resume` draws them).
+std::vector<std::string> run_figure_names();
+
 /// Draws the three figures of the run into out_dir (created if needed),
 /// each file written atomically; returns the paths written.
 std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir,
