@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "rbfnav/rng.hpp"
 #include "rbfnav/vector_world.hpp"
@@ -129,6 +130,19 @@ TEST(Geometry, BoundingBoxCullingKeepsTheExactAnswers) {
   // Both answers occur often enough for the comparison to mean something.
   EXPECT_GT(blocked, 1000);
   EXPECT_GT(cut, 3000);
+}
+
+TEST(Geometry, IntFloorAndCeilEqualTheLibrarys) {
+  // The grid walks' floor_to_int / ceil_to_int against std::floor / std::ceil
+  // on integers, halves, values a hair off an integer, and zero's signs.
+  std::vector<double> xs{0.0, -0.0, 1e-300, -1e-300, 2147483000.5, -2147483000.5};
+  for (int k = -50; k <= 50; ++k)
+    for (const double d : {0.0, 0.5, 1e-9, -1e-9, 1e-15, -1e-15})
+      xs.push_back(k + d), xs.push_back(std::nextafter(k + d, 1e9)), xs.push_back(std::nextafter(k + d, -1e9));
+  for (const double x : xs) {
+    EXPECT_EQ(floor_to_int(x), static_cast<int>(std::floor(x))) << x;
+    EXPECT_EQ(ceil_to_int(x), static_cast<int>(std::ceil(x))) << x;
+  }
 }
 
 }  // namespace

@@ -145,8 +145,14 @@ std::optional<Cell> GridWorld::cell_of(Vec2 p) const {
 bool GridWorld::blocked(Vec2 p) const {
   const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
   if (!(u > kTouch && v > kTouch && u < width_ - kTouch && v < height_ - kTouch)) return true;
-  const int i0 = static_cast<int>(std::ceil(u - kTouch)) - 1, i1 = static_cast<int>(std::floor(u + kTouch));
-  const int j0 = static_cast<int>(std::ceil(v - kTouch)) - 1, j1 = static_cast<int>(std::floor(v + kTouch));
+  // Off every grid line, the common case: p touches one cell (the same
+  // test as the ranges below, without their floor and ceil; u, v > 0, so a
+  // cast is the floor).
+  if (const int i = static_cast<int>(u), j = static_cast<int>(v);
+      u - kTouch > i && u + kTouch < i + 1 && v - kTouch > j && v + kTouch < j + 1)
+    return blocked_[static_cast<std::size_t>(j) * width_ + i] != 0;
+  const int i0 = ceil_to_int(u - kTouch) - 1, i1 = floor_to_int(u + kTouch);
+  const int j0 = ceil_to_int(v - kTouch) - 1, j1 = floor_to_int(v + kTouch);
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i)
       if (cell_blocked(i, j)) return true;
@@ -165,7 +171,7 @@ bool GridWorld::segment_free(Vec2 a, Vec2 b) const {
     std::swap(ay, by);
   }
   const double dx = bx - ax;
-  const int i0 = static_cast<int>(std::ceil(ax - kTouch)) - 1, i1 = static_cast<int>(std::floor(bx + kTouch));
+  const int i0 = ceil_to_int(ax - kTouch) - 1, i1 = floor_to_int(bx + kTouch);
   for (int i = i0; i <= i1; ++i) {
     double ylo, yhi;
     if (dx <= kTouch) {
@@ -178,7 +184,7 @@ bool GridWorld::segment_free(Vec2 a, Vec2 b) const {
       ylo = std::min(y0, y1);
       yhi = std::max(y0, y1);
     }
-    const int j0 = static_cast<int>(std::ceil(ylo - kTouch)) - 1, j1 = static_cast<int>(std::floor(yhi + kTouch));
+    const int j0 = ceil_to_int(ylo - kTouch) - 1, j1 = floor_to_int(yhi + kTouch);
     for (int j = j0; j <= j1; ++j)
       if (cell_blocked(i, j)) return false;
   }
@@ -205,7 +211,7 @@ bool GridWorld::segment_clear(Vec2 a, Vec2 b) const {
   auto piece_blocked = [&](double t) {  // the point at t lies inside a piece
     const double u = ax + t * dx, v = ay + t * dy;
     const bool on_x = near_int(u), on_y = near_int(v);
-    const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
+    const int i = floor_to_int(u), j = floor_to_int(v);
     if (on_x && on_y) return false;  // a lone corner point: checked below
     if (on_x) {  // along a vertical line: blocked if both sides are
       const int k = static_cast<int>(std::round(u));
@@ -266,8 +272,8 @@ double GridWorld::walk_ray(Vec2 from, Vec2 dir, double max) const {
   const double bx = ax + tmax * dx;
   // The columns the ray touches, in its order; within a column, the rows.
   const int step_i = dx < 0 ? -1 : 1;
-  const int first_i = dx < 0 ? static_cast<int>(std::floor(ax + kTouch)) : static_cast<int>(std::ceil(ax - kTouch)) - 1;
-  const int last_i = dx < 0 ? static_cast<int>(std::ceil(bx - kTouch)) - 1 : static_cast<int>(std::floor(bx + kTouch));
+  const int first_i = dx < 0 ? floor_to_int(ax + kTouch) : ceil_to_int(ax - kTouch) - 1;
+  const int last_i = dx < 0 ? ceil_to_int(bx - kTouch) - 1 : floor_to_int(bx + kTouch);
   double best = std::numeric_limits<double>::infinity();
   auto try_cell = [&](int i, int j) {  // false if the ray only grazes the row range's rounding
     const double e = entry(i, j);
@@ -286,8 +292,8 @@ double GridWorld::walk_ray(Vec2 from, Vec2 dir, double max) const {
     if (c0 > best) break;  // every later cell is entered later
     if (c0 > c1) continue;
     const double y0 = ay + c0 * dy, y1 = ay + c1 * dy;
-    const int j_lo = static_cast<int>(std::ceil(std::min(y0, y1) - kTouch)) - 1;
-    const int j_hi = static_cast<int>(std::floor(std::max(y0, y1) + kTouch));
+    const int j_lo = ceil_to_int(std::min(y0, y1) - kTouch) - 1;
+    const int j_hi = floor_to_int(std::max(y0, y1) + kTouch);
     if (dy >= 0) {
       for (int j = j_lo; j <= j_hi; ++j)
         if (cell_blocked(i, j) && try_cell(i, j)) break;  // the column's later rows are entered later
@@ -312,10 +318,10 @@ double GridWorld::segment_clearance(Vec2 a, Vec2 b, double below) const {
   // in its bounding box widened by best.
   const double lo_x = std::min(a.x, b.x) - best, hi_x = std::max(a.x, b.x) + best;
   const double lo_y = std::min(a.y, b.y) - best, hi_y = std::max(a.y, b.y) + best;
-  const int i0 = std::max(0, static_cast<int>(std::floor((lo_x - origin_.x) / cell_)));
-  const int i1 = std::min(width_ - 1, static_cast<int>(std::floor((hi_x - origin_.x) / cell_)));
-  const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - origin_.y) / cell_)));
-  const int j1 = std::min(height_ - 1, static_cast<int>(std::floor((hi_y - origin_.y) / cell_)));
+  const int i0 = std::max(0, floor_to_int((lo_x - origin_.x) / cell_));
+  const int i1 = std::min(width_ - 1, floor_to_int((hi_x - origin_.x) / cell_));
+  const int j0 = std::max(0, floor_to_int((lo_y - origin_.y) / cell_));
+  const int j1 = std::min(height_ - 1, floor_to_int((hi_y - origin_.y) / cell_));
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       if (!cell_blocked(i, j)) continue;
@@ -327,8 +333,8 @@ double GridWorld::segment_clearance(Vec2 a, Vec2 b, double below) const {
 
 GridWorld::Located GridWorld::locate(Vec2 p) const {
   const double u = (p.x - origin_.x) / cell_, v = (p.y - origin_.y) / cell_;
-  return {u, v, std::clamp(static_cast<int>(std::floor(u)), 0, width_ - 1),
-          std::clamp(static_cast<int>(std::floor(v)), 0, height_ - 1)};
+  return {u, v, std::clamp(floor_to_int(u), 0, width_ - 1),
+          std::clamp(floor_to_int(v), 0, height_ - 1)};
 }
 
 double GridWorld::square_distance_cells(double u, double v, int i, int j) const {
@@ -346,7 +352,7 @@ double GridWorld::clearance(Vec2 p) const {
   const std::int64_t d_sq = free_edt_sq_[padded(i, j)];
   const double hi = std::sqrt(static_cast<double>(d_sq)) + 1.63;
   const std::int64_t hi_sq = static_cast<std::int64_t>(std::floor(hi * hi));
-  const int r = static_cast<int>(std::ceil(hi));
+  const int r = ceil_to_int(hi);
   double best = std::numeric_limits<double>::infinity();
   for (int dy = -r; dy <= r; ++dy) {
     const std::int64_t dy2 = std::int64_t{dy} * dy;

@@ -171,7 +171,9 @@ void SensedGraphPlanner::scan_from(Vec2 x) {
     const Vec2 end = x + (hit ? length + hair : length) * d;
     std::int64_t last = -1;
     cells_on_segment(x, end, [&](int i, int j) {
-      if (last >= 0) mark_free(static_cast<std::uint32_t>(last));
+      // (Most cells a ray crosses are known already: tested here, inline.)
+      if (last >= 0 && state_[static_cast<std::size_t>(last)] != kFree && state_[static_cast<std::size_t>(last)] != kWall)
+        mark_free(static_cast<std::uint32_t>(last));
       last = i < 0 || j < 0 || i >= nx || j >= ny ? -1 : static_cast<std::int64_t>(j) * nx + i;
     });
     if (last >= 0) {

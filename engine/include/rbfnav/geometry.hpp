@@ -25,6 +25,19 @@ inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 /// The unit vector at angle `radians` from the x axis.
 inline Vec2 direction(double radians) { return {std::cos(radians), std::sin(radians)}; }
 
+/// floor(x) and ceil(x) as int, for finite x within int's range (cell
+/// coordinates): the same values as static_cast<int>(std::floor(x)), by a
+/// truncating cast and a compare (std::floor is a call, or a long inline
+/// sequence, on x86-64 without SSE4.1).
+inline int floor_to_int(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i);
+}
+inline int ceil_to_int(double x) {
+  const int i = static_cast<int>(x);
+  return i + (x > i);
+}
+
 /// An axis-aligned box [lo.x, hi.x] x [lo.y, hi.y].
 struct Box {
   Vec2 lo;

@@ -19,8 +19,8 @@ template <class F>
 void for_each_cell_on_segment(Vec2 origin, double spacing, Vec2 a, Vec2 b, F&& f) {
   const double u0 = (a.x - origin.x) / spacing + 0.5, v0 = (a.y - origin.y) / spacing + 0.5;
   const double u1 = (b.x - origin.x) / spacing + 0.5, v1 = (b.y - origin.y) / spacing + 0.5;
-  int i = static_cast<int>(std::floor(u0)), j = static_cast<int>(std::floor(v0));
-  const int i_end = static_cast<int>(std::floor(u1)), j_end = static_cast<int>(std::floor(v1));
+  int i = floor_to_int(u0), j = floor_to_int(v0);
+  const int i_end = floor_to_int(u1), j_end = floor_to_int(v1);
   const double du = u1 - u0, dv = v1 - v0;
   const int si = du > 0 ? 1 : -1, sj = dv > 0 ? 1 : -1;
   constexpr double kInf = std::numeric_limits<double>::infinity();
