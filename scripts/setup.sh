@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   pkg-config libcairo2-dev fonts-dejavu-core
   libopenmpi-dev openmpi-bin python3
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

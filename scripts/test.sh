@@ -3,7 +3,9 @@
 # the package and builds and runs a project that uses it; then the whole
 # suite once more, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (without MPI, whose runtime the leak checker
-# does not know). Exits non-zero if anything fails.
+# does not know); then every reader's libFuzzer target for a short time
+# (scripts/fuzz.sh, FUZZ_SECONDS each, 20 by default). Exits non-zero if
+# anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -27,4 +29,6 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBFNAV_SANITIZE
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
+echo "== libFuzzer targets of every reader, ${FUZZ_SECONDS:-20} s each (clang, ASan + UBSan)"
+bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}" build-fuzz
 echo "== all tests passed"

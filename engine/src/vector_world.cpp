@@ -15,6 +15,8 @@ template <class... Fs>
 struct Overloaded : Fs... {
   using Fs::operator()...;
 };
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;  // (clang 14 deduces no aggregate's arguments)
 
 // Even-odd rule; points on an edge count as inside.
 bool polygon_contains(const std::vector<Vec2>& v, Vec2 p) {

@@ -1,0 +1,68 @@
+# The effective configuration of this run: `rbfnav train --config config.yaml`
+# repeats it exactly.
+map: env1
+preset: default
+epochs: 200
+seed: 3
+parameters:
+  map.target: auto
+  map.movingai_cell_size: 1
+  network.lattice_spacing: 0.5
+  network.sigma_negative: 0.25
+  network.positive_width_ratio: 2
+  network.truncation_tolerance: 1e-06
+  network.prune_deep_obstacles: false
+  network.init: optimistic
+  network.init_peak: 10
+  network.init_sigma_scale: 0.5
+  network.index: lattice
+  sensor.range: 4
+  sensor.beams: 64
+  sensor.scan_spacing: 1
+  sensor.line_of_sight: true
+  robot.speed: 0.1
+  robot.steps_per_learning_step: 10
+  robot.sensor_range: 0.3
+  robot.reflex_turn_degrees: 135
+  robot.reflex_straight_steps: 10
+  robot.reward_radius: 0.3
+  robot.target_radius: 0.3
+  learner.candidates: 32
+  learner.reachable_candidates: true
+  learner.reflex_free_candidates: true
+  learner.target_candidate: true
+  learner.reward_obstacle: -0.1
+  learner.reward_target: 2.5
+  learner.eta: 0.5
+  learner.gamma: 0.99
+  learner.update: gradient
+  learner.bootstrap: position
+  learner.lambda: 0.9
+  learner.traces: replacing
+  learner.trace_threshold: 0.001
+  learner.stuck_check_interval: 20
+  learner.stuck_threshold: 3
+  learner.escape_steps: 300
+  learner.max_epoch_length: 70
+  learner.start_clearance: 0.5
+  learner.start_min_distance: 2
+  learner.planning_sweeps: 1
+  learner.planning_step: 0.2
+  learner.horizon: 0
+  learner.graph_planning: true
+  learner.replan_steps_per_node: 0.1
+  eval.starts: 100
+  eval.budget_factor: 4
+  eval.budget_extra_steps: 10
+  search.shared_gather: true
+  search.cache_margin: 0
+  search.parallel_threshold: 32768
+  potential.attractive_gain: 1
+  potential.repulsive_gain: 0.05
+  potential.influence_distance: 0.5
+  curriculum.enabled: true
+  curriculum.initial_radius: 4
+  curriculum.growth: 1.5
+  curriculum.window: 10
+  curriculum.success_rate: 0.8
+  output.value_grid_points: 101
