@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <csignal>
@@ -44,7 +46,20 @@ void refuse_used_folder(const std::string& out) {
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void on_train_interrupt(int) { g_stop.store(true); }
+std::atomic<bool> g_in_epochs{false};
+// In the epochs a signal stops the run after the epoch, with a checkpoint;
+// in set-up (map, network, truncation bound, fields) and while the final
+// outputs are written, there is nothing to save: the process ends at once
+// (its outputs so far are whole files; metrics.csv, the mark of a finished
+// run, is not among them, and an earlier checkpoint still resumes).
+extern "C" void on_train_interrupt(int sig) {
+  if (!g_in_epochs.load()) {
+    static const char msg[] = "rbfnav: interrupted outside the epochs: stopped, nothing saved\n";
+    [[maybe_unused]] const auto n = ::write(2, msg, sizeof msg - 1);
+    ::_exit(128 + sig);
+  }
+  g_stop.store(true);
+}
 
 struct TrainFlags {
   std::string map = "env1";
@@ -86,7 +101,7 @@ Command add_train_command(CLI::App& app) {
   return [f] {
     std::signal(SIGINT, on_train_interrupt);
     std::signal(SIGTERM, on_train_interrupt);
-    const TrainControl control{f->checkpoint_every, &g_stop};
+    const TrainControl control{f->checkpoint_every, &g_stop, &g_in_epochs};
     auto interrupted = [](const std::string& dir, const TrainingInterrupted& e) {
       std::fprintf(stderr, "rbfnav: %s; checkpoint saved: `rbfnav train --resume %s` continues\n", e.what(),
                    dir.c_str());

@@ -188,3 +188,27 @@ TEST_F(TrainResume, InterruptSavesACheckpointAndExits130) {
 }
 
 }  // namespace
+
+namespace {
+
+// SIGTERM in set-up (map, network of 4 million neurons, truncation bound)
+// ends the process at once with 128 + 15, where a stop flag read after
+// the first epoch would wait for it and then exit 130 with a checkpoint
+// (issue 21: `timeout` could not stop a long set-up).
+TEST(TrainSignals, SetUpEndsAtOnceOnSigterm) {
+  const fs::path out = fs::temp_directory_path() / ("rbfnav_setup_signal_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const pid_t pid = spawn({"train", "--map", "large1000", "--preset", "paper", "--epochs", "5", "--set",
+                           "network.lattice_spacing=0.5", "--quiet", "--out", out.string()});
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_FALSE(fs::exists(out / "checkpoint.json"));
+  EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -180,6 +180,7 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
   auto file = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
   const std::vector<int> keep = recorded_epochs(options.epochs);
   TrainResult result;
+  if (control.in_epochs) control.in_epochs->store(true);
   for (int epoch = st.epochs_done; epoch < options.epochs; ++epoch) {
     const bool record = std::binary_search(keep.begin(), keep.end(), epoch);
     Trajectory path;
@@ -200,6 +201,7 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
       save_checkpoint(out_dir, st, learner);
     if (stopping && st.epochs_done < options.epochs) throw TrainingInterrupted(st.epochs_done);
   }
+  if (control.in_epochs) control.in_epochs->store(false);
   learner.finish_training();
   write_file_atomic(file("value_after.csv"), value_grid_csv(learner.network(), map, options));
   write_file_atomic(file("trajectories.csv"), std::string(kTrajectoriesCsvHeader) + '\n' + st.trajectory_rows);

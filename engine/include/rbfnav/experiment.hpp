@@ -58,6 +58,11 @@ struct TrainControl {
   /// Read after each epoch; null: never stops. Not owned: it must stay valid
   /// for the whole call.
   const std::atomic<bool>* stop = nullptr;
+  /// If not null: set true while the epochs run (where a stop saves a
+  /// checkpoint), false before (set-up) and after (final outputs); a signal
+  /// handler can end the process at once outside them, where a stop would
+  /// wait for the end of the next epoch. Not owned.
+  std::atomic<bool>* in_epochs = nullptr;
 };
 
 /// Thrown when TrainControl::stop ends a run; its checkpoint is saved.
