@@ -17,6 +17,7 @@
 
 #include "process_helpers.hpp"
 #include "rbfnav/summary_statistics.hpp"
+#include "rbfnav/sweep.hpp"
 
 namespace {
 
@@ -154,6 +155,23 @@ TEST_F(Sweep, BadGridNamesTheKey) {
   const std::size_t n = fread(buf, 1, sizeof buf - 1, p);
   pclose(p);
   EXPECT_NE(std::string(buf, n).find("option 'learner.eta': must be in (0, 1], got 7"), std::string::npos) << buf;
+}
+
+// A sweep too large to plan is refused before a run is made (issue 21:
+// --seeds 1-100000000 filled the memory), the whole range of seeds too.
+TEST_F(Sweep, TooManyRunsAreRefusedBeforeAnyIsPlanned) {
+  const std::string out = (dir_ / "huge").string();
+  for (const std::string seeds : {"1-100000000", "5-4000000000", "1-60000"}) {
+    std::string err;
+    const std::string grid = seeds == "1-60000" ? " --grid learner.eta=0.1,0.5" : "";
+    EXPECT_EQ(run("sweep --epochs 2 --seeds " + seeds + grid + " --out " + out, err), 1) << seeds;
+    EXPECT_NE(err.find("at most 100000 in one sweep"), std::string::npos) << seeds << ": " << err;
+    EXPECT_FALSE(fs::exists(out)) << seeds;
+  }
+  rbfnav::SweepSpec spec;
+  spec.first_seed = 1;
+  spec.last_seed = 100000;  // exactly the bound: planned
+  EXPECT_EQ(rbfnav::plan_sweep(spec).size(), rbfnav::kMaxSweepRuns);
 }
 
 TEST(SummaryStatistics, MeanSdAndConfidenceInterval) {

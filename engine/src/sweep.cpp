@@ -141,7 +141,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
 
 std::size_t sweep_combinations(const SweepSpec& spec) {
   std::size_t n = 1;
-  for (const SweepAxis& a : spec.grid) n *= a.values.size();
+  for (const SweepAxis& a : spec.grid) n = std::min(n * a.values.size(), kMaxSweepRuns + 1);  // (values <= 2^32)
   return n;
 }
 
@@ -162,6 +162,15 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
     if (a.values.empty()) throw OptionError(a.key, "a grid axis needs at least one value");
     if (a.key == "seed" || a.key == "epochs") throw OptionError(a.key, "set by the sweep itself (--seeds, --epochs)");
   }
+  // Counted before anything is made: 1-100000000 would fill the memory.
+  const std::uint64_t seeds = spec.last_seed - spec.first_seed;  // + 1, which may overflow
+  const std::size_t combinations = sweep_combinations(spec);
+  if (seeds >= kMaxSweepRuns || combinations * (seeds + 1) > kMaxSweepRuns)
+    throw OptionError("--seeds", "a sweep of " +
+                                     (seeds >= kMaxSweepRuns ? std::string("more than ") + std::to_string(kMaxSweepRuns)
+                                                             : std::to_string(combinations * (seeds + 1))) +
+                                     " runs (seeds x grid combinations): at most " + std::to_string(kMaxSweepRuns) +
+                                     " in one sweep; split it into several");
   const auto from_preset = [&](const std::string& preset) {
     ExperimentOptions o = preset_options(preset);
     for (const std::string& s : spec.sets) set_parameter_assignment(o, s);

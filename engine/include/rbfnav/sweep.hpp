@@ -63,7 +63,12 @@ struct SweepRun {
   ExperimentOptions options; ///< validated
 };
 
-/// The number of parameter combinations (1 without a grid).
+/// The most runs (seeds x combinations) one sweep plans: each holds its
+/// options in memory; a larger study is several sweeps.
+inline constexpr std::size_t kMaxSweepRuns = 100000;
+
+/// The number of parameter combinations (1 without a grid); saturates at
+/// kMaxSweepRuns + 1 (any grid that large is refused).
 std::size_t sweep_combinations(const SweepSpec& spec);
 /// The values of combination c < sweep_combinations(spec), one per axis.
 std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::size_t c);
@@ -71,7 +76,7 @@ std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::si
 /// Every run, by combination then seed. Throws OptionError for an unknown
 /// key, a bad value, or an impossible combination (naming it), and for a
 /// last seed below the first, epochs < 1, an empty axis or an axis on seed
-/// or epochs.
+/// or epochs, and for more than kMaxSweepRuns runs (before any is made).
 std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
 
 /// Called as each run finishes (from the worker thread; keep it short).
