@@ -43,6 +43,12 @@ if(RBFNAV_BUILD_APPS)
     target_compile_definitions(sweep_test PRIVATE RBFNAV_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   endif()
   add_dependencies(sweep_test rbfnav)
+  # docs/bad_inputs.md must be what the program prints now (issue 21).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME BadInputTableMatchesTheProgram
+             COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/bad_input_table.py $<TARGET_FILE:rbfnav> --check)
+  endif()
 endif()
 rbfnav_add_test(grid_world)
 rbfnav_add_test(map_files PNG::PNG)
