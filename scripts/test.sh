@@ -4,8 +4,9 @@
 # suite once more, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (without MPI, whose runtime the leak checker
 # does not know); then every reader's libFuzzer target for a short time
-# (scripts/fuzz.sh, FUZZ_SECONDS each, 20 by default). Exits non-zero if
-# anything fails.
+# (scripts/fuzz.sh, FUZZ_SECONDS each, 20 by default), and the threaded
+# tests under ThreadSanitizer (scripts/tsan.sh). Exits non-zero if anything
+# fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -31,4 +32,6 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$PWD/scr
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
 echo "== libFuzzer targets of every reader, ${FUZZ_SECONDS:-20} s each (clang, ASan + UBSan)"
 bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}" build-fuzz
+echo "== ThreadSanitizer: the parallel candidate search and the sweeps"
+bash scripts/tsan.sh build-tsan
 echo "== all tests passed"

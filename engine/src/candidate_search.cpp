@@ -9,6 +9,7 @@
 
 #include "rbfnav/kernels/gaussian_sums.hpp"
 #include "rbfnav/kernels/lattice_gaussian_sums.hpp"
+#include "tsan_handoff.hpp"
 
 namespace rbfnav {
 
@@ -84,10 +85,15 @@ void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWork
   };
   const auto threshold = static_cast<std::size_t>(options_.parallel_threshold);
   if (threshold > 0 && k * n >= threshold && k >= 4) {
+    detail::TsanHandoff handoff;
+    handoff.before_loop();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, k, 2), [&](const tbb::blocked_range<std::size_t>& r) {
+      handoff.enter_body();
       std::vector<float> own(scratch);
       block(r.begin(), r.end(), own);
+      handoff.leave_body();
     });
+    handoff.after_loop();
   } else {
     // Grown, never shrunk: support_in shares it (a resize each way would
     // zero the difference every step).

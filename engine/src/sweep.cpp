@@ -26,6 +26,7 @@
 #include "rbfnav/shortest_path.hpp"
 #include "rbfnav/summary_statistics.hpp"
 #include "rbfnav/text_format.hpp"
+#include "tsan_handoff.hpp"
 
 namespace rbfnav {
 
@@ -312,11 +313,19 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
     for (const SweepRun* r : todo) run_one(*r);
   } else {
     tbb::task_arena arena(threads);
+    detail::TsanHandoff handoff;
+    handoff.before_loop();
     arena.execute([&] {
+      handoff.enter_body();  // (the arena's thread: it may not be this one)
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1), [&](const auto& range) {
+        handoff.enter_body();
         for (std::size_t k = range.begin(); k != range.end(); ++k) run_one(*todo[k]);
+        handoff.leave_body();
       });
+      handoff.after_loop();
+      handoff.leave_body();
     });
+    handoff.after_loop();
   }
   return done.load() == mine.size();
 }

@@ -64,7 +64,8 @@
 // space, plans stop. Between plans the planned neurons are set back to their
 // planned values after every epoch (the online updates moved them; the
 // target's neuron goes back to V_T too), and the cells mapped since are left
-// to the online updates. Every plan starts from
+// to the online updates; after the last epoch the learner plans once more
+// if the map changed (Learner::finish_training). Every plan starts from
 // nothing, so a plan is a function of the map and the network alone (a
 // resumed run plans the same bits).
 //
