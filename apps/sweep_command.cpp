@@ -1,5 +1,7 @@
 // rbfnav sweep: independent learning runs, one per (seed, parameter
 // combination), in parallel; aggregates across seeds (sweep.hpp).
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -29,7 +31,20 @@ namespace rbfnav::app {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_interrupt(int) { g_stop.store(true); }
+std::atomic<bool> g_in_runs{false};
+// While runs run, a signal stops them at their next epoch (each leaves
+// nothing; finished runs are kept). Before (maps, shortest-path fields and
+// network structures built for every run) and after (the summary and
+// figures, which `sweep --resume` writes again) nothing is half-done: the
+// process ends at once.
+extern "C" void on_interrupt(int sig) {
+  if (!g_in_runs.load()) {
+    static const char msg[] = "rbfnav: interrupted outside the runs: stopped (`rbfnav sweep --resume` continues)\n";
+    [[maybe_unused]] const auto n = ::write(2, msg, sizeof msg - 1);
+    ::_exit(128 + sig);
+  }
+  g_stop.store(true);
+}
 
 struct SweepFlags {
   std::string map = "env1";
@@ -139,7 +154,7 @@ Command add_sweep_command(CLI::App& app) {
           progress.update(static_cast<long>(n), (mpi.size > 1 ? "runs of rank " + std::to_string(mpi.rank) : "runs") +
                                                     ", last " + r.id);
         },
-        {mpi.rank, mpi.size});
+        {mpi.rank, mpi.size}, &g_in_runs);
     complete = mpi_all(mpi, complete);
     if (!complete) {
       if (mpi.rank == 0)

@@ -107,6 +107,23 @@ TEST_F(Sweep, InterruptKeepsOnlyFinishedRuns) {
   }
 }
 
+// SIGTERM while the sweep builds its networks (two of 4 million neurons)
+// ends it at once with 128 + 15 and no run, where the stop flag was read
+// only when the runs began (exit 130 after the set-up; issue 21).
+TEST_F(Sweep, SetUpEndsAtOnceOnSigterm) {
+  const pid_t pid = spawn({"sweep", "--map", "large1000", "--preset", "paper", "--epochs", "2", "--seeds", "1",
+                           "--grid", "network.lattice_spacing=0.5,0.45", "--threads", "2", "--quiet", "--out",
+                           (dir_ / "s").string()});
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_EQ(finished_runs(dir_ / "s"), 0u);
+  EXPECT_FALSE(fs::exists(dir_ / "s" / "summary.csv"));
+}
+
 TEST_F(Sweep, APresetAxisStartsEachCombinationFromItsPreset) {
   // preset=paper,default with a sweep-wide set on top: each combination is
   // the train run of its preset with that set.

@@ -227,7 +227,7 @@ void store_finished_run(const std::string& dir, const std::string& id,
 }
 
 bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop,
-               const SweepCallback& on_run, SweepShare share) {
+               const SweepCallback& on_run, SweepShare share, std::atomic<bool>* in_runs) {
   const std::vector<SweepRun> runs = plan_sweep(spec);
   // A folder holding another sweep: its runs would pass for this one's.
   const fs::path spec_path = fs::path(dir) / "sweep.json";
@@ -283,6 +283,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
     if (!structures.count(sk)) structures.emplace(sk, make_network_structure(map, r->options));
   }
 
+  if (in_runs) in_runs->store(true);
   std::atomic<std::size_t> done{mine.size() - todo.size()};
   auto run_one = [&](const SweepRun& r) {
     if (stop && stop->load()) return;
@@ -327,6 +328,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
     });
     handoff.after_loop();
   }
+  if (in_runs) in_runs->store(false);
   return done.load() == mine.size();
 }
 

@@ -99,10 +99,14 @@ struct SweepShare {
 /// first (part 0). When *stop becomes true, running runs stop at their next
 /// epoch and leave nothing; returns false then (true when every run of the
 /// share is finished). stop is not owned and must stay valid for the call.
+/// in_runs, if not null, is true while runs run (where stop leaves
+/// nothing half-done) and false before, while the maps, fields and network
+/// structures are built (where a signal handler can end the process at
+/// once: nothing of the runs exists yet). Not owned.
 /// Throws OptionError from plan_sweep, InputError for a bad map, and
 /// whatever a run throws (its temporary folder removed first).
 bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
-               const SweepCallback& on_run = {}, SweepShare share = {});
+               const SweepCallback& on_run = {}, SweepShare share = {}, std::atomic<bool>* in_runs = nullptr);
 
 /// The ids of the share's runs, in plan order.
 std::vector<std::string> sweep_share_ids(const SweepSpec& spec, SweepShare share);
