@@ -1,6 +1,7 @@
 add_executable(rbfnav
   rbfnav_main.cpp
   experiment_flags.cpp
+  interrupt.cpp
   train_command.cpp
   eval_command.cpp
   params_command.cpp

@@ -1,8 +1,5 @@
 // rbfnav sweep: independent learning runs, one per (seed, parameter
 // combination), in parallel; aggregates across seeds (sweep.hpp).
-#include <unistd.h>
-
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +10,7 @@
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
+#include "interrupt.hpp"
 #include "mpi_support.hpp"
 #include "progress.hpp"
 #include "rbfnav/atomic_file.hpp"
@@ -29,22 +27,6 @@
 namespace rbfnav::app {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<bool> g_in_runs{false};
-// While runs run, a signal stops them at their next epoch (each leaves
-// nothing; finished runs are kept). Before (maps, shortest-path fields and
-// network structures built for every run) and after (the summary and
-// figures, which `sweep --resume` writes again) nothing is half-done: the
-// process ends at once.
-extern "C" void on_interrupt(int sig) {
-  if (!g_in_runs.load()) {
-    static const char msg[] = "rbfnav: interrupted outside the runs: stopped (`rbfnav sweep --resume` continues)\n";
-    [[maybe_unused]] const auto n = ::write(2, msg, sizeof msg - 1);
-    ::_exit(128 + sig);
-  }
-  g_stop.store(true);
-}
 
 struct SweepFlags {
   std::string map = "env1";
@@ -142,19 +124,23 @@ Command add_sweep_command(CLI::App& app) {
     }
     const std::size_t total = plan_sweep(spec).size();  // refuses bad keys and values before any output
     const int threads = f->threads > 0 ? f->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
+    // While runs run, a signal stops them at their next epoch (each leaves
+    // nothing; finished runs are kept); before (maps, fields and networks
+    // built for every run) and after (the summary and figures, which
+    // `sweep --resume` writes again) the process ends at once.
+    Interrupt& interrupt =
+        install_interrupt("rbfnav: interrupted outside the runs: stopped (`rbfnav sweep --resume` continues)\n");
     const MpiContext mpi = mpi_start();  // under mpirun: this rank's share of the runs
     Progress progress(static_cast<long>(sweep_share_ids(spec, {mpi.rank, mpi.size}).size()), f->quiet);
     std::mutex progress_mutex;
     bool complete = run_sweep(
-        spec, dir, threads, &g_stop,
+        spec, dir, threads, &interrupt.stop,
         [&](const SweepRun& r, std::size_t n, std::size_t) {
           const std::lock_guard<std::mutex> lock(progress_mutex);  // called from the worker threads
           progress.update(static_cast<long>(n), (mpi.size > 1 ? "runs of rank " + std::to_string(mpi.rank) : "runs") +
                                                     ", last " + r.id);
         },
-        {mpi.rank, mpi.size}, &g_in_runs);
+        {mpi.rank, mpi.size}, &interrupt.in_work);
     complete = mpi_all(mpi, complete);
     if (!complete) {
       if (mpi.rank == 0)

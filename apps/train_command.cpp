@@ -1,8 +1,4 @@
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +8,7 @@
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
+#include "interrupt.hpp"
 #include "progress.hpp"
 #include "rbfnav/atomic_file.hpp"
 #include "rbfnav/error.hpp"
@@ -40,25 +37,6 @@ void refuse_used_folder(const std::string& out) {
     throw OptionError("--out", out + " is not empty (it holds " + first +
                                    "): give a new or empty folder, or `rbfnav train --resume " + out +
                                    "` to finish a stopped run");
-}
-
-}  // namespace
-
-namespace {
-std::atomic<bool> g_stop{false};
-std::atomic<bool> g_in_epochs{false};
-// In the epochs a signal stops the run after the epoch, with a checkpoint;
-// in set-up (map, network, truncation bound, fields) and while the final
-// outputs are written, there is nothing to save: the process ends at once
-// (its outputs so far are whole files; metrics.csv, the mark of a finished
-// run, is not among them, and an earlier checkpoint still resumes).
-extern "C" void on_train_interrupt(int sig) {
-  if (!g_in_epochs.load()) {
-    static const char msg[] = "rbfnav: interrupted outside the epochs: stopped, nothing saved\n";
-    [[maybe_unused]] const auto n = ::write(2, msg, sizeof msg - 1);
-    ::_exit(128 + sig);
-  }
-  g_stop.store(true);
 }
 
 struct TrainFlags {
@@ -99,9 +77,12 @@ Command add_train_command(CLI::App& app) {
   cmd->add_option("--resume", f->resume, "continue the stopped run in this folder from its checkpoint (a finished run without its figures: draw them)");
   f->experiment.add_to(*cmd);
   return [f] {
-    std::signal(SIGINT, on_train_interrupt);
-    std::signal(SIGTERM, on_train_interrupt);
-    const TrainControl control{f->checkpoint_every, &g_stop, &g_in_epochs};
+    // In the epochs a signal stops the run after the epoch, with a
+    // checkpoint; outside them the process ends at once (its outputs so far
+    // are whole files; metrics.csv, the mark of a finished run, is not among
+    // them, and an earlier checkpoint still resumes).
+    Interrupt& interrupt = install_interrupt("rbfnav: interrupted outside the epochs: stopped, nothing saved\n");
+    const TrainControl control{f->checkpoint_every, &interrupt.stop, &interrupt.in_work};
     auto interrupted = [](const std::string& dir, const TrainingInterrupted& e) {
       std::fprintf(stderr, "rbfnav: %s; checkpoint saved: `rbfnav train --resume %s` continues\n", e.what(),
                    dir.c_str());
