@@ -19,10 +19,6 @@ int orientation(Vec2 a, Vec2 b, Vec2 c) {
   const double v = cross(b - a, c - a);
   return (v > 0.0) - (v < 0.0);
 }
-bool on_segment(Vec2 a, Vec2 b, Vec2 p) {  // p collinear with [a, b]
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
-         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
-}
 }  // namespace
 
 bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
@@ -31,10 +27,10 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const int o3 = orientation(c, d, a);
   const int o4 = orientation(c, d, b);
   if (o1 != o2 && o3 != o4) return true;
-  if (o1 == 0 && on_segment(a, b, c)) return true;
-  if (o2 == 0 && on_segment(a, b, d)) return true;
-  if (o3 == 0 && on_segment(c, d, a)) return true;
-  if (o4 == 0 && on_segment(c, d, b)) return true;
+  if (o1 == 0 && in_segment_box(a, b, c)) return true;
+  if (o2 == 0 && in_segment_box(a, b, d)) return true;
+  if (o3 == 0 && in_segment_box(c, d, a)) return true;
+  if (o4 == 0 && in_segment_box(c, d, b)) return true;
   return false;
 }
 

@@ -23,9 +23,7 @@ bool polygon_contains(const std::vector<Vec2>& v, Vec2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
     // On the edge: only where p lies in the edge's box (a cheap test first).
-    if (std::min(v[i].x, v[j].x) <= p.x && p.x <= std::max(v[i].x, v[j].x) && std::min(v[i].y, v[j].y) <= p.y &&
-        p.y <= std::max(v[i].y, v[j].y) && point_segment_distance(p, v[j], v[i]) == 0.0)
-      return true;
+    if (in_segment_box(v[j], v[i], p) && point_segment_distance(p, v[j], v[i]) == 0.0) return true;
     if ((v[i].y > p.y) != (v[j].y > p.y)) {
       const double x_cross = v[j].x + (p.y - v[j].y) * (v[i].x - v[j].x) / (v[i].y - v[j].y);
       if (p.x < x_cross) inside = !inside;

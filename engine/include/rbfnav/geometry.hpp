@@ -2,6 +2,7 @@
 // All lengths are in map units.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace rbfnav {
@@ -48,6 +49,13 @@ struct Box {
     return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
   }
 };
+
+/// True if p lies in the closed axis-aligned box spanned by a and b (for a
+/// p collinear with [a, b]: on the segment).
+inline bool in_segment_box(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
 
 /// Distance from p to the closed segment [a, b].
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
