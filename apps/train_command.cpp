@@ -90,17 +90,11 @@ Command add_train_command(CLI::App& app) {
     };
     if (!f->resume.empty()) {
       // A run killed while its figures were drawn has finished without them.
-      const std::filesystem::path dir(f->resume);
-      if (!f->no_figures && !std::filesystem::exists(dir / "checkpoint.json") &&
-          std::filesystem::is_regular_file(dir / "metrics.csv")) {
-        const std::vector<std::string> names = run_figure_names();
-        if (std::any_of(names.begin(), names.end(),
-                        [&](const std::string& n) { return !std::filesystem::exists(dir / n); })) {
-          remove_interrupted_writes(f->resume);
-          write_run_figures(load_run_outputs(f->resume), f->resume);
-          std::printf("the run had finished without its figures: drew them in %s/\n", f->resume.c_str());
-          return 0;
-        }
+      if (!f->no_figures && run_stage(f->resume) == RunStage::finished && !missing_run_figures(f->resume).empty()) {
+        remove_interrupted_writes(f->resume);
+        write_run_figures(load_run_outputs(f->resume), f->resume);
+        std::printf("the run had finished without its figures: drew them in %s/\n", f->resume.c_str());
+        return 0;
       }
       try {
         const TrainResult r = resume_training(f->resume, {}, control);

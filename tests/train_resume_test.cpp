@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "process_helpers.hpp"
+#include "rbfnav/experiment.hpp"
+#include "rbfnav/run_figures.hpp"
 
 namespace {
 
@@ -139,6 +141,21 @@ TEST_F(TrainResume, InterruptSavesACheckpointAndExits130) {
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_TRUE(fs::exists(out / "checkpoint.json"));
   EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+  EXPECT_EQ(rbfnav::run_stage(out.string()), rbfnav::RunStage::stopped);
+  EXPECT_EQ(rbfnav::run_stage((dir_ / "whole").string()), rbfnav::RunStage::finished);
+  EXPECT_EQ(rbfnav::run_stage((dir_ / "none").string()), rbfnav::RunStage::none);
+  EXPECT_TRUE(rbfnav::missing_run_figures((dir_ / "whole").string()).empty());
+  // A kill between the final metrics.csv and the checkpoint's removal
+  // leaves both: the run is still stopped, and resuming it ends as the run
+  // in one go.
+  {
+    const fs::path both = dir_ / "both";
+    fs::copy(out, both, fs::copy_options::recursive);
+    fs::copy_file(dir_ / "whole" / "metrics.csv", both / "metrics.csv");
+    EXPECT_EQ(rbfnav::run_stage(both.string()), rbfnav::RunStage::stopped);
+    ASSERT_EQ(run("train --resume " + both.string()), 0);
+    expect_same_outputs(both);
+  }
   // Counts out of range in a damaged copy are refused before they size or
   // index anything (issue 21: 1e308 as neurons was cast undefined).
   const nlohmann::json checkpoint = nlohmann::json::parse(slurp(out / "checkpoint.json"));
@@ -179,6 +196,7 @@ TEST_F(TrainResume, InterruptSavesACheckpointAndExits130) {
   // resume draws them (the same bytes as the run in one go), once.
   fs::remove(out / "value.png");
   fs::remove(out / "learning_curves.svg");
+  EXPECT_EQ(rbfnav::missing_run_figures(out.string()), (std::vector<std::string>{"value.png", "learning_curves.svg"}));
   std::ofstream(out / "value.png.tmp-99999") << "\x89PN";
   ASSERT_EQ(run("train --resume " + out.string()), 0);
   EXPECT_FALSE(fs::exists(out / "value.png.tmp-99999"));

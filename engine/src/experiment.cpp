@@ -234,6 +234,13 @@ TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStruct
   return continue_training(map, options, learner, RunState{}, out_dir, on_epoch, control, t0);
 }
 
+RunStage run_stage(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (fs::is_regular_file(fs::path(dir) / "checkpoint.json")) return RunStage::stopped;
+  if (fs::is_regular_file(fs::path(dir) / "metrics.csv")) return RunStage::finished;
+  return RunStage::none;
+}
+
 TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch, const TrainControl& control) {
   // Bounds of a checkpoint's counts (checked before they size or index anything).
   constexpr int kMaxCount = std::numeric_limits<int>::max();
@@ -242,10 +249,10 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(out_dir);
   const std::string json_path = (dir / "checkpoint.json").string();
-  if (!fs::is_regular_file(json_path)) {
+  if (const RunStage stage = run_stage(out_dir); stage != RunStage::stopped) {
     throw InputError(out_dir, 0,
-                     fs::is_regular_file(dir / "metrics.csv") ? "the run has finished: nothing to resume"
-                                                              : "no checkpoint.json to resume from");
+                     stage == RunStage::finished ? "the run has finished: nothing to resume"
+                                                 : "no checkpoint.json to resume from");
   }
   // A kill while a checkpoint (or an output) was written left NAME.tmp-PID.
   remove_interrupted_writes(out_dir);

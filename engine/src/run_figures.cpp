@@ -211,6 +211,13 @@ std::vector<std::string> run_figure_names() {
   return names;
 }
 
+std::vector<std::string> missing_run_figures(const std::string& dir) {
+  std::vector<std::string> missing;
+  for (std::string& n : run_figure_names())
+    if (!std::filesystem::exists(std::filesystem::path(dir) / n)) missing.push_back(std::move(n));
+  return missing;
+}
+
 std::vector<std::string> write_run_figures(const RunOutputs& run, const std::string& out_dir,
                                            const RunFigureOptions& options) {
   namespace fs = std::filesystem;

@@ -89,6 +89,17 @@ TrainResult run_training(const MapSpec& map, std::shared_ptr<const NetworkStruct
 TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch = {},
                             const TrainControl& control = {});
 
+/// Where a run folder stands, read from its files alone (the one test train,
+/// train --resume and eval share): `stopped` while checkpoint.json is there
+/// (resume_training continues it; a kill between the final metrics.csv and
+/// the checkpoint's removal leaves both, and resuming it rewrites the same
+/// outputs); `finished` where metrics.csv, written last, is and no
+/// checkpoint; `none` otherwise (new, empty, or a run stopped before its
+/// first checkpoint). Figures are not part of it (run_figures.hpp's
+/// missing_run_figures).
+enum class RunStage { none, stopped, finished };
+RunStage run_stage(const std::string& dir);
+
 /// The header lines (without the newline) of metrics.csv, trajectories.csv
 /// and the value grids, as written here and read by run_outputs.hpp.
 inline constexpr const char* kMetricsCsvHeader =

@@ -51,9 +51,13 @@ struct RunFigureOptions {
   bool path_on_value = true;
 };
 
-/// The files write_run_figures writes, by name: a run folder without one of
-/// them has not got its figures (`train --resume` draws them).
+/// The files write_run_figures writes, by name.
 std::vector<std::string> run_figure_names();
+
+/// Those of run_figure_names() missing from dir, in that order: a finished
+/// run with any missing has not got its figures (`train --resume` draws
+/// them).
+std::vector<std::string> missing_run_figures(const std::string& dir);
 
 /// Draws the three figures of the run into out_dir (created if needed),
 /// each file written atomically; returns the paths written.
