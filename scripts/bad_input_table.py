@@ -6,13 +6,20 @@ not fails the script (exit 1), so the table cannot claim what the program
 does not do. With --check it writes nothing and fails if the table in the
 repository differs from what the program prints now (a test runs it so).
 
-  usage: scripts/bad_input_table.py RBFNAV_BINARY [--check] [--out FILE]
+With --memory-limit-mb N each case runs with at most N MB of address space
+(RLIMIT_AS; not under a sanitizer, whose shadow memory needs far more): a
+reader that allocates what a header declares before the file backs it then
+fails on bad_alloc, and its message no longer matches the table.
+
+  usage: scripts/bad_input_table.py RBFNAV_BINARY [--check] [--out FILE] [--memory-limit-mb N]
 """
 import os
+import resource
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -92,7 +99,7 @@ def damage(run, name):
         open(p, "w").write("\n".join(lines) + "\n")
 
 
-def run_case(binary, files, args, trained):
+def run_case(binary, files, args, trained, limit_mb=None):
     d = tempfile.mkdtemp(prefix="rbfnav_bad_")
     try:
         if isinstance(files, str):  # a trained run, one file damaged
@@ -106,9 +113,14 @@ def run_case(binary, files, args, trained):
                 with open(p, "wb") as f:
                     f.write(content if isinstance(content, bytes) else content.encode())
         argv = [a.replace("DIR", d) for a in (args.split(" ") if isinstance(args, str) else args)]
-        r = subprocess.run([binary] + argv, cwd=d, capture_output=True, text=True, timeout=60)
+        t0 = time.monotonic()
+        def limit():
+            if limit_mb:
+                resource.setrlimit(resource.RLIMIT_AS, (limit_mb << 20, limit_mb << 20))
+        r = subprocess.run([binary] + argv, cwd=d, capture_output=True, text=True, timeout=60, preexec_fn=limit)
+        seconds = time.monotonic() - t0
         err = r.stderr.replace(d, "DIR").replace(ROOT, "SRC").rstrip("\n")
-        return r.returncode, err
+        return r.returncode, err, seconds
     finally:
         shutil.rmtree(d, ignore_errors=True)
 
@@ -122,12 +134,14 @@ def main():
     out = os.path.join(ROOT, "docs", "bad_inputs.md")
     if "--out" in sys.argv:
         out = sys.argv[sys.argv.index("--out") + 1]
+    limit_mb = int(sys.argv[sys.argv.index("--memory-limit-mb") + 1]) if "--memory-limit-mb" in sys.argv else None
     trained = tempfile.mkdtemp(prefix="rbfnav_bad_run_")
     subprocess.run([binary, "train", "--map", "env1", "--epochs", "2", "--quiet", "--no-figures", "--out",
                     os.path.join(trained, "t")], check=True, capture_output=True)
-    rows, broken = [], []
+    rows, broken, times = [], [], []
     for group, what, files, args in CASES:
-        code, err = run_case(binary, files, args, os.path.join(trained, "t"))
+        code, err, seconds = run_case(binary, files, args, os.path.join(trained, "t"), limit_mb)
+        times.append((seconds, what))
         shown = " ".join(args) if isinstance(args, list) else args
         if isinstance(args, list):
             shown = " ".join(a if a else "''" for a in args)
@@ -142,6 +156,10 @@ def main():
             "SRC is the source tree). Every one exits 1 with one line on stderr that names the\n"
             f"file, key or flag and what is wrong. {len(CASES)} cases.\n\n"
             "| input | what is wrong | command | exit | message |\n|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
+    # Wall-clock times vary with the machine: reported, not part of the table.
+    times.sort()
+    print(f"bad_input_table: {len(times)} cases, median {times[len(times) // 2][0]:.2f} s, "
+          f"slowest {times[-1][0]:.2f} s ({times[-1][1]})")
     for b in broken:
         print("bad_input_table: not one line with exit 1: " + b, file=sys.stderr)
     if check:

@@ -46,8 +46,14 @@ if(RBFNAV_BUILD_APPS)
   # docs/bad_inputs.md must be what the program prints now (issue 21).
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
+    # Outside a sanitizer each case gets 1 GB of address space: none may
+    # allocate what its file does not hold.
+    set(_limit)
+    if(NOT RBFNAV_SANITIZE AND NOT RBFNAV_TSAN AND NOT RBFNAV_FUZZ)
+      set(_limit --memory-limit-mb 1024)
+    endif()
     add_test(NAME BadInputTableMatchesTheProgram
-             COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/bad_input_table.py $<TARGET_FILE:rbfnav> --check)
+             COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/bad_input_table.py $<TARGET_FILE:rbfnav> --check ${_limit})
   endif()
 endif()
 rbfnav_add_test(grid_world)

@@ -83,7 +83,14 @@ std::shared_ptr<const GridWorld> load_movingai_grid(const std::string& path, dou
   if (!saw_map) throw InputError(path, static_cast<int>(lines.size()), "header has no 'map' line");
   if (width <= 0 || height <= 0)
     throw InputError(path, static_cast<int>(k), "header needs 'height H' and 'width W', both > 0");
-  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(width) * height);
+  // The cells grow with the rows the file holds, each checked first: a
+  // header's size (up to 10^6 x 10^6) allocates nothing the file does not
+  // back (a 50-byte file declaring 100000 x 100000 took 9.8 GB and 18 s
+  // to be refused).
+  std::size_t row_bytes = 0;
+  for (std::size_t r = k; r < lines.size(); ++r) row_bytes += lines[r].size();
+  std::vector<std::uint8_t> blocked;
+  blocked.reserve(std::min(static_cast<std::size_t>(width) * height, row_bytes));
   for (int row = 0; row < height; ++row, ++k) {
     const int line = static_cast<int>(k) + 1;
     if (k >= lines.size())
@@ -102,7 +109,7 @@ std::shared_ptr<const GridWorld> load_movingai_grid(const std::string& path, dou
           throw InputError(path, line, "unknown cell character '" + std::string(1, c) + "' in column " +
                                            std::to_string(x + 1) + " (passable: . G S; blocked: @ O T W)");
       }
-      blocked[static_cast<std::size_t>(row) * width + x] = b;
+      blocked.push_back(b);
     }
   }
   for (; k < lines.size(); ++k)
