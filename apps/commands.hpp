@@ -53,6 +53,28 @@ inline CLI::Validator non_empty_path() {
                         "PATH");
 }
 
+/// An error message on one line, as the README promises: a control
+/// character (a quoted value holding a newline, say) is escaped (\n, \r,
+/// \t, \xHH).
+inline std::string one_line(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (const char c : message) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (u < 0x20 || u == 0x7f) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 /// Parses argv into app: true to go on; false with *status set (0 after
 /// --help, 1 after a parse error, reported in one line naming the option).
 inline bool parse_command_line(CLI::App& app, int argc, char** argv, int* status) {
@@ -67,7 +89,7 @@ inline bool parse_command_line(CLI::App& app, int argc, char** argv, int* status
     std::string message = e.what();
     for (char& c : message)
       if (c == '\n' || c == '\r') c = ' ';
-    std::fprintf(stderr, "rbfnav: error: %s (rbfnav %s--help)\n", message.c_str(),
+    std::fprintf(stderr, "rbfnav: error: %s (rbfnav %s--help)\n", one_line(message).c_str(),
                  app.get_subcommands().empty() ? "" : (app.get_subcommands().front()->get_name() + " ").c_str());
     *status = 1;
     return false;

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("render")) return render();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "rbfnav: error: %s\n", e.what());
+    std::fprintf(stderr, "rbfnav: error: %s\n", rbfnav::app::one_line(e.what()).c_str());
     return 1;
   }
   return 1;

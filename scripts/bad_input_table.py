@@ -13,6 +13,7 @@ fails on bad_alloc, and its message no longer matches the table.
 
   usage: scripts/bad_input_table.py RBFNAV_BINARY [--check] [--out FILE] [--memory-limit-mb N]
 """
+import json
 import os
 import resource
 import shutil
@@ -68,6 +69,7 @@ CASES = [
     ("flags", "a seed past 64 bits (it was clamped)", {}, "train --map env1 --epochs 1 --seed 18446744073709551616 --out DIR/o"),
     ("flags", "--goals 0", {}, "bench-map --map env1 --goals 0 --epochs 1"),
     ("flags", "an empty --out (it wrote elsewhere)", {}, ["train", "--map", "env1", "--epochs", "1", "--out", ""]),
+    ("flags", "a --set value holding a newline (quoted on one line)", {}, ["train", "--map", "env1", "--epochs", "1", "--set", "learner.eta=0.1\nx", "--out", "DIR/o"]),
     ("flags", "an unknown flag", {}, "train --map env1 --epochs 1 --epoch 3 --out DIR/o"),
     ("experiment files", "an unknown key", {"e.yaml": "map: env1\nlearner:\n  etaa: 0.1\n"}, "train --config DIR/e.yaml --out DIR/o"),
     ("experiment files", "a key given twice (the last won)", {"e.yaml": "map: env1\nlearner:\n  eta: 0.1\n  eta: 0.2\n"}, "train --config DIR/e.yaml --out DIR/o"),
@@ -75,12 +77,15 @@ CASES = [
     ("experiment files", "a folder given as the file", {"d/x": ""}, "train --config DIR/d --out DIR/o"),
     ("sweeps", "seeds in the wrong order", {}, "sweep --map env1 --epochs 1 --seeds 5-1 --out DIR/s"),
     ("sweeps", "10^8 seeds (it filled the memory)", {}, "sweep --map env1 --epochs 1 --seeds 1-100000000 --out DIR/s"),
+    ("sweeps", "a sweep.json whose seeds hold 1e308", {"s/sweep.json": '{"format": "rbfnav-sweep", "version": 1, "map": "env1", "preset": "default", "sets": [], "epochs": 1, "seeds": [1e308], "grid": [], "eval_seed": 1000}'}, "sweep --resume DIR/s"),
     ("sweeps", "an empty grid axis", {}, "sweep --map env1 --epochs 1 --grid learner.eta= --out DIR/s"),
     ("sweeps", "--out at a training run (it mixed them)", {"t/config.yaml": "map: env1\n", "t/model.json": "{}"}, "sweep --map env1 --epochs 1 --out DIR/t"),
     ("runs", "train --out into a non-empty folder", {"t/notes.txt": "mine"}, "train --map env1 --epochs 1 --out DIR/t"),
     ("runs", "eval --model of a folder without a model", {"t/notes.txt": "mine"}, "eval --model DIR/t"),
     ("runs", "a model.bin whose checksum does not match", "TRAINED:model.bin", "eval --model DIR/t"),
     ("runs", "a model.json that is not JSON", "TRAINED:model.json", "eval --model DIR/t"),
+    ("runs", "a model of 0 neurons, its empty model.bin's checksum matching (memcpy from null)", "TRAINED:model.json/empty", "eval --model DIR/t"),
+    ("runs", "a model.json parameter of 1e308", "TRAINED:model.json/lattice", "eval --model DIR/t"),
     ("runs", "render of a metrics.csv holding 1.8e20", "TRAINED:metrics.csv", "render DIR/t"),
     ("runs", "train --resume of a finished run", "TRAINED:", "train --resume DIR/t --no-figures"),
     ("runs", "train --resume of a folder without a checkpoint", {"t/config.yaml": "map: env1\n"}, "train --resume DIR/t"),
@@ -93,6 +98,15 @@ def damage(run, name):
         b = bytearray(open(p, "rb").read()); b[10] ^= 0x10; open(p, "wb").write(bytes(b))
     elif name == "model.json":
         open(p, "w").write('{"format": "rbfnav-model", "version": ')
+    elif name in ("model.json/empty", "model.json/lattice"):
+        p = os.path.join(run, "model.json")
+        j = json.load(open(p))
+        if name.endswith("empty"):
+            j["neurons"], j["values_fnv1a64"] = 0, "cbf29ce484222325"  # FNV-1a of no bytes
+            open(os.path.join(run, "model.bin"), "wb").close()
+        else:
+            j["parameters"]["network.lattice_spacing"] = "1e308"
+        json.dump(j, open(p, "w"))
     elif name == "metrics.csv":
         lines = open(p).read().splitlines()
         cells = lines[1].split(","); cells[1] = "1.8e20"; lines[1] = ",".join(cells)
@@ -144,7 +158,7 @@ def main():
         times.append((seconds, what))
         shown = " ".join(args) if isinstance(args, list) else args
         if isinstance(args, list):
-            shown = " ".join(a if a else "''" for a in args)
+            shown = " ".join(("'" + a.replace("\n", "\\n") + "'" if "\n" in a else a) if a else "''" for a in args)
         ok = code == 1 and err != "" and "\n" not in err
         if not ok:
             broken.append(f"{what}: exit {code}, stderr {err!r}")

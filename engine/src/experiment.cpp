@@ -256,9 +256,16 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
   }
   // A kill while a checkpoint (or an output) was written left NAME.tmp-PID.
   remove_interrupted_writes(out_dir);
-  const ExperimentConfig config = load_experiment_config((dir / "config.yaml").string());
+  const std::string config_path = (dir / "config.yaml").string();
+  const ExperimentConfig config = load_experiment_config(config_path);
   const MapSpec map = load_map(config.map, config.options.map);
-  Learner learner(map, make_network_structure(map, config.options), config.options);
+  std::shared_ptr<const NetworkStructure> structure;
+  try {
+    structure = make_network_structure(map, config.options);  // its parameters may admit no truncation bound
+  } catch (const OptionError& e) {
+    throw InputError(config_path, 0, e.what());
+  }
+  Learner learner(map, std::move(structure), config.options);
   RunState st;
   try {
     const nlohmann::json j = parse_json_input(read_file(json_path), json_path);

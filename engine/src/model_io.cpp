@@ -49,12 +49,12 @@ LoadedModel load_model(const std::string& dir) {
     options.preset = j.at("preset").get<std::string>();
     for (const auto& [key, value] : j.at("parameters").items())
       set_parameter(options, key, value.get<std::string>());
+    validate(options);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path, 0, std::string("bad model parameters: ") + e.what());
   } catch (const OptionError& e) {
     throw InputError(json_path, 0, e.what());
   }
-  validate(options);
   std::string map_path, checksum;
   std::size_t n = 0;
   try {
@@ -76,7 +76,12 @@ LoadedModel load_model(const std::string& dir) {
     throw InputError(bin_path, 0, "checksum does not match model.json");
   std::vector<double> y(n);
   std::memcpy(y.data(), bin.data(), bin.size());
-  auto structure = make_network_structure(map, options);
+  std::shared_ptr<const NetworkStructure> structure;
+  try {
+    structure = make_network_structure(map, options);  // its parameters may admit no truncation bound
+  } catch (const OptionError& e) {
+    throw InputError(json_path, 0, e.what());
+  }
   if (structure->layout().size() != n)
     throw InputError(json_path, 0, "the map and parameters give " +
                                        std::to_string(structure->layout().size()) +
