@@ -88,11 +88,16 @@ TEST(HiddenWall, MapsThatDifferOnlyOutOfSightTrainTheSame) {
 TEST(HiddenWall, SeeingThroughWallsTellsThemApart) {
   // The control: with the sensor's line of sight off, scans report the
   // ring's inside as the map has it, and the mapping preset's values differ.
+  // (With learner.exploit_final_plan the last plan gives every cell without
+  // a known way to the target the lowest value beside it, the pocket's
+  // inside as the rock's: the final values then coincide, so the control
+  // reads the learning plan's.)
   ExperimentOptions o = preset_options("mapping");
   o.epochs = 12;
   o.seed = 7;
   o.eval.starts = 10;
   o.sensor.line_of_sight = false;
+  o.learner.exploit_final_plan = false;
   validate(o);
   std::string differs;
   EXPECT_FALSE(same_outputs(o, "see-through", &differs));

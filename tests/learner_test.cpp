@@ -204,6 +204,7 @@ TEST(Learner, FinishTrainingPlansWhatWasSensedSinceTheLastPlan) {
   ExperimentOptions o = preset_options("mapping");
   o.seed = 1;
   o.learner.replan_steps_per_node = 1e9;
+  o.learner.exploit_final_plan = false;  // (below: the exploit plan)
   Learner learner(map, make_network_structure(map, o), o);
   for (int e = 0; e < 10; ++e) learner.run_epoch();
   const SensedGraphPlanner& g = *learner.graph_planner();
@@ -222,10 +223,20 @@ TEST(Learner, FinishTrainingPlansWhatWasSensedSinceTheLastPlan) {
   EXPECT_EQ(again, planned);
   // With plans at their cadence, the last epoch's plan may leave nothing new.
   ExperimentOptions d = preset_options("mapping");
+  d.learner.exploit_final_plan = false;
   Learner cadence(map, make_network_structure(map, d), d);
   for (int e = 0; e < 30; ++e) cadence.run_epoch();
   const bool news = cadence.graph_planner()->changes() > cadence.graph_planner()->clock().changes_at_plan;
   EXPECT_EQ(cadence.finish_training() > 0, news);
+  // The mapping preset's exploit plan comes every time (it is not the
+  // learning plan, whatever the map's news), the same twice over.
+  ExperimentOptions x = preset_options("mapping");
+  Learner exploit(map, make_network_structure(map, x), x);
+  for (int e = 0; e < 30; ++e) exploit.run_epoch();
+  EXPECT_GT(exploit.finish_training(), 0u);
+  const std::vector<double> first(exploit.network().ys().begin(), exploit.network().ys().end());
+  EXPECT_GT(exploit.finish_training(), 0u);
+  EXPECT_EQ(std::vector<double>(exploit.network().ys().begin(), exploit.network().ys().end()), first);
 }
 
 // A safety check, not a learning claim: model-free TD (no planner, which

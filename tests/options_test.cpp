@@ -70,6 +70,8 @@ TEST(Options, PresetsAreNamedForWhatTheyLearnFrom) {
   EXPECT_TRUE(mapping.learner.graph_planning);
   EXPECT_FALSE(mapping.curriculum.enabled);
   EXPECT_EQ(mapping.learner.planning_sweeps, 0);
+  EXPECT_TRUE(mapping.learner.exploit_final_plan);
+  EXPECT_FALSE(mf.learner.exploit_final_plan);
   ExperimentOptions def = preset_options("default");
   EXPECT_EQ(def.preset, "default");
   def.preset = kDefaultPreset;

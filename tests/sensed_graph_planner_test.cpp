@@ -136,6 +136,49 @@ TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {
   EXPECT_EQ(net.y(slot(layout, {3, 5})), 1000.0);  // unknown: left as it was
 }
 
+TEST(SensedGraphPlanner, TheExploitPlanLeadsOnlyWhereAWayIsKnown) {
+  // Sensed from the target only (every cell within 4 known), with a lure:
+  // the unknown cell (20, 15), beside the known (19, 15), raised to 1000, as
+  // an optimistic value the robot never sensed stands in a trained V (the
+  // inside of a wall whose face no ray ended on: 32room_000). plan() lets
+  // the frontier pull toward it, and a greedy robot that no longer learns
+  // stays there; plan_to_exploit() values only the ways through known
+  // cells, lowers the cells around them, and the robot reaches the target.
+  const MapSpec map = parse_text_map("name open\nbounds 0 0 30 30\ntarget 15 15\n", "open");
+  ExperimentOptions o = planning_options();
+  o.learner.escape_steps = 0;  // no stuck detector: only the values lead
+  validate(o);
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  const NeuronLayout& layout = net.structure().layout();
+  const RangeSensor sensor(map.world, o.sensor);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  planner.sense({{15.0, 15.0}});
+  ASSERT_EQ(planner.cell(slot(layout, {20, 15})), SensedGraphPlanner::Cell::Unknown);
+  ASSERT_EQ(planner.cell(slot(layout, {19, 15})), SensedGraphPlanner::Cell::Free);
+  const double far_before = net.y(slot(layout, {27, 27}));
+  net.set_y(slot(layout, {20, 15}), 1000.0);
+  const Vec2 start{18.6, 15.2};
+  const double g = o.learner.gamma, offer = o.learner.reward_target / (1.0 - g);
+  PrbfNetwork explore = net;
+  planner.plan(explore);
+  EXPECT_GT(explore.y(slot(layout, {19, 15})), 900.0);  // gamma * 1000: the lure's pull
+  EXPECT_FALSE(testing::greedy_rollout(explore, map, o, start).reached);
+  EXPECT_GT(planner.plan_to_exploit(net), 40u);
+  // The known ways' Bellman values (as on the open lattice), the lure's
+  // left out; the lure itself at the lowest value beside it.
+  EXPECT_NEAR(net.y(slot(layout, {19, 15})), std::pow(g, 3.7) * offer, 1e-9);
+  EXPECT_NEAR(net.y(slot(layout, {17, 15})), std::pow(g, 1.7) * offer, 1e-9);
+  EXPECT_NEAR(net.y(slot(layout, {18, 17})), std::pow(g, 2.0 * std::sqrt(2.0) + 0.7) * offer, 1e-9);
+  const double beside = std::min({net.y(slot(layout, {19, 14})), net.y(slot(layout, {19, 15})),
+                                  net.y(slot(layout, {19, 16}))});
+  EXPECT_EQ(net.y(slot(layout, {20, 15})), beside);
+  // Past the cutoff from every known cell: as it was.
+  EXPECT_EQ(net.y(slot(layout, {27, 27})), far_before);
+  const EpisodeStats s = testing::greedy_rollout(net, map, o, start);
+  EXPECT_TRUE(s.reached);
+  EXPECT_LT(s.path_length, 1.2 * (distance(start, map.target) - o.robot.target_radius));
+}
+
 TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
   // env3's cup (walls 1 thick) faces the target with its closed end; the
   // optimistic values hold a greedy robot inside. Sensed from a walk

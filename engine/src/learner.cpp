@@ -359,7 +359,9 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
 }
 
 std::size_t Learner::finish_training() {
-  if (!graph_planner_ || graph_planner_->changes() == graph_planner_->clock().changes_at_plan) return 0;
+  if (!graph_planner_) return 0;
+  if (options_.learner.exploit_final_plan) return graph_planner_->plan_to_exploit(net_);
+  if (graph_planner_->changes() == graph_planner_->clock().changes_at_plan) return 0;
   return graph_planner_->plan(net_);
 }
 

@@ -43,6 +43,11 @@ ExperimentOptions preset_options(const std::string& name) {
   o.learner.target_candidate = true;  // the planner values a target in sight
   o.network.lattice_spacing = 0.5;
   o.network.sigma_negative = 0.25;
+  // The trained V leads along known ways, not to the unknown cells a
+  // learning robot would explore (bench-map, 10 seeds x 3 targets x 20
+  // starts: lak303d 0.980 -> 0.998, path ratio 1.100 -> 1.027;
+  // Berlin_0_256 0.997 -> 1.000, 1.105 -> 1.014). Training is unchanged.
+  o.learner.exploit_final_plan = true;
   return o;
 }
 

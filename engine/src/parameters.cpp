@@ -221,6 +221,10 @@ const std::vector<Entry>& entries() {
             "graph planning plans again after this many learning steps per node of its graph, if its map changed "
             "(0: every epoch)",
             "none", RBFNAV_FIELD(learner.replan_steps_per_node)),
+      entry("learner.exploit_final_plan",
+            "graph planning's plan after the last epoch values only paths through cells known free (no step onto "
+            "unknown cells), and the cells around them pessimistically",
+            "none", RBFNAV_FIELD(learner.exploit_final_plan)),
       entry("eval.starts", "seeded random starts of `rbfnav eval`", "", RBFNAV_FIELD(eval.starts)),
       entry("eval.budget_factor", "success needs path <= factor * shortest path + extra * R", "",
             RBFNAV_FIELD(eval.budget_factor)),

@@ -404,7 +404,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   // What each node offers on its own: the target in sight, or a step onto
   // the frontier (the unknown cell keeps its network value).
   for (std::size_t a = 0; a < n; ++a) {
-    if (!sees_target_[a] && frontier_[a] == 0) continue;
+    if (!sees_target_[a] && (exploit_ || frontier_[a] == 0)) continue;
     const std::uint32_t slot = node_slot_[a];
     // The target in sight offers the straight step to its disk, discounted
     // by its length as an edge is: V falls off from the target, so its
@@ -415,7 +415,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
       const double to_disk = std::max(0.0, distance(slot_centre(slot), target_) - target_radius_);
       best = std::pow(gamma_, to_disk / step_) * target_offer;
     }
-    for (std::uint32_t open_dirs = frontier_[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
+    for (std::uint32_t open_dirs = exploit_ ? 0u : frontier_[a]; open_dirs != 0; open_dirs &= open_dirs - 1) {
       const int k = std::countr_zero(open_dirs);
       const auto s = static_cast<std::uint32_t>(static_cast<std::int64_t>(slot) + slot_step_[k]);
       best = std::max(best, edge_factor_[k] * net.y(static_cast<std::size_t>(neuron_of(s))));
@@ -442,6 +442,64 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
     }
   }
   return write(net);
+}
+
+std::size_t SensedGraphPlanner::plan_to_exploit(PrbfNetwork& net) {
+  exploit_ = true;
+  const std::size_t valued = plan(net);
+  exploit_ = false;
+  write_pessimistic_fringe(net);
+  return valued;
+}
+
+void SensedGraphPlanner::write_pessimistic_fringe(PrbfNetwork& net) {
+  const Lattice& l = structure_->layout().lattice();
+  const std::size_t slots = state_.size();
+  constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  // Per slot: its value once set (the valued nodes and the walls first),
+  // and the layer that set it.
+  std::vector<double> v(slots, kUnset);
+  std::vector<std::int32_t> layer_of(slots, -1);
+  std::vector<std::uint32_t> layer;
+  for (std::size_t a = 0; a < value_.size(); ++a) {
+    if (value_[a] == kNoValue) continue;
+    v[node_slot_[a]] = value_[a];
+    layer_of[node_slot_[a]] = 0;
+    layer.push_back(node_slot_[a]);
+  }
+  for (const std::uint32_t w : walls_) {
+    v[w] = wall_value(w);
+    layer_of[w] = 0;
+    layer.push_back(w);
+  }
+  double* const y = net.ys_for_writing().data();
+  std::vector<std::uint32_t> next;
+  for (int k = 1; k <= shadow_layers_ && !layer.empty(); ++k) {
+    next.clear();
+    for (const std::uint32_t s : layer) {
+      const int i = static_cast<int>(s % l.nx), j = static_cast<int>(s / l.nx);
+      for (int d = 0; d < 8; ++d) {
+        const std::int64_t t = neighbour_of(i, j, d);
+        if (t < 0 || layer_of[static_cast<std::size_t>(t)] != -1) continue;
+        layer_of[static_cast<std::size_t>(t)] = k;
+        next.push_back(static_cast<std::uint32_t>(t));
+      }
+    }
+    // Each from the layers before it only: the result does not depend on
+    // the order the cells were found in.
+    for (const std::uint32_t t : next) {
+      const int i = static_cast<int>(t % l.nx), j = static_cast<int>(t / l.nx);
+      double low = std::numeric_limits<double>::infinity();
+      for (int d = 0; d < 8; ++d) {
+        const std::int64_t u = neighbour_of(i, j, d);
+        if (u >= 0 && layer_of[static_cast<std::size_t>(u)] >= 0 && layer_of[static_cast<std::size_t>(u)] < k)
+          low = std::min(low, v[static_cast<std::size_t>(u)]);
+      }
+      v[t] = low;
+      if (const std::int32_t p = neuron_of(t); p != kNone) y[p] = low;
+    }
+    layer.swap(next);
+  }
 }
 
 std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {

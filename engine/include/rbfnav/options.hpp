@@ -197,6 +197,11 @@ struct LearnerOptions {
   /// epochs since its last plan made this many learning steps per node of
   /// its graph (sensed_graph_planner.hpp); 0: after every epoch. >= 0.
   double replan_steps_per_node = 0.1;
+  /// Graph planning's last plan, after the last epoch, values only paths
+  /// through cells known free, and the cells around them pessimistically
+  /// (SensedGraphPlanner::plan_to_exploit): the trained V leads where the
+  /// robot knows a way, not to the unknown cells it would explore next.
+  bool exploit_final_plan = false;
 };
 
 struct EvalOptions {

@@ -105,6 +105,15 @@ class SensedGraphPlanner {
   /// Solves the graph and writes it into net (of the planner's structure);
   /// returns the nodes valued.
   std::size_t plan(PrbfNetwork& net);
+  /// The plan a trained robot follows (Learner::finish_training with
+  /// learner.exploit_final_plan): as plan(), but no step onto an unknown
+  /// cell is offered (the frontier's optimism is what sends a learning robot
+  /// to explore, and in a fixed V it holds the robot against a wall it never
+  /// sensed: 32room_000), so only paths through cells known free lead to the
+  /// target; then every cell within the network's cutoff of the valued ones
+  /// (unknown, behind walls, or free without a known path) takes, layer by
+  /// layer, the lowest value beside it. Returns the nodes valued.
+  std::size_t plan_to_exploit(PrbfNetwork& net);
   /// After an epoch of `learning_steps`: sense(positions), then the last
   /// plan's values are written again where the epoch's online updates moved
   /// them (moved: the neurons they moved (MovedNeurons), if known and each
@@ -188,6 +197,7 @@ class SensedGraphPlanner {
   void derive_graph();
   void derive_node(std::size_t a, std::int64_t target_slot);  // node a's entries, from the map
   std::size_t write(PrbfNetwork& net);  // every valued node and wall
+  void write_pessimistic_fringe(PrbfNetwork& net);  // plan_to_exploit's layers around the valued cells
   double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
   double target_value() const { return reward_target_ / (1.0 - gamma_); }  // V_T, the target neuron's
   double shadow_value(std::uint32_t slot) const;  // the lowest of the walls and earlier shadows beside it, else 0
@@ -208,6 +218,7 @@ class SensedGraphPlanner {
   double target_reach_;  // R + target radius
   double replan_steps_per_node_;
   bool full_writes_;  // learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
+  bool exploit_ = false;  // inside plan_to_exploit: no frontier offers
   Clock clock_;
   double edge_factor_[16];      // gamma^(length / R) per direction
   std::int64_t slot_step_[16];  // the slot across direction k: slot + slot_step_[k]
