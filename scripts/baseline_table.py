@@ -64,15 +64,22 @@ What the learned policy cannot do that D* Lite mapped does: keep sensing.
 The evaluation is greedy on the frozen V, with the reflex only. Where a
 start lies in space training never sensed ("failures unsensed"), V there is
 still the optimistic free-space value and the robot meets walls it never
-mapped. Where it lies in sensed space, V can still hold a local maximum the
-robot cannot leave: lak303d seed 1, target (72.5, 151.5), a start in a
-dead-end pocket 3 cells wide, where V peaks at 77.6 inside it, above the
-76.6 at its mouth. The pocket was mapped after the last plan (a plan is due
-only after 0.1 learning steps per node since the one before), so its cells
-hold the online values, not planned ones; one more plan after the last
-epoch (measured with a driver, not yet in the learner) gives 1.00 on that
-target instead of 0.95, and lak303d seeds 1-3 0.967, 0.967, 0.983 against
-0.950, 0.967, 0.983. D* Lite resolves both by sensing at run time.
+mapped. In sensed space two defects held trained robots at local maxima of
+V, both mended in the last plan after the last epoch
+(`Learner::finish_training`): cells mapped after the learning's last plan
+held online values (lak303d seed 1, a dead-end pocket whose V peaked above
+its mouth's; fixed by that one more plan); and the learning plan's frontier
+optimism, which sends a learning robot to explore, drew the trained one to
+unknown cells inside walls whose face rays had crossed but not ended on, and
+held it there (found on 32room_000, an untuned map: 51 of its 72 failures
+started in sensed space). The mapping preset's last plan therefore exploits
+(`learner.exploit_final_plan`): no step onto unknown cells, and the cells
+around the known ways at the lowest value beside them. It was chosen on
+lak303d and Berlin_0_256 (success 0.980 -> 0.998, 0.997 -> 1.000; path
+ratio 1.100 -> 1.027, 1.105 -> 1.014) before the untuned maps were run
+again with it; like den312d's defect above, it was found on an untuned map,
+so those figures are not from maps never looked at. D* Lite resolves both
+by sensing at run time.
 """
 
 
