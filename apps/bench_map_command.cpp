@@ -19,14 +19,14 @@
 #include "commands.hpp"
 #include "eval_summary_json.hpp"
 #include "experiment_flags.hpp"
-#include "rbfnav/atomic_file.hpp"
-#include "rbfnav/dstar_lite_robot.hpp"
-#include "rbfnav/error.hpp"
-#include "rbfnav/evaluation.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/movingai_map.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/sensed_graph_planner.hpp"
+#include "rbfnav/base/atomic_file.hpp"
+#include "rbfnav/scoring/dstar_lite_robot.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/world/movingai_map.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/learning/sensed_graph_planner.hpp"
 
 namespace rbfnav::app {
 

@@ -8,12 +8,12 @@
 
 #include "commands.hpp"
 #include "eval_summary_json.hpp"
-#include "rbfnav/atomic_file.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/error.hpp"
-#include "rbfnav/evaluation.hpp"
-#include "rbfnav/model_io.hpp"
-#include "rbfnav/parameters.hpp"
+#include "rbfnav/base/atomic_file.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
+#include "rbfnav/experiment/model_io.hpp"
+#include "rbfnav/experiment/parameters.hpp"
 
 namespace rbfnav::app {
 

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rbfnav/evaluation.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
 
 namespace rbfnav::app {
 

@@ -1,6 +1,6 @@
 #include "experiment_flags.hpp"
 
-#include "rbfnav/parameters.hpp"
+#include "rbfnav/experiment/parameters.hpp"
 
 namespace rbfnav::app {
 

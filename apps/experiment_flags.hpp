@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rbfnav/options.hpp"
+#include "rbfnav/learning/options.hpp"
 
 namespace rbfnav::app {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "rbfnav/sweep.hpp"
+#include "rbfnav/experiment/sweep.hpp"
 
 namespace rbfnav::app {
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "rbfnav/error.hpp"
-#include "rbfnav/learning_curves_figure.hpp"
-#include "rbfnav/run_figures.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/figures/learning_curves_figure.hpp"
+#include "rbfnav/figures/run_figures.hpp"
 
 namespace rbfnav::app {
 

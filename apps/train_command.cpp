@@ -10,12 +10,12 @@
 #include "experiment_flags.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
-#include "rbfnav/atomic_file.hpp"
-#include "rbfnav/error.hpp"
-#include "rbfnav/experiment.hpp"
-#include "rbfnav/experiment_config.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/run_figures.hpp"
+#include "rbfnav/base/atomic_file.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/experiment/experiment.hpp"
+#include "rbfnav/experiment/experiment_config.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/figures/run_figures.hpp"
 
 namespace rbfnav::app {
 

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav::bench {
 

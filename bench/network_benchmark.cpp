@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "bench_maps.hpp"
-#include "rbfnav/candidate_search.hpp"
+#include "rbfnav/learning/candidate_search.hpp"
 #include "rbfnav/kernels/gaussian_sums.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/rng.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/base/rng.hpp"
 
 namespace {
 

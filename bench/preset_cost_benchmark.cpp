@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "rbfnav/grid_world.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/movingai_map.hpp"
+#include "rbfnav/world/grid_world.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/world/movingai_map.hpp"
 
 using namespace rbfnav;
 

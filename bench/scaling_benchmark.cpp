@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "bench_maps.hpp"
-#include "rbfnav/candidate_search.hpp"
+#include "rbfnav/learning/candidate_search.hpp"
 #include "rbfnav/kernels/gaussian_sums.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/parameters.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/sensed_graph_planner.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/learning/sensed_graph_planner.hpp"
 
 using namespace rbfnav;
 using Clock = std::chrono::steady_clock;

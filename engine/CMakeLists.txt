@@ -1,48 +1,50 @@
 add_library(rbfnav_engine STATIC
-  src/atomic_file.cpp
-  src/candidate_search.cpp
-  src/dyna_planner.cpp
-  src/sensed_graph_planner.cpp
-  src/scan_schedule.cpp
-  src/evaluation.cpp
-  src/experiment.cpp
-  src/experiment_config.cpp
-  src/geometry.cpp
-  src/grid_world.cpp
-  src/kdtree_index.cpp
-  src/lattice_index.cpp
-  src/learner.cpp
-  src/map_loader.cpp
-  src/model_io.cpp
-  src/movingai_map.cpp
-  src/occupancy_image.cpp
-  src/neuron_layout.cpp
-  src/options.cpp
-  src/parameters.cpp
-  src/potential_field.cpp
-  src/dstar_lite.cpp
-  src/dstar_lite_robot.cpp
-  src/prbf_network.cpp
-  src/range_sensor.cpp
-  src/rng.cpp
-  src/run_outputs.cpp
-  src/ros_map.cpp
-  src/shortest_path.cpp
-  src/start_curriculum.cpp
-  src/summary_statistics.cpp
-  src/sweep.cpp
-  src/sweep_config.cpp
-  src/td_update.cpp
-  src/text_format.cpp
-  src/text_map.cpp
-  src/truncation.cpp
-  src/vector_world.cpp
-  src/world.cpp
-  src/json_input.cpp
-  src/yaml_input.cpp)
+  src/base/atomic_file.cpp
+  src/base/csv_format.cpp
+  src/base/geometry.cpp
+  src/base/rng.cpp
+  src/base/summary_statistics.cpp
+  src/base/yaml_input.cpp
+  src/experiment/experiment.cpp
+  src/experiment/experiment_config.cpp
+  src/experiment/json_input.cpp
+  src/experiment/model_io.cpp
+  src/experiment/parameters.cpp
+  src/experiment/run_outputs.cpp
+  src/experiment/sweep.cpp
+  src/experiment/sweep_config.cpp
+  src/experiment/yaml_parameters.cpp
+  src/learning/candidate_search.cpp
+  src/learning/dyna_planner.cpp
+  src/learning/learner.cpp
+  src/learning/options.cpp
+  src/learning/scan_schedule.cpp
+  src/learning/sensed_graph_planner.cpp
+  src/learning/start_curriculum.cpp
+  src/learning/td_update.cpp
+  src/network/kdtree_index.cpp
+  src/network/lattice_index.cpp
+  src/network/neuron_layout.cpp
+  src/network/prbf_network.cpp
+  src/network/truncation.cpp
+  src/scoring/dstar_lite.cpp
+  src/scoring/dstar_lite_robot.cpp
+  src/scoring/evaluation.cpp
+  src/scoring/potential_field.cpp
+  src/world/grid_world.cpp
+  src/world/map_loader.cpp
+  src/world/movingai_map.cpp
+  src/world/occupancy_image.cpp
+  src/world/range_sensor.cpp
+  src/world/ros_map.cpp
+  src/world/shortest_path.cpp
+  src/world/text_map.cpp
+  src/world/vector_world.cpp
+  src/world/world.cpp)
 add_library(rbfnav::engine ALIAS rbfnav_engine)
-target_include_directories(rbfnav_engine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(rbfnav_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # the private headers: "base/checksum.hpp", ...
 target_link_libraries(rbfnav_engine
   PUBLIC rbfnav::kernels
   PRIVATE rbfnav_warnings nanoflann::nanoflann nlohmann_json::nlohmann_json TBB::tbb yaml-cpp PNG::PNG)
@@ -54,10 +56,11 @@ set_target_properties(rbfnav_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Figures (PNG and SVG through cairo): a library of its own, so that linking
 # the engine does not pull in cairo.
 add_library(rbfnav_figures STATIC
-  src/learning_curves_figure.cpp
-  src/plot_canvas.cpp
-  src/run_figures.cpp)
+  src/figures/learning_curves_figure.cpp
+  src/figures/plot_canvas.cpp
+  src/figures/run_figures.cpp)
 add_library(rbfnav::figures ALIAS rbfnav_figures)
+target_include_directories(rbfnav_figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rbfnav_figures
   PUBLIC rbfnav::engine
   PRIVATE rbfnav_warnings PkgConfig::CAIRO)

@@ -4,7 +4,7 @@
 # and the sweep's (which run `rbfnav sweep` with several threads, the
 # program itself built with TSan). Any report fails (TSan exits 66). TBB's
 # hand-offs are stated to TSan where rbfnav calls parallel_for
-# (engine/src/tsan_handoff.hpp); scripts/tsan.supp suppresses only reports
+# (engine/src/base/tsan_handoff.hpp); scripts/tsan.supp suppresses only reports
 # inside TBB's own headers, each entry justified there.
 #   usage: scripts/tsan.sh [BUILD_DIR=build-tsan]
 set -euo pipefail

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <tbb/global_control.h>
 
-#include "rbfnav/candidate_search.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
-#include "rbfnav/vector_world.hpp"
+#include "rbfnav/learning/candidate_search.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
+#include "rbfnav/world/vector_world.hpp"
 
 namespace rbfnav {
 namespace {

@@ -13,13 +13,13 @@
 #include <utility>
 #include <vector>
 
-#include "rbfnav/dstar_lite.hpp"
-#include "rbfnav/dstar_lite_robot.hpp"
-#include "rbfnav/evaluation.hpp"
-#include "rbfnav/options.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/shortest_path.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/scoring/dstar_lite.hpp"
+#include "rbfnav/scoring/dstar_lite_robot.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
+#include "rbfnav/learning/options.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/shortest_path.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
 namespace {

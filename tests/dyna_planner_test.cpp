@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "rbfnav/dyna_planner.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/learning/dyna_planner.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/world/text_map.hpp"
 #include "planning_helpers.hpp"
 
 namespace rbfnav {

@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
-#include "rbfnav/error.hpp"
-#include "rbfnav/experiment.hpp"
-#include "rbfnav/learning_curves_figure.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/options.hpp"
-#include "rbfnav/run_figures.hpp"
-#include "rbfnav/sweep.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/experiment/experiment.hpp"
+#include "rbfnav/figures/learning_curves_figure.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/learning/options.hpp"
+#include "rbfnav/figures/run_figures.hpp"
+#include "rbfnav/experiment/sweep.hpp"
 
 namespace {
 

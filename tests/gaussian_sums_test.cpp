@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rbfnav/kernels/gaussian_sums.hpp"
-#include "rbfnav/rng.hpp"
+#include "rbfnav/base/rng.hpp"
 
 namespace rbfnav::kernels {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "rbfnav/rng.hpp"
-#include "rbfnav/vector_world.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/vector_world.hpp"
 
 namespace rbfnav {
 namespace {

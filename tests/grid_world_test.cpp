@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "rbfnav/grid_world.hpp"
-#include "rbfnav/rng.hpp"
+#include "rbfnav/world/grid_world.hpp"
+#include "rbfnav/base/rng.hpp"
 
 namespace rbfnav {
 namespace {

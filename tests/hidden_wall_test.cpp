@@ -13,12 +13,12 @@
 
 #include <limits>
 
-#include "rbfnav/dstar_lite_robot.hpp"
-#include "rbfnav/evaluation.hpp"
-#include "rbfnav/experiment.hpp"
-#include "rbfnav/options.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/scoring/dstar_lite_robot.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
+#include "rbfnav/experiment/experiment.hpp"
+#include "rbfnav/learning/options.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
 #include "file_helpers.hpp"
 
 namespace rbfnav {

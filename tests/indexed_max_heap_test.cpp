@@ -1,4 +1,4 @@
-// The graph planner's indexed heap (engine/src/indexed_max_heap.hpp): the
+// The graph planner's indexed heap (engine/src/learning/indexed_max_heap.hpp): the
 // sequence of pops is the one a std::priority_queue of (value, id) with
 // lazily skipped stale entries gives, under the planner's pattern of use:
 // unordered adds (some values changed after their add), heapify, pops, and
@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "indexed_max_heap.hpp"
-#include "rbfnav/rng.hpp"
+#include "learning/indexed_max_heap.hpp"
+#include "rbfnav/base/rng.hpp"
 
 namespace rbfnav {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "rbfnav/kernels/gaussian_sums.hpp"
 #include "rbfnav/kernels/lattice_gaussian_sums.hpp"
-#include "rbfnav/rng.hpp"
+#include "rbfnav/base/rng.hpp"
 
 namespace rbfnav::kernels {
 namespace {

@@ -8,11 +8,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "rbfnav/evaluation.hpp"
-#include "rbfnav/experiment.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/sensed_graph_planner.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
+#include "rbfnav/experiment/experiment.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/learning/sensed_graph_planner.hpp"
+#include "rbfnav/world/text_map.hpp"
 #include "file_helpers.hpp"
 
 namespace rbfnav {

@@ -12,10 +12,10 @@
 #include <fstream>
 #include <string>
 
-#include "rbfnav/error.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/movingai_map.hpp"
-#include "rbfnav/ros_map.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/world/movingai_map.hpp"
+#include "rbfnav/world/ros_map.hpp"
 
 namespace rbfnav {
 namespace {

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "rbfnav/error.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/parameters.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
 namespace {

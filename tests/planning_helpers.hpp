@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "rbfnav/learner.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav::testing {
 

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "rbfnav/options.hpp"
-#include "rbfnav/potential_field.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/learning/options.hpp"
+#include "rbfnav/scoring/potential_field.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
 namespace {

@@ -7,12 +7,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "rbfnav/error.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/prbf_network.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
-#include "rbfnav/truncation.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/network/prbf_network.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
+#include "rbfnav/network/truncation.hpp"
 
 namespace rbfnav {
 namespace {

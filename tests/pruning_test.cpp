@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <set>
 
-#include "rbfnav/grid_world.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/options.hpp"
-#include "rbfnav/rng.hpp"
+#include "rbfnav/world/grid_world.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/learning/options.hpp"
+#include "rbfnav/base/rng.hpp"
 
 namespace rbfnav {
 namespace {

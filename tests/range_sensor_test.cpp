@@ -11,13 +11,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "rbfnav/grid_world.hpp"
-#include "rbfnav/error.hpp"
-#include "rbfnav/range_sensor.hpp"
-#include "rbfnav/scan_schedule.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/text_map.hpp"
-#include "rbfnav/vector_world.hpp"
+#include "rbfnav/world/grid_world.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/world/range_sensor.hpp"
+#include "rbfnav/learning/scan_schedule.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/text_map.hpp"
+#include "rbfnav/world/vector_world.hpp"
 
 namespace rbfnav {
 namespace {

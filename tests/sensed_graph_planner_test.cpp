@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "rbfnav/learner.hpp"
-#include "rbfnav/range_sensor.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/sensed_graph_planner.hpp"
-#include "rbfnav/shortest_path.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/world/range_sensor.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/learning/sensed_graph_planner.hpp"
+#include "rbfnav/world/shortest_path.hpp"
+#include "rbfnav/world/text_map.hpp"
 #include "planning_helpers.hpp"
 
 namespace rbfnav {

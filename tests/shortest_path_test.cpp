@@ -11,11 +11,11 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/movingai_map.hpp"
-#include "rbfnav/shortest_path.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/vector_world.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/world/movingai_map.hpp"
+#include "rbfnav/world/shortest_path.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/vector_world.hpp"
 
 namespace rbfnav {
 namespace {

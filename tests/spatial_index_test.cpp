@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
-#include "rbfnav/neuron_layout.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/spatial_index.hpp"
+#include "rbfnav/network/neuron_layout.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/network/spatial_index.hpp"
 
 namespace rbfnav {
 namespace {

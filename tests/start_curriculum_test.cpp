@@ -4,11 +4,11 @@
 
 #include <string>
 
-#include "rbfnav/learner.hpp"
-#include "rbfnav/rng.hpp"
-#include "rbfnav/shortest_path.hpp"
-#include "rbfnav/start_curriculum.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/base/rng.hpp"
+#include "rbfnav/world/shortest_path.hpp"
+#include "rbfnav/learning/start_curriculum.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
 namespace {

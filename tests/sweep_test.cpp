@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "process_helpers.hpp"
-#include "rbfnav/summary_statistics.hpp"
-#include "rbfnav/sweep.hpp"
+#include "rbfnav/base/summary_statistics.hpp"
+#include "rbfnav/experiment/sweep.hpp"
 
 namespace {
 

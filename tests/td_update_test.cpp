@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "rbfnav/td_update.hpp"
+#include "rbfnav/learning/td_update.hpp"
 
 namespace rbfnav {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "rbfnav/error.hpp"
-#include "rbfnav/text_map.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
 namespace {

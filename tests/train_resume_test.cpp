@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "process_helpers.hpp"
-#include "rbfnav/experiment.hpp"
-#include "rbfnav/run_figures.hpp"
+#include "rbfnav/experiment/experiment.hpp"
+#include "rbfnav/figures/run_figures.hpp"
 
 namespace {
 

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <vector>
 
-#include "rbfnav/evaluation.hpp"
-#include "rbfnav/experiment.hpp"
-#include "rbfnav/learner.hpp"
-#include "rbfnav/map_loader.hpp"
-#include "rbfnav/run_figures.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
+#include "rbfnav/experiment/experiment.hpp"
+#include "rbfnav/learning/learner.hpp"
+#include "rbfnav/world/map_loader.hpp"
+#include "rbfnav/figures/run_figures.hpp"
 
 int main(int argc, char** argv) {
   using namespace rbfnav;

@@ -1,0 +1,314 @@
+#include "rbfnav/experiment/parameters.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/base/csv_format.hpp"
+
+namespace rbfnav {
+
+namespace {
+
+template <class E>
+struct EnumNames;
+template <>
+struct EnumNames<IndexKind> {
+  static constexpr std::pair<IndexKind, const char*> v[] = {{IndexKind::Lattice, "lattice"},
+                                                            {IndexKind::KdTree, "kdtree"}};
+};
+template <>
+struct EnumNames<InitRule> {
+  static constexpr std::pair<InitRule, const char*> v[] = {{InitRule::Bump, "bump"},
+                                                           {InitRule::Optimistic, "optimistic"}};
+};
+template <>
+struct EnumNames<UpdateRule> {
+  static constexpr std::pair<UpdateRule, const char*> v[] = {{UpdateRule::Nearest, "nearest"},
+                                                             {UpdateRule::Gradient, "gradient"}};
+};
+template <>
+struct EnumNames<TraceRule> {
+  static constexpr std::pair<TraceRule, const char*> v[] = {
+      {TraceRule::Accumulating, "accumulating"}, {TraceRule::Replacing, "replacing"}};
+};
+template <>
+struct EnumNames<BootstrapRule> {
+  static constexpr std::pair<BootstrapRule, const char*> v[] = {
+      {BootstrapRule::Position, "position"}, {BootstrapRule::Chosen, "chosen"}};
+};
+
+template <class T>
+std::string to_text(const T& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return v ? "true" : "false";
+  } else if constexpr (std::is_same_v<T, double>) {
+    return format_double(v);
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return v;
+  } else if constexpr (std::is_enum_v<T>) {
+    for (const auto& [e, name] : EnumNames<T>::v)
+      if (e == v) return name;
+    return "?";
+  } else {
+    return std::to_string(v);
+  }
+}
+
+template <class T>
+T from_text(const std::string& key, const std::string& s) {
+  auto bad = [&](const std::string& expected) -> OptionError {
+    return OptionError(key, "expected " + expected + ", got '" + s + "'");
+  };
+  if constexpr (std::is_same_v<T, bool>) {
+    if (s == "true" || s == "1" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "0" || s == "no" || s == "off") return false;
+    throw bad("true or false");
+  } else if constexpr (std::is_same_v<T, double>) {
+    double v = 0.0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v))
+      throw bad("a number");
+    return v;
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return s;
+  } else if constexpr (std::is_enum_v<T>) {
+    std::string names;
+    for (const auto& [e, name] : EnumNames<T>::v) {
+      if (s == name) return e;
+      names += names.empty() ? std::string(name) : std::string(" or ") + name;
+    }
+    throw bad(names);
+  } else {
+    T v{};
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) throw bad("an integer");
+    return v;
+  }
+}
+
+struct Entry {
+  ParameterInfo info;
+  std::function<std::string(const ExperimentOptions&)> get;
+  std::function<void(ExperimentOptions&, const std::string&)> set;
+};
+
+// `access` is a generic lambda returning a reference to the field, used both
+// on const and on mutable options.
+template <class Access>
+Entry entry(std::string key, std::string meaning, std::string paper, Access access) {
+  Entry e;
+  e.info = {key, std::move(meaning), std::move(paper)};
+  e.get = [access](const ExperimentOptions& o) { return to_text(access(o)); };
+  e.set = [access, key](ExperimentOptions& o, const std::string& s) {
+    using T = std::remove_cvref_t<decltype(access(o))>;
+    access(o) = from_text<T>(key, s);
+  };
+  return e;
+}
+
+#define RBFNAV_FIELD(path) [](auto& o) -> auto& { return o.path; }
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = {
+      entry("epochs", "learning epochs (random start to target or cap)", "50 / 100 / 500 (env 1 / 2 / 3)",
+            RBFNAV_FIELD(epochs)),
+      entry("seed", "seed of the run's random generator", "", RBFNAV_FIELD(seed)),
+      entry("map.target", "the fixed target: auto (the map's own) or X,Y (map units)", "",
+            RBFNAV_FIELD(map.target)),
+      entry("map.movingai_cell_size", "side of one MovingAI grid cell (map units)", "",
+            RBFNAV_FIELD(map.movingai_cell_size)),
+      entry("network.lattice_spacing", "h: spacing of the lattice of centres (map units)", "",
+            RBFNAV_FIELD(network.lattice_spacing)),
+      entry("network.sigma_negative", "sigma of neurons with y <= 0 (map units)", "",
+            RBFNAV_FIELD(network.sigma_negative)),
+      entry("network.positive_width_ratio", "sigma of neurons with y > 0 over sigma_negative", "2",
+            RBFNAV_FIELD(network.positive_width_ratio)),
+      entry("network.truncation_tolerance",
+            "eps: truncated V errs by at most eps * max abs(y); sets the cutoff radius", "",
+            RBFNAV_FIELD(network.truncation_tolerance)),
+      entry("network.prune_deep_obstacles",
+            "leave out neurons deeper in obstacles than R + cutoff (grid maps; same results, less memory)", "",
+            RBFNAV_FIELD(network.prune_deep_obstacles)),
+      entry("network.init", "initial V: bump (eq. 6) or optimistic (V_T gamma^(d/R))", "bump",
+            RBFNAV_FIELD(network.init)),
+      entry("network.init_peak", "B of eq. 6", "10", RBFNAV_FIELD(network.init_peak)),
+      entry("network.init_sigma_scale", "sigma_T of eq. 6 over the map's larger side", "",
+            RBFNAV_FIELD(network.init_sigma_scale)),
+      entry("network.index", "spatial index: lattice (index arithmetic) or kdtree (nanoflann)", "",
+            RBFNAV_FIELD(network.index)),
+      entry("sensor.range", "how far a ray of the robot's range sensor reaches (map units): every sense reads it", "",
+            RBFNAV_FIELD(sensor.range)),
+      entry("sensor.beams", "rays of one scan of the range sensor, evenly over the circle (graph planning maps from them)",
+            "", RBFNAV_FIELD(sensor.beams)),
+      entry("sensor.scan_spacing",
+            "scans are taken from the first position in each square of this side (map units; graph planning and D* Lite)",
+            "", RBFNAV_FIELD(sensor.scan_spacing)),
+      entry("sensor.line_of_sight",
+            "true: rays stop at the first obstacle; false, a control only: scans see through obstacles (not a learning "
+            "result)",
+            "", RBFNAV_FIELD(sensor.line_of_sight)),
+      entry("robot.speed", "distance per simulation step (map units)", "",
+            RBFNAV_FIELD(robot.speed)),
+      entry("robot.steps_per_learning_step", "simulation steps per learning step", "10",
+            RBFNAV_FIELD(robot.steps_per_learning_step)),
+      entry("robot.sensor_range", "reflex: length of the range sensor's ray ahead (map units, >= speed)", "",
+            RBFNAV_FIELD(robot.sensor_range)),
+      entry("robot.reflex_turn_degrees", "reflex turn, left or right at random", "135",
+            RBFNAV_FIELD(robot.reflex_turn_degrees)),
+      entry("robot.reflex_straight_steps", "straight simulation steps after a reflex turn", "",
+            RBFNAV_FIELD(robot.reflex_straight_steps)),
+      entry("robot.reward_radius", "the range sensor's nearest obstacle closer than this gives r_n (map units)", "",
+            RBFNAV_FIELD(robot.reward_radius)),
+      entry("robot.target_radius", "target reached within this distance (map units)", "",
+            RBFNAV_FIELD(robot.target_radius)),
+      entry("learner.candidates", "K: candidate points on the search circle", "",
+            RBFNAV_FIELD(learner.candidates)),
+      entry("learner.reachable_candidates", "skip candidates not reachable in a straight line",
+            "ambiguous (\"possible robot positions\")",
+            RBFNAV_FIELD(learner.reachable_candidates)),
+      entry("learner.reflex_free_candidates",
+            "with reachable candidates: the way to a candidate must also keep the sensor clear (no reflex on it)", "",
+            RBFNAV_FIELD(learner.reflex_free_candidates)),
+      entry("learner.target_candidate",
+            "where the target is within R + robot.target_radius and the sensor's ray reaches it, the robot steps into it, not onto the circle",
+            "none (candidates on the circle only)", RBFNAV_FIELD(learner.target_candidate)),
+      entry("learner.reward_obstacle", "r_n: reward near an obstacle", "-0.1",
+            RBFNAV_FIELD(learner.reward_obstacle)),
+      entry("learner.reward_target", "r_p: reward on reaching the target", "2.5",
+            RBFNAV_FIELD(learner.reward_target)),
+      entry("learner.eta", "eta: TD step size, (0, 1]", "0.1", RBFNAV_FIELD(learner.eta)),
+      entry("learner.gamma", "gamma: discount per learning step, [0, 1)", "0.9",
+            RBFNAV_FIELD(learner.gamma)),
+      entry("learner.update", "nearest (eq. 7': one neuron) or gradient (its whole support)",
+            "nearest", RBFNAV_FIELD(learner.update)),
+      entry("learner.bootstrap", "V(x_t) at the robot's position or of the chosen candidate",
+            "ambiguous (\"taken earlier in a greedy way\")",
+            RBFNAV_FIELD(learner.bootstrap)),
+      entry("learner.lambda", "TD(lambda) trace decay, [0, 1]; 0: no traces", "0 (none)",
+            RBFNAV_FIELD(learner.lambda)),
+      entry("learner.traces", "accumulating or replacing traces", "",
+            RBFNAV_FIELD(learner.traces)),
+      entry("learner.trace_threshold", "traces below this are dropped", "",
+            RBFNAV_FIELD(learner.trace_threshold)),
+      entry("learner.stuck_check_interval", "learning steps between stuck checks", "500",
+            RBFNAV_FIELD(learner.stuck_check_interval)),
+      entry("learner.stuck_threshold", "stuck if moved less than this since the last check", "",
+            RBFNAV_FIELD(learner.stuck_threshold)),
+      entry("learner.escape_steps", "simulation steps in a random direction once stuck", "",
+            RBFNAV_FIELD(learner.escape_steps)),
+      entry("learner.max_epoch_length", "an epoch fails after a path this many map diagonals long", "none",
+            RBFNAV_FIELD(learner.max_epoch_length)),
+      entry("learner.start_clearance", "minimum clearance of a random start (map units)", "",
+            RBFNAV_FIELD(learner.start_clearance)),
+      entry("learner.start_min_distance", "minimum start-to-target distance (map units)", "",
+            RBFNAV_FIELD(learner.start_min_distance)),
+      entry("learner.planning_sweeps", "Dyna-style value-iteration sweeps over the visited positions after each epoch",
+            "none", RBFNAV_FIELD(learner.planning_sweeps)),
+      entry("learner.planning_step", "share of the difference to its backup by which a planning backup moves V(x)", "",
+            RBFNAV_FIELD(learner.planning_step)),
+      entry("learner.horizon", "if > 0, gamma = 1 - R / (horizon * the map's diagonal), set per map (0: learner.gamma)",
+            "none", RBFNAV_FIELD(learner.horizon)),
+      entry("learner.graph_planning",
+            "after each epoch, set the values from the Bellman equation on the occupancy map the range sensor built",
+            "none", RBFNAV_FIELD(learner.graph_planning)),
+      entry("learner.replan_steps_per_node",
+            "graph planning plans again after this many learning steps per node of its graph, if its map changed "
+            "(0: every epoch)",
+            "none", RBFNAV_FIELD(learner.replan_steps_per_node)),
+      entry("learner.exploit_final_plan",
+            "graph planning's plan after the last epoch values only paths through cells known free (no step onto "
+            "unknown cells), and the cells around them pessimistically",
+            "none", RBFNAV_FIELD(learner.exploit_final_plan)),
+      entry("eval.starts", "seeded random starts of `rbfnav eval`", "", RBFNAV_FIELD(eval.starts)),
+      entry("eval.budget_factor", "success needs path <= factor * shortest path + extra * R", "",
+            RBFNAV_FIELD(eval.budget_factor)),
+      entry("eval.budget_extra_steps", "the extra of the budget, in learning steps R", "",
+            RBFNAV_FIELD(eval.budget_extra_steps)),
+      entry("search.shared_gather", "one spatial query for all candidates (speed only)", "",
+            RBFNAV_FIELD(search.shared_gather)),
+      entry("search.cache_margin", "reuse the gathered neurons within this distance (map units; 0: never)", "",
+            RBFNAV_FIELD(search.cache_margin)),
+      entry("search.parallel_threshold", "candidates x neighbours from which TBB evaluates candidates in parallel (0: never)", "",
+            RBFNAV_FIELD(search.parallel_threshold)),
+      entry("potential.attractive_gain", "potential field baseline: k_a, pull toward the target", "",
+            RBFNAV_FIELD(potential.attractive_gain)),
+      entry("potential.repulsive_gain", "potential field baseline: k_r, push from obstacles (map units^2)", "",
+            RBFNAV_FIELD(potential.repulsive_gain)),
+      entry("potential.influence_distance", "potential field baseline: d0, range of the push (map units)", "",
+            RBFNAV_FIELD(potential.influence_distance)),
+      entry("curriculum.enabled",
+            "reverse curriculum (GROUND TRUTH: starts placed and epochs judged by the map's shortest paths): epochs "
+            "start near the target first, farther out as they succeed",
+            "none", RBFNAV_FIELD(curriculum.enabled)),
+      entry("curriculum.initial_radius", "the curriculum's first start radius (map units of shortest path)", "",
+            RBFNAV_FIELD(curriculum.initial_radius)),
+      entry("curriculum.growth", "the radius's factor at each step out", "", RBFNAV_FIELD(curriculum.growth)),
+      entry("curriculum.window", "epochs at one radius before judging its success rate", "",
+            RBFNAV_FIELD(curriculum.window)),
+      entry("curriculum.success_rate", "share of a window's epochs reaching the target within the eval budget to step out",
+            "", RBFNAV_FIELD(curriculum.success_rate)),
+      entry("output.value_grid_points", "points of value_*.csv along the larger map side", "",
+            RBFNAV_FIELD(output.value_grid_points)),
+  };
+  return table;
+}
+
+#undef RBFNAV_FIELD
+
+const Entry& find_entry(const std::string& key) {
+  for (const Entry& e : entries())
+    if (e.info.key == key) return e;
+  throw OptionError(key, "unknown parameter (`rbfnav params` lists them)");
+}
+
+}  // namespace
+
+const std::vector<ParameterInfo>& parameter_table() {
+  static const std::vector<ParameterInfo> infos = [] {
+    std::vector<ParameterInfo> v;
+    for (const Entry& e : entries()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+void set_parameter(ExperimentOptions& options, const std::string& key, const std::string& value) {
+  find_entry(key).set(options, value);
+}
+
+void set_parameter_assignment(ExperimentOptions& options, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw OptionError(assignment, "--set needs KEY=VALUE");
+  set_parameter(options, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+std::string get_parameter(const ExperimentOptions& options, const std::string& key) {
+  return find_entry(key).get(options);
+}
+
+std::map<std::string, std::string> parameter_values(const ExperimentOptions& options) {
+  std::map<std::string, std::string> m;
+  for (const Entry& e : entries()) m[e.info.key] = e.get(options);
+  return m;
+}
+
+std::string parameter_table_markdown() {
+  const ExperimentOptions paper = preset_options("paper");
+  const ExperimentOptions model_free = preset_options("model-free");
+  const ExperimentOptions mapping = preset_options("mapping");
+  std::ostringstream out;
+  out << "| key | meaning | `paper` | `model-free` | `mapping` | paper's value |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (const Entry& e : entries())
+    out << "| `" << e.info.key << "` | " << e.info.meaning << " | " << e.get(paper) << " | " << e.get(model_free)
+        << " | " << e.get(mapping) << " | " << (e.info.paper.empty() ? "not given" : e.info.paper) << " |\n";
+  return out.str();
+}
+
+}  // namespace rbfnav

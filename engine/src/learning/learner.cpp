@@ -1,0 +1,397 @@
+#include "rbfnav/learning/learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include "rbfnav/learning/dyna_planner.hpp"
+#include "rbfnav/base/error.hpp"
+#include "rbfnav/learning/sensed_graph_planner.hpp"
+#include "rbfnav/world/shortest_path.hpp"
+#include "rbfnav/learning/start_curriculum.hpp"
+#include "rbfnav/learning/td_update.hpp"
+#include "rbfnav/base/csv_format.hpp"
+
+namespace rbfnav {
+
+std::shared_ptr<const NetworkStructure> make_network_structure(const MapSpec& map,
+                                                               const ExperimentOptions& options) {
+  const NetworkOptions& n = options.network;
+  const double neurons = NeuronLayout::lattice_size_for(map.world->bounds(), n.lattice_spacing);
+  if (neurons >= NeuronLayout::kMaxLatticeSize)
+    throw OptionError("network.lattice_spacing",
+                      format_double(n.lattice_spacing) + " gives " + format_double(neurons) + " neurons on " +
+                          map.name + ", more than the 4e9 a network can index");
+  std::function<bool(Vec2)> keep;
+  try {
+    if (n.prune_deep_obstacles) {
+      // Every query point is within R of free space: a neuron deeper than R +
+      // cutoff is outside every truncated sum (and every shared gather).
+      const double depth = options.search_radius() + options.search.cache_margin +
+                           NetworkStructure::cutoff_for(n.truncation_tolerance, n.lattice_spacing, n.sigma_negative,
+                                                        n.sigma_negative * n.positive_width_ratio);
+      const World* world = map.world.get();
+      keep = [world, depth](Vec2 c) { return world->obstacle_depth_lower_bound(c) <= depth; };
+    }
+    return std::make_shared<const NetworkStructure>(
+        NeuronLayout::lattice_with_target(map.world->bounds(), n.lattice_spacing, map.target, keep),
+        n.sigma_negative, n.sigma_negative * n.positive_width_ratio, n.truncation_tolerance, n.index);
+  } catch (const std::domain_error& e) {  // no cutoff meets the tolerance (truncation.hpp)
+    throw OptionError("network.sigma_negative",
+                      format_double(n.sigma_negative) + " (positive widths x" + format_double(n.positive_width_ratio) +
+                          ") with network.lattice_spacing " + format_double(n.lattice_spacing) +
+                          " and network.truncation_tolerance " + format_double(n.truncation_tolerance) + ": " +
+                          e.what());
+  }
+}
+
+ExperimentOptions options_for_map(ExperimentOptions options, const MapSpec& map) {
+  LearnerOptions& l = options.learner;
+  if (l.horizon > 0) {
+    const Box b = map.world->bounds();
+    const double gamma = 1.0 - options.search_radius() / (l.horizon * std::hypot(b.width(), b.height()));
+    if (!(gamma >= 0.0))
+      throw OptionError("learner.horizon", "gives gamma " + format_double(gamma) + " < 0 on map '" + map.name +
+                                               "' (its diagonal is shorter than R / horizon)");
+    l.gamma = gamma;
+  }
+  return options;
+}
+
+PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
+                                 const MapSpec& map, const ExperimentOptions& given) {
+  const ExperimentOptions options = options_for_map(given, map);
+  const NetworkOptions& n = options.network;
+  const NeuronLayout& layout = structure->layout();
+  std::vector<double> y;
+  switch (n.init) {
+    case InitRule::Bump: {
+      const Box b = map.world->bounds();
+      const double sigma_t = n.init_sigma_scale * std::max(b.width(), b.height());
+      y = bump_initial_values(layout, map.target, n.init_peak, sigma_t);
+      break;
+    }
+    case InitRule::Optimistic: {
+      const double g = options.learner.gamma;
+      y = optimistic_initial_values(layout, map.target, options.learner.reward_target / (1.0 - g), g,
+                                    options.search_radius());
+      break;
+    }
+  }
+  return PrbfNetwork(std::move(structure), std::move(y));
+}
+
+namespace {
+
+// One episode's state machine: simulation steps, reflexes, learning steps.
+class Episode {
+ public:
+  Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
+          Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved)
+      : ws_(scratch ? *scratch : own_ws_),
+        net_(net),
+        sensor_(sensor),
+        target_(target),
+        o_(o),
+        learn_(learn),
+        rng_(rng),
+        trajectory_(trajectory),
+        search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search,
+                o.candidate_reach()),
+        turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
+        update_(o.learner, moved) {
+    ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
+  }
+
+  EpisodeStats run(Vec2 start, const EpisodeLimits& limits) {
+    pos_ = start;
+    stats_.start = start;
+    stats_.straight_line = distance(start, target_);
+    anchor_ = start;
+    record();
+    if (distance(pos_, target_) <= o_.robot.target_radius) {
+      stats_.reached = true;
+      return stats_;
+    }
+    learning_step(/*first=*/true);
+    const RobotOptions& r = o_.robot;
+    while (stats_.simulation_steps < limits.max_simulation_steps &&
+           stats_.path_length < limits.max_path_length) {
+      ++stats_.simulation_steps;
+      // Obstacle reflex, checked every simulation step: the ray ahead stops
+      // short of robot.sensor_range -> stop, turn 135 degrees left or right
+      // at random, then go straight. (Skipped where the proximity bound
+      // proves the way ahead free: the same reading.)
+      if (clearance_at_least(r.sensor_range) < r.sensor_range + kMargin &&
+          !sensor_.reaches(pos_, pos_ + r.sensor_range * dir_)) {
+        set_heading(heading_ + (rng_.coin() ? turn_ : -turn_));
+        straight_left_ = r.reflex_straight_steps;
+        ++stats_.reflexes;
+        reflex_since_learning_ = true;
+        record();
+        continue;
+      }
+      pos_ = pos_ + r.speed * dir_;
+      free_lb_ -= r.speed;
+      stats_.path_length += r.speed;
+      if (distance(pos_, target_) <= r.target_radius) {
+        stats_.reached = true;
+        if (previous_) td_update(o_.learner.reward_target, net_.value(pos_, ws_));
+        break;
+      }
+      if (escape_left_ > 0) {  // random escape: no learning until it ends
+        if (--escape_left_ == 0) learning_step(/*first=*/true);
+        continue;
+      }
+      if (straight_left_ > 0) {  // after a reflex, learning resumes at its end
+        if (--straight_left_ == 0) learning_step(false);
+        continue;
+      }
+      if (++steps_since_learning_ >= r.steps_per_learning_step) learning_step(false);
+    }
+    record();
+    return stats_;
+  }
+
+ private:
+  struct Previous {
+    Vec2 pos;
+    std::uint32_t nearest;  // only with UpdateRule::Nearest
+    double chosen_value;  // V of the candidate chosen at pos
+  };
+
+  // Rounding slack of the clearance bound (map units).
+  static constexpr double kMargin = 1e-9;
+
+  void record() {
+    if (trajectory_) trajectory_->push_back(pos_);
+  }
+
+  void set_heading(double h) {
+    heading_ = h;
+    dir_ = direction(h);
+  }
+
+  // free_lb_ is a lower bound on the proximity reading at pos_ (a bound or
+  // the reading where it was last taken, minus the distance moved since).
+  // Returns it, read again first if it is below `need` (exactly, unless the
+  // sensor's cheap lower bound already reaches `need`). need <= sensor.range.
+  double clearance_at_least(double need) {
+    if (free_lb_ < need + kMargin) {
+      free_lb_ = sensor_.proximity_lower_bound(pos_);
+      if (free_lb_ < need + kMargin) free_lb_ = sensor_.proximity(pos_, need);
+    }
+    return free_lb_;
+  }
+
+  // first: a fresh start of the greedy chain (epoch start, end of an escape):
+  // choose a direction, no TD update.
+  void learning_step(bool first) {
+    steps_since_learning_ = 0;
+    CandidateChoice choice = search_.choose(net_, sensor_, pos_, ws_, clearance_at_least(search_.reach()));
+    if (!first) {
+      ++stats_.learning_steps;
+      if (previous_) {
+        const bool near_obstacle =
+            reflex_since_learning_ || clearance_at_least(o_.robot.reward_radius) < o_.robot.reward_radius;
+        const double r = near_obstacle ? o_.learner.reward_obstacle : 0.0;
+        // The search's gather holds pos_'s and (unless reflexes took the
+        // robot farther than R) prev's cutoff balls: one gather per step.
+        const double v_next = o_.learner.bootstrap != BootstrapRule::Position ? previous_->chosen_value
+                              : net_.covers(ws_.search, pos_)               ? net_.value_in(ws_.search, pos_)
+                                                                            : net_.value(pos_, ws_);
+        td_update(r, v_next, &ws_.search);
+      }
+    }
+    reflex_since_learning_ = false;
+    if (const std::optional<CandidateChoice> t = target_choice()) choice = *t;
+    if (choice.found) set_heading(choice.heading);
+    const bool need_nearest = learn_ && o_.learner.update == UpdateRule::Nearest;
+    previous_ = Previous{pos_, need_nearest ? net_.nearest(pos_) : 0u, choice.value};
+    record();
+    if (!first && stats_.learning_steps % o_.learner.stuck_check_interval == 0) {
+      // Stuck detector: moved too little since the last check -> escape.
+      if (distance(pos_, anchor_) < o_.learner.stuck_threshold && o_.learner.escape_steps > 0) {
+        set_heading(rng_.uniform(0.0, 2.0 * std::numbers::pi));
+        escape_left_ = o_.learner.escape_steps;
+        ++stats_.escapes;
+        stats_.escaped_at.push_back(pos_);
+        previous_.reset();
+        update_.reset();
+      }
+      anchor_ = pos_;
+    }
+  }
+
+  // learner.target_candidate: the target, if within R + the target radius
+  // and in the sensor's line of sight. It wins over the circle: a step into
+  // it earns V_T, the largest value there is (the planner's Bellman equation
+  // counts on that step), though V there, a blend with the neurons around,
+  // may be below V on the circle (a thin wall beside the target pulls it
+  // down by a few units: 32room_000).
+  std::optional<CandidateChoice> target_choice() {
+    if (!o_.learner.target_candidate) return std::nullopt;
+    const double d = distance(pos_, target_);
+    if (d > search_.radius() + o_.robot.target_radius || d <= 0.0 || !sensor_.reaches(pos_, target_))
+      return std::nullopt;
+    const double v = net_.covers(ws_.search, target_) ? net_.value_in(ws_.search, target_) : net_.value(target_, ws_);
+    const Vec2 to = target_ - pos_;
+    const double heading = std::atan2(to.y, to.x);
+    return CandidateChoice{true, -1, target_, v, heading < 0.0 ? heading + 2.0 * std::numbers::pi : heading};
+  }
+
+  // TD update of V at the previous learning-step position toward
+  // reward + gamma * v_next.
+  void td_update(double reward, double v_next, const Neighbourhood* covering = nullptr) {
+    if (learn_) update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
+  }
+
+  EvalWorkspace own_ws_;  // unless given one (declared first: ws_ may refer to it)
+  EvalWorkspace& ws_;
+  PrbfNetwork& net_;
+  const RangeSensor& sensor_;
+  Vec2 target_;
+  const ExperimentOptions& o_;
+  bool learn_;
+  Rng& rng_;
+  Trajectory* trajectory_;
+  CandidateSearch search_;
+  double turn_;
+  TdUpdate update_;
+  EpisodeStats stats_;
+  Vec2 pos_;
+  double heading_ = 0.0;
+  Vec2 dir_{1.0, 0.0};     // direction(heading_)
+  double free_lb_ = 0.0;   // lower bound on the proximity reading at pos_
+  Vec2 anchor_;
+  std::optional<Previous> previous_;
+  int steps_since_learning_ = 0;
+  int straight_left_ = 0;
+  int escape_left_ = 0;
+  bool reflex_since_learning_ = false;
+};
+
+}  // namespace
+
+EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
+                         Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
+                         EvalWorkspace* scratch, MovedNeurons* moved) {
+  return Episode(net, sensor, target, options, learn, rng, trajectory, scratch, moved).run(start, limits);
+}
+
+EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
+                         Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
+                         Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved) {
+  const RangeSensor sensor(map.world, options.sensor);
+  return run_episode(net, sensor, map.target, options, start, learn, limits, rng, trajectory, scratch, moved);
+}
+
+Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
+                 std::shared_ptr<const AnyAngleField> field)
+    : drop_(std::move(map)),
+      options_(options_for_map(std::move(options), drop_)),
+      sensor_(drop_.world, options_.sensor),
+      target_(drop_.target),
+      diagonal_(std::hypot(sensor_.bounds().width(), sensor_.bounds().height())),
+      net_(make_initial_network(std::move(structure), drop_, options_)),
+      rng_(options_.seed) {
+  if (options_.curriculum.enabled) {
+    if (!field) field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(drop_));
+    curriculum_ = std::make_unique<StartCurriculum>(drop_, options_, std::move(field));
+  }
+  if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(sensor_, target_, options_);
+  if (options_.learner.graph_planning) {
+    graph_planner_ = std::make_unique<SensedGraphPlanner>(sensor_, target_, net_.shared_structure(), options_);
+    // The planner sets back only the neurons the updates moved where every
+    // one of them is within the cutoff of an update's position (as its
+    // windows assume): the nearest rule, or supports cut at trace_threshold
+    // (lambda > 0). Without traces a gradient update moves the whole shared
+    // gather a little.
+    const LearnerOptions& l = options_.learner;
+    if (l.update == UpdateRule::Nearest || l.lambda > 0.0) moved_.reset(net_.size());
+  }
+}
+
+Learner::~Learner() = default;
+Learner::Learner(Learner&&) noexcept = default;
+Learner& Learner::operator=(Learner&&) noexcept = default;
+
+void Learner::restore(std::vector<double> y, const std::array<std::uint64_t, 4>& rng_state,
+                      const std::optional<CurriculumState>& curriculum) {
+  if (curriculum.has_value() != (curriculum_ != nullptr))
+    throw std::invalid_argument(curriculum ? "a curriculum state for a run without one"
+                                           : "a run with a curriculum needs its state");
+  net_ = PrbfNetwork(net_.shared_structure(), std::move(y));
+  rng_.set_state(rng_state);
+  if (curriculum_) curriculum_->restore(*curriculum);
+}
+
+std::optional<CurriculumState> Learner::curriculum_state() const {
+  if (!curriculum_) return std::nullopt;
+  return curriculum_->state();
+}
+
+EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
+  const LearnerOptions& l = options_.learner;
+  const Vec2 start = curriculum_ ? curriculum_->draw(rng_)
+                                 : drop_.world->sample_free(rng_, l.start_clearance, target_, l.start_min_distance);
+  const EpisodeLimits limits{options_.max_epoch_simulation_steps(diagonal_), std::numeric_limits<double>::infinity()};
+  path_.clear();
+  Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
+  const std::size_t first = path ? path->size() : 0;
+  MovedNeurons* const moved = moved_.tracking() ? &moved_ : nullptr;
+  const EpisodeStats s =
+      run_episode(net_, sensor_, target_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved);
+  if (curriculum_) curriculum_->record(s);
+  if (planner_) {
+    planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
+    planner_->sweep(net_);
+  }
+  if (graph_planner_) {
+    graph_planner_->sense_and_plan({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()},
+                                   s.learning_steps, net_, moved ? &moved_.list() : nullptr);
+    moved_.clear();
+  }
+  return s;
+}
+
+std::size_t Learner::finish_training() {
+  if (!graph_planner_) return 0;
+  if (options_.learner.exploit_final_plan) return graph_planner_->plan_to_exploit(net_);
+  if (graph_planner_->changes() == graph_planner_->clock().changes_at_plan) return 0;
+  return graph_planner_->plan(net_);
+}
+
+std::vector<Vec2> Learner::planning_memory() const { return planner_ ? planner_->memory() : std::vector<Vec2>{}; }
+
+void Learner::restore_planning_memory(std::vector<Vec2> memory) {
+  if (planner_) planner_->restore(std::move(memory), net_);
+}
+
+std::optional<SensingState> Learner::sensing_state() const {
+  if (!graph_planner_) return std::nullopt;
+  const SensedGraphPlanner::Clock c = graph_planner_->clock();
+  return SensingState{graph_planner_->memory(), c.steps_since_plan, c.changes_at_plan, c.walls_at_plan,
+                      graph_planner_->last_plan()};
+}
+
+void Learner::restore_sensing_state(const SensingState& state) {
+  if (graph_planner_)
+    graph_planner_->restore(state.memory, {state.steps_since_plan, state.changes_at_plan, state.walls_at_plan},
+                            state.plan_value);
+}
+
+std::vector<Vec2> draw_starts(const MapSpec& map, const ExperimentOptions& options, int count,
+                              std::uint64_t seed) {
+  Rng rng(seed, /*stream=*/1);
+  std::vector<Vec2> starts;
+  for (int i = 0; i < count; ++i)
+    starts.push_back(map.world->sample_free(rng, options.learner.start_clearance, map.target,
+                                            options.learner.start_min_distance));
+  return starts;
+}
+
+}  // namespace rbfnav

@@ -1,0 +1,365 @@
+#include "rbfnav/network/prbf_network.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+#include "rbfnav/kernels/gaussian_sums.hpp"
+#include "rbfnav/kernels/lattice_gaussian_sums.hpp"
+#include "rbfnav/network/truncation.hpp"
+
+namespace rbfnav {
+
+NetworkStructure::NetworkStructure(NeuronLayout layout, double sigma_negative,
+                                   double sigma_positive, double tolerance, IndexKind index)
+    : layout_(std::move(layout)),
+      index_kind_(index),
+      index_(index == IndexKind::Lattice ? make_lattice_index(layout_) : make_kdtree_index(layout_)),
+      w_negative_(1.0 / (2.0 * sigma_negative * sigma_negative)),
+      w_positive_(1.0 / (2.0 * sigma_positive * sigma_positive)),
+      tolerance_(tolerance),
+      cutoff_(cutoff_for(tolerance, layout_.lattice().spacing, sigma_negative, sigma_positive)) {}
+
+double NetworkStructure::cutoff_for(double tolerance, double spacing, double sigma_negative, double sigma_positive) {
+  return cutoff_for_tolerance(tolerance, spacing, std::min(sigma_negative, sigma_positive),
+                              std::max(sigma_negative, sigma_positive));
+}
+
+std::size_t NetworkStructure::memory_bytes() const {
+  return layout_.memory_bytes() + index_->memory_bytes();
+}
+
+namespace {
+std::uint64_t new_network_id() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+PrbfNetwork::PrbfNetwork(const PrbfNetwork& other)
+    : structure_(other.structure_), y_(other.y_), version_(other.version_), id_(new_network_id()) {}
+
+PrbfNetwork& PrbfNetwork::operator=(const PrbfNetwork& other) {
+  structure_ = other.structure_;
+  y_ = other.y_;
+  version_ = other.version_;
+  id_ = new_network_id();
+  return *this;
+}
+
+PrbfNetwork::PrbfNetwork(std::shared_ptr<const NetworkStructure> structure, std::vector<double> y)
+    : structure_(std::move(structure)), y_(std::move(y)), id_(new_network_id()) {
+  if (y_.size() != structure_->layout().size())
+    throw std::invalid_argument("PrbfNetwork: " + std::to_string(y_.size()) + " values for " +
+                                std::to_string(structure_->layout().size()) + " neurons");
+}
+
+double PrbfNetwork::max_abs_y() const {
+  double m = 0.0;
+  for (double v : y_) m = std::max(m, std::abs(v));
+  return m;
+}
+
+namespace {
+// A run of neurons f .. f + count - 1: their indices, and their values as
+// floats. Its own function so that the restrict promises hold (no store can
+// change count) and the loop vectorizes.
+void copy_values(std::uint32_t f, std::uint32_t count, const double* __restrict y, std::uint32_t* __restrict index,
+                 float* __restrict out) {
+  const double* __restrict src = y + f;  // not y[f + t]: 32-bit f + t might wrap, which blocks contiguous loads
+  for (std::size_t t = 0; t < count; ++t) {
+    index[t] = f + static_cast<std::uint32_t>(t);
+    out[t] = static_cast<float>(src[t]);
+  }
+}
+}  // namespace
+
+void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
+  structure_->index().radius_spans(origin, radius * radius, ws.spans);
+  const NeuronLayout& layout = structure_->layout();
+  // Lattice rows: spans in index order (the lattice index gives one per row
+  // segment; the KD-tree, on a pruned layout, runs of consecutive neurons),
+  // then the target's (if near), become rows of consecutive columns, which
+  // need no centre copies. Spans in any other order (the KD-tree on a
+  // complete layout) take the general form. Either way the sums depend only
+  // on the neurons gathered, not on the index (the pruning tests).
+  const std::uint32_t target = layout.target_index();
+  bool rows = true;
+  std::size_t n = 0;
+  std::uint32_t next = 0;  // lattice spans must start at or after it
+  bool off_lattice_seen = false;
+  for (const IndexSpan& s : ws.spans) {
+    n += s.count;
+    const bool off = s.first >= target;
+    if (!off && (off_lattice_seen || s.first < next)) rows = false;
+    if (!off) next = s.first + s.count;
+    off_lattice_seen = off_lattice_seen || off;
+  }
+  nb.network_id = id_;
+  nb.origin = origin;
+  nb.radius = radius;
+  nb.index.resize(n);
+  nb.cx.resize(n);
+  nb.cy.resize(n);
+  nb.w.resize(n);
+  nb.y.resize(n);
+  nb.row.clear();
+  nb.col.clear();
+  nb.len.clear();
+  nb.lattice_count = 0;
+  nb.columns = 0;
+  const Lattice& l = layout.lattice();
+  std::int64_t ib = 0, jb = 0, c0 = 0, c1 = 0;
+  if (rows) {
+    const double bi = std::round((origin.x - l.origin.x) / l.spacing), bj = std::round((origin.y - l.origin.y) / l.spacing);
+    nb.lattice_base = {l.origin.x + bi * l.spacing, l.origin.y + bj * l.spacing};
+    ib = static_cast<std::int64_t>(bi);
+    jb = static_cast<std::int64_t>(bj);
+  }
+  const double* __restrict cx = layout.cx();
+  const double* __restrict cy = layout.cy();
+  const double* __restrict y = y_.data();
+  // The (column, row) of lattice neuron k of a pruned layout, from its centre.
+  auto lattice_cell = [&](std::uint32_t k) -> std::pair<std::int64_t, std::int64_t> {
+    return {std::llround((cx[k] - l.origin.x) / l.spacing), std::llround((cy[k] - l.origin.y) / l.spacing)};
+  };
+  std::uint32_t* __restrict out_index = nb.index.data();
+  float* __restrict out_cx = nb.cx.data();
+  float* __restrict out_cy = nb.cy.data();
+  float* __restrict out_w = nb.w.data();
+  float* __restrict out_y = nb.y.data();
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  const double ox = origin.x, oy = origin.y;
+  std::size_t k = 0;
+  std::int64_t last_row = -2;  // the row of the last run (complete layouts)
+  for (const IndexSpan& s : ws.spans) {
+    const std::uint32_t f = s.first;
+    if (rows && f < target) {  // row runs: values only
+      std::uint32_t start = f, left = s.count;
+      while (left > 0) {
+        // A run: neurons of consecutive columns of one row (a span breaks
+        // where a pruned layout left slots out, or where it crosses rows).
+        std::int64_t i, j;
+        std::uint32_t m = left;
+        if (layout.complete()) {
+          // The lattice index's spans are rows, in order: the row after
+          // the last run's, most often (else one division).
+          j = last_row + 1;
+          i = static_cast<std::int64_t>(start) - j * l.nx;
+          if (i < 0 || i >= static_cast<std::int64_t>(l.nx)) {
+            j = start / l.nx;
+            i = start - j * l.nx;
+          }
+          last_row = j;
+          m = std::min<std::uint32_t>(left, l.nx - static_cast<std::uint32_t>(i));
+        } else {
+          std::tie(i, j) = lattice_cell(start);
+          const auto [il, jl] = lattice_cell(start + left - 1);
+          if (jl != j || il - i + 1 != static_cast<std::int64_t>(left)) {
+            m = 1;
+            while (m < left && lattice_cell(start + m) == std::pair{i + m, j}) ++m;
+          }
+        }
+        nb.row.push_back(static_cast<std::int32_t>(j - jb));
+        nb.col.push_back(static_cast<std::int32_t>(i - ib));
+        nb.len.push_back(m);
+        c0 = nb.lattice_count == 0 ? i - ib : std::min(c0, i - ib);
+        c1 = std::max(nb.lattice_count == 0 ? i - ib : c1, i - ib + static_cast<std::int64_t>(m));
+        nb.lattice_count += m;
+        start += m;
+        left -= m;
+      }
+      copy_values(f, s.count, y, out_index + k, out_y + k);
+    } else {
+      for (std::uint32_t t = 0; t < s.count; ++t) {
+        out_index[k + t] = f + t;
+        out_cx[k + t] = static_cast<float>(cx[f + t] - ox);
+        out_cy[k + t] = static_cast<float>(cy[f + t] - oy);
+        out_y[k + t] = static_cast<float>(y[f + t]);
+        out_w[k + t] = y[f + t] > 0.0 ? wp : wn;
+      }
+    }
+    k += s.count;
+  }
+  nb.columns = static_cast<std::size_t>(c1 - c0);
+  nb.version = version_;
+}
+
+void PrbfNetwork::refresh(Neighbourhood& nb) const {
+  const std::size_t n = nb.index.size();
+  nb.w.resize(n);
+  nb.y.resize(n);
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  for (std::size_t k = 0; k < n; ++k) {
+    const double v = y_[nb.index[k]];
+    nb.y[k] = static_cast<float>(v);
+    if (k >= nb.lattice_count) nb.w[k] = v > 0.0 ? wp : wn;  // rows take their width from y
+  }
+  nb.version = version_;
+}
+
+namespace {
+// Scratch for one query's lattice terms: on the stack unless the rows are
+// unusually wide (huge cutoffs).
+class TermsScratch {
+ public:
+  explicit TermsScratch(const Neighbourhood& nb)
+      : need_(kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size())) {
+    if (need_ > kStack) heap_.resize(need_);
+  }
+  float* data() { return need_ > kStack ? heap_.data() : stack_; }
+
+ private:
+  static constexpr std::size_t kStack = 2048;
+  std::size_t need_;
+  float stack_[kStack];
+  std::vector<float> heap_;
+};
+}  // namespace
+
+double PrbfNetwork::lattice_terms(const Neighbourhood& nb, Vec2 x, float* g, double* num, float* scratch) const {
+  return kernels::lattice_gaussian_terms_f32(
+      static_cast<float>(x.x - nb.lattice_base.x), static_cast<float>(x.y - nb.lattice_base.y),
+      static_cast<float>(structure_->layout().lattice().spacing), nb.row.size(), nb.row.data(), nb.col.data(),
+      nb.len.data(), nb.y.data(), static_cast<float>(structure_->w_positive()),
+      static_cast<float>(structure_->w_negative()), g, num, scratch);
+}
+
+double PrbfNetwork::value(Vec2 x, EvalWorkspace& ws) const {
+  gather(x, structure_->cutoff(), ws.near, ws);
+  return value_in(ws.near, x);
+}
+
+bool PrbfNetwork::covers(const Neighbourhood& nb, Vec2 x) const {
+  return nb.network_id == id_ && nb.version == version_ &&
+         distance(x, nb.origin) + structure_->cutoff() <= nb.radius;
+}
+
+double PrbfNetwork::value_in(const Neighbourhood& nb, Vec2 x) const {
+  const std::size_t lat = nb.lattice_count;
+  auto s = kernels::gaussian_sums_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y),
+                                      nb.size() - lat, nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat,
+                                      nb.y.data() + lat);
+  if (lat > 0) {
+    TermsScratch scratch(nb);
+    double num = 0.0;
+    s.den += lattice_terms(nb, x, nullptr, &num, scratch.data());
+    s.num += num;
+  }
+  if (!(s.den > 0.0)) return y_[nearest(x)];
+  return s.num / s.den;
+}
+
+void PrbfNetwork::values(std::span<const Vec2> xs, std::span<double> out, EvalWorkspace& ws) const {
+  for (std::size_t i = 0; i < xs.size(); ++i) out[i] = value(xs[i], ws);
+}
+
+double PrbfNetwork::value_truncated_f64(Vec2 x, EvalWorkspace& ws) const {
+  const double r = structure_->cutoff();
+  structure_->index().radius_query(x, r * r, ws.hits);
+  const NeuronLayout& layout = structure_->layout();
+  double num = 0.0, den = 0.0;
+  for (const Neighbour& h : ws.hits) {
+    const double g = std::exp(-w(h.index) * norm_sq(layout.centre(h.index) - x));
+    num += y_[h.index] * g;
+    den += g;
+  }
+  if (!(den > 0.0)) return y_[nearest(x)];
+  return num / den;
+}
+
+double PrbfNetwork::value_dense(Vec2 x) const {
+  const NeuronLayout& layout = structure_->layout();
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < y_.size(); ++i) {
+    const double g = std::exp(-w(i) * norm_sq(layout.centre(i) - x));
+    num += y_[i] * g;
+    den += g;
+  }
+  if (!(den > 0.0)) return y_[nearest(x)];
+  return num / den;
+}
+
+double PrbfNetwork::support(Vec2 x, EvalWorkspace& ws, double min_phi) const {
+  gather(x, structure_->cutoff(), ws.near, ws);
+  return support_in(ws.near, x, ws, min_phi);
+}
+
+double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi) const {
+  const std::size_t n = nb.size();
+  const std::size_t lat = nb.lattice_count;
+  ws.g.resize(n);
+  kernels::gaussian_terms_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y), n - lat,
+                              nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat, ws.g.data() + lat);
+  if (lat > 0) {
+    const std::size_t need = kernels::lattice_gaussian_terms_scratch_floats(nb.columns, nb.row.size());
+    if (ws.lattice_scratch.size() < need) ws.lattice_scratch.resize(need);  // (shared with the search: grown only)
+    lattice_terms(nb, x, ws.g.data(), nullptr, ws.lattice_scratch.data());
+  }
+  // In double, so that the phi sum to 1 to double precision.
+  const float* __restrict g = ws.g.data();
+  const std::uint32_t* __restrict index = nb.index.data();
+  const double* __restrict y = y_.data();
+  double den = 0.0, num = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    den += g[k];
+    num += y[index[k]] * g[k];
+  }
+  if (!(den > 0.0)) {  // no support: the nearest neuron alone
+    ws.index.assign(1, nearest(x));
+    ws.phi.assign(1, 1.0);
+    return y_[ws.index[0]];
+  }
+  if (min_phi > 0.0) {
+    // g < min_phi den (1 - 1e-9) gives phi = g / den < min_phi however it
+    // rounds: only the rest take the division and the exact test.
+    // Both passes without branches (which entries pass is a coin toss).
+    const double g_min = min_phi * den * (1.0 - 1e-9);
+    ws.index.resize(n);
+    ws.phi.resize(n);
+    std::uint32_t* __restrict out_index = ws.index.data();
+    double* __restrict out_phi = ws.phi.data();
+    std::size_t m = 0;
+    for (std::size_t k = 0; k < n; ++k) {  // the candidates, their g in out_phi
+      out_index[m] = index[k];
+      out_phi[m] = g[k];
+      m += g[k] >= g_min;
+    }
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const double phi = out_phi[k] / den;
+      out_index[kept] = out_index[k];
+      out_phi[kept] = phi;
+      kept += phi >= min_phi;
+    }
+    ws.index.resize(kept);
+    ws.phi.resize(kept);
+  } else {
+    ws.index.assign(nb.index.begin(), nb.index.end());
+    ws.phi.resize(n);
+    for (std::size_t k = 0; k < n; ++k) ws.phi[k] = g[k] / den;
+  }
+  return num / den;
+}
+
+std::vector<double> bump_initial_values(const NeuronLayout& layout, Vec2 target, double peak,
+                                        double sigma_target) {
+  std::vector<double> y(layout.size());
+  for (std::size_t i = 0; i < y.size(); ++i)
+    y[i] = peak * std::exp(-norm_sq(layout.centre(i) - target) / (2.0 * sigma_target * sigma_target));
+  return y;
+}
+
+std::vector<double> optimistic_initial_values(const NeuronLayout& layout, Vec2 target,
+                                              double v_target, double gamma, double step) {
+  std::vector<double> y(layout.size());
+  for (std::size_t i = 0; i < y.size(); ++i)
+    y[i] = v_target * std::pow(gamma, distance(layout.centre(i), target) / step);
+  return y;
+}
+
+}  // namespace rbfnav
