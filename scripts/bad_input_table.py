@@ -78,6 +78,7 @@ CASES = [
     ("sweeps", "seeds in the wrong order", {}, "sweep --map env1 --epochs 1 --seeds 5-1 --out DIR/s"),
     ("sweeps", "10^8 seeds (it filled the memory)", {}, "sweep --map env1 --epochs 1 --seeds 1-100000000 --out DIR/s"),
     ("sweeps", "a sweep.json whose seeds hold 1e308", {"s/sweep.json": '{"format": "rbfnav-sweep", "version": 1, "map": "env1", "preset": "default", "sets": [], "epochs": 1, "seeds": [1e308], "grid": [], "eval_seed": 1000}'}, "sweep --resume DIR/s"),
+    ("sweeps", "a sweep.json whose version is 1.7e24 (cast undefined; found by fuzzing)", {"s/sweep.json": '{"format": "rbfnav-sweep", "version": 17e23, "map": "env1", "preset": "default", "sets": [], "epochs": 1, "seeds": [1], "grid": [], "eval_seed": 1000}'}, "sweep --resume DIR/s"),
     ("sweeps", "an empty grid axis", {}, "sweep --map env1 --epochs 1 --grid learner.eta= --out DIR/s"),
     ("sweeps", "--out at a training run (it mixed them)", {"t/config.yaml": "map: env1\n", "t/model.json": "{}"}, "sweep --map env1 --epochs 1 --out DIR/t"),
     ("runs", "train --out into a non-empty folder", {"t/notes.txt": "mine"}, "train --map env1 --epochs 1 --out DIR/t"),

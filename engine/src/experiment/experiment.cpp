@@ -269,9 +269,9 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
   RunState st;
   try {
     const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
-    if (j.value("format", "") != "rbfnav-checkpoint")
+    if (!j.is_object() || j.value("format", nlohmann::json()) != "rbfnav-checkpoint")
       throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 3)");
-    if (j.value("version", 0) != 3)
+    if (!json_format_is(j, "rbfnav-checkpoint", 3))
       throw InputError(json_path, 0, "a checkpoint of version " + j.value("version", nlohmann::json(0)).dump() +
                                          ", written by an older rbfnav: this one resumes version 3 only");
     st.epochs_done = json_integer<int>(j, "epochs_done", 0, config.options.epochs, json_path);

@@ -39,4 +39,16 @@ T json_integer(const nlohmann::json& j, const char* key, T lo, T hi, const std::
   return integer_value<T>(j.at(key), key, lo, hi, source);
 }
 
+/// Whether j is an object with this "format" string and this integer
+/// "version" (a version of 17e23 was cast to int undefined: found by the
+/// sweep fuzz target).
+inline bool json_format_is(const nlohmann::json& j, const char* format, std::int64_t version) {
+  if (!j.is_object()) return false;
+  const auto f = j.find("format"), v = j.find("version");
+  return f != j.end() && f->is_string() && f->get<std::string>() == format && v != j.end() &&
+         v->is_number_integer() &&
+         (v->is_number_unsigned() ? version >= 0 && v->get<std::uint64_t>() == static_cast<std::uint64_t>(version)
+                                  : v->get<std::int64_t>() == version);
+}
+
 }  // namespace rbfnav

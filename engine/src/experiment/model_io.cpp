@@ -42,7 +42,7 @@ LoadedModel load_model(const std::string& dir) {
   const std::string json_path = (std::filesystem::path(dir) / "model.json").string();
   const std::string bin_path = (std::filesystem::path(dir) / "model.bin").string();
   const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
-  if (!j.is_object() || j.value("format", "") != "rbfnav-model" || j.value("version", 0) != 1)
+  if (!json_format_is(j, "rbfnav-model", 1))
     throw InputError(json_path, 0, "not an rbfnav model (format rbfnav-model, version 1)");
   ExperimentOptions options;
   try {

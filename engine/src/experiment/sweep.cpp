@@ -123,7 +123,7 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source) {
   SweepSpec s;
   try {
     const nlohmann::json j = parse_json_input(text, source);
-    if (j.value("format", "") != "rbfnav-sweep" || j.value("version", 0) != 1)
+    if (!json_format_is(j, "rbfnav-sweep", 1))
       throw InputError(source, 0, "not an rbfnav sweep (format rbfnav-sweep, version 1)");
     s.map = j.at("map").get<std::string>();
     s.preset = j.at("preset").get<std::string>();
