@@ -33,6 +33,7 @@ add_library(rbfnav_engine STATIC
   src/scoring/potential_field.cpp
   src/world/grid_world.cpp
   src/world/map_loader.cpp
+  src/world/map_options.cpp
   src/world/movingai_map.cpp
   src/world/occupancy_image.cpp
   src/world/range_sensor.cpp

@@ -63,24 +63,6 @@ long ExperimentOptions::max_epoch_simulation_steps(double diagonal) const {
   return std::max(1L, std::lround(learner.max_epoch_length * diagonal / robot.speed));
 }
 
-std::optional<Vec2> parse_target_option(const std::string& text) {
-  if (text == "auto") return std::nullopt;
-  const std::size_t comma = text.find(',');
-  auto number = [&](const std::string& s, double& v) {
-    std::size_t used = 0;
-    try {
-      v = std::stod(s, &used);
-    } catch (const std::exception&) {
-      return false;
-    }
-    return used == s.size() && std::isfinite(v);
-  };
-  Vec2 p;
-  if (comma == std::string::npos || !number(text.substr(0, comma), p.x) || !number(text.substr(comma + 1), p.y))
-    throw OptionError("map.target", "expected auto or X,Y (two numbers, map units), got '" + text + "'");
-  return p;
-}
-
 void validate(const ExperimentOptions& o) {
   parse_target_option(o.map.target);
   check(o.map.movingai_cell_size > 0, "map.movingai_cell_size",

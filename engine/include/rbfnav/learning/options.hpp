@@ -276,10 +276,6 @@ inline constexpr const char* kDefaultPreset = "mapping";
 /// gives kDefaultPreset's options, with preset "default".
 ExperimentOptions preset_options(const std::string& name);
 
-/// The point of a map.target of the form "X,Y"; nullopt for "auto". Throws
-/// OptionError (key map.target) for anything else.
-std::optional<Vec2> parse_target_option(const std::string& text);
-
 /// Throws OptionError naming the first parameter with an impossible value.
 void validate(const ExperimentOptions& options);
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "rbfnav/world/grid_world.hpp"
-#include "rbfnav/learning/options.hpp"
+#include "rbfnav/world/map_options.hpp"
 #include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {

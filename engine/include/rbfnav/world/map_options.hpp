@@ -1,7 +1,10 @@
 // How a map file is read: the `map.*` parameters (parameters.hpp lists them).
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "rbfnav/base/geometry.hpp"
 
 namespace rbfnav {
 
@@ -15,5 +18,9 @@ struct MapOptions {
   /// resolution).
   double movingai_cell_size = 1.0;
 };
+
+/// The point of a map.target of the form "X,Y"; nullopt for "auto". Throws
+/// OptionError (key map.target) for anything else.
+std::optional<Vec2> parse_target_option(const std::string& text);
 
 }  // namespace rbfnav

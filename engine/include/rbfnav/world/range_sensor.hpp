@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "rbfnav/base/geometry.hpp"
-#include "rbfnav/learning/options.hpp"
+#include "rbfnav/world/sensor_options.hpp"
 #include "rbfnav/world/world.hpp"
 
 namespace rbfnav {
