@@ -15,7 +15,6 @@ option(RBFNAV_WITH_MPI "rbfnav sweep across machines with MPI (OpenMPI: libopenm
 option(RBFNAV_TSAN "Build with ThreadSanitizer (scripts/tsan.sh: the parallel tests, TBB's hand-offs suppressed)" OFF)
 option(RBFNAV_FUZZ "Build the libFuzzer targets of every reader (clang only; with ASan + UBSan; scripts/fuzz.sh)" OFF)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -11,9 +11,10 @@
 #include "rbfnav/base/atomic_file.hpp"
 #include "rbfnav/world/map_loader.hpp"
 #include "rbfnav/base/error.hpp"
+#include "rbfnav/experiment/evaluation_files.hpp"
 #include "rbfnav/scoring/evaluation.hpp"
 #include "rbfnav/experiment/model_io.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 
 namespace rbfnav::app {
 

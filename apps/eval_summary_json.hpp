@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rbfnav/experiment/evaluation_files.hpp"
 #include "rbfnav/scoring/evaluation.hpp"
 
 namespace rbfnav::app {

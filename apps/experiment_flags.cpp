@@ -1,6 +1,6 @@
 #include "experiment_flags.hpp"
 
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 
 namespace rbfnav::app {
 
@@ -11,9 +11,7 @@ void ExperimentFlags::add_to(CLI::App& cmd) {
 }
 
 ExperimentOptions ExperimentFlags::options() const {
-  ExperimentOptions o = preset_options(preset);
-  apply_sets(o);
-  return o;
+  return options_from(preset, sets);
 }
 
 void ExperimentFlags::apply_sets(ExperimentOptions& o) const {

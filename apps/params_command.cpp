@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "experiment_flags.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 
 namespace rbfnav::app {
 

@@ -4,6 +4,8 @@
 #include <exception>
 
 #include "commands.hpp"
+#include "map_search_policy.hpp"
+#include "rbfnav/world/map_loader.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"rbfnav: a robot learns to reach a target in an unknown 2D map, "
@@ -15,6 +17,7 @@ int main(int argc, char** argv) {
   const rbfnav::app::Command bench_map = rbfnav::app::add_bench_map_command(app);
   const rbfnav::app::Command sweep = rbfnav::app::add_sweep_command(app);
   const rbfnav::app::Command render = rbfnav::app::add_render_command(app);
+  rbfnav::set_map_search_path(rbfnav::app::program_map_search_path());
   if (int status = 0; !rbfnav::app::parse_command_line(app, argc, argv, &status)) return status;
   try {
     if (app.got_subcommand("train")) return train();

@@ -19,7 +19,7 @@
 #include "rbfnav/figures/learning_curves_figure.hpp"
 #include "rbfnav/world/map_loader.hpp"
 #include "rbfnav/world/movingai_map.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 #include "rbfnav/experiment/sweep.hpp"
 #include "rbfnav/experiment/sweep_config.hpp"
 #include "rbfnav/base/csv_format.hpp"
@@ -111,8 +111,7 @@ Command add_sweep_command(CLI::App& app) {
         spec.grid.push_back(axis);
       }
       if (!f->scen.empty()) {
-        ExperimentOptions o = preset_options(spec.preset);
-        for (const std::string& s : spec.sets) set_parameter_assignment(o, s);
+        const ExperimentOptions o = options_from(spec.preset, spec.sets);
         const MapSpec map = load_map(spec.map, o.map);
         const auto* grid = dynamic_cast<const GridWorld*>(map.world.get());
         if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");

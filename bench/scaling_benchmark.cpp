@@ -24,7 +24,7 @@
 #include "rbfnav/learning/candidate_search.hpp"
 #include "rbfnav/kernels/gaussian_sums.hpp"
 #include "rbfnav/learning/learner.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 #include "rbfnav/base/rng.hpp"
 #include "rbfnav/learning/sensed_graph_planner.hpp"
 

@@ -1,18 +1,19 @@
-# `cmake --install BUILD [--prefix P]`: the public headers, the three static
-# libraries (kernels, engine, figures), and the package files, so another project can
+# `cmake --install BUILD [--prefix P]`: the public headers, the four static
+# libraries (kernels, engine, experiments, figures), and the package files, so another project can
 #   find_package(rbfnav REQUIRED)
-#   target_link_libraries(app PRIVATE rbfnav::engine)
+#   target_link_libraries(app PRIVATE rbfnav::engine)  # or rbfnav::experiments, rbfnav::figures
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set_target_properties(rbfnav_kernels PROPERTIES EXPORT_NAME kernels)
 set_target_properties(rbfnav_engine PROPERTIES EXPORT_NAME engine)
+set_target_properties(rbfnav_experiments PROPERTIES EXPORT_NAME experiments)
 set_target_properties(rbfnav_figures PROPERTIES EXPORT_NAME figures)
 set_target_properties(rbfnav_warnings PROPERTIES EXPORT_NAME warnings)
 target_include_directories(rbfnav_kernels PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rbfnav_engine PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-install(TARGETS rbfnav_kernels rbfnav_engine rbfnav_figures rbfnav_warnings
+install(TARGETS rbfnav_kernels rbfnav_engine rbfnav_experiments rbfnav_figures rbfnav_warnings
         EXPORT rbfnavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

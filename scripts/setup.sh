@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make
-  libeigen3-dev libnanoflann-dev libtbb-dev libhwy-dev
+  libnanoflann-dev libtbb-dev libhwy-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   pkg-config libcairo2-dev fonts-dejavu-core

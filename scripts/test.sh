@@ -17,13 +17,15 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRBFNAV_WITH_MPI=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-echo "== The installed package: cmake --install, then a project using find_package(rbfnav)"
+echo "== The installed package: cmake --install, then a project using find_package(rbfnav), a program per target"
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 cmake --install build --prefix "$prefix/install" >/dev/null
 cmake -S tests/consumer -B "$prefix/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix/install"
 cmake --build "$prefix/consumer" -j"$jobs"
-"$prefix/consumer/consumer" env1
+for program in consumer_engine consumer_experiments consumer_figures; do
+  "$prefix/consumer/$program" maps/env1.map
+done
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBFNAV_SANITIZE=ON -DRBFNAV_BUILD_BENCH=OFF

@@ -1,10 +1,10 @@
 include(GoogleTest)
 
 # rbfnav_add_test(name): builds name_test.cpp into an executable linked to the
-# engine and GoogleTest, and registers its tests with ctest.
+# engine and GoogleTest (with the map search path of test_map_search_path.cpp), and registers its tests with ctest.
 function(rbfnav_add_test name)
-  add_executable(${name}_test ${name}_test.cpp)
-  target_link_libraries(${name}_test PRIVATE rbfnav::engine GTest::gtest_main rbfnav_warnings ${ARGN})
+  add_executable(${name}_test ${name}_test.cpp test_map_search_path.cpp)
+  target_link_libraries(${name}_test PRIVATE rbfnav::experiments GTest::gtest_main rbfnav_warnings ${ARGN})
   target_compile_definitions(${name}_test PRIVATE
     RBFNAV_TEST_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
     RBFNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

@@ -95,8 +95,8 @@ TEST_F(Cli, ImpossibleParametersNameTheOption) {
       {"train --set learner.eta=0" + out, "option 'learner.eta': must be in (0, 1], got 0"},
       {"train --set learner.gamma=1" + out, "option 'learner.gamma': must be in [0, 1), got 1"},
       {"train --set network.lattice_spacing=0" + out, "option 'network.lattice_spacing': must be > 0, got 0"},
-      {"train --set learner.nope=1" + out, "option 'learner.nope': unknown parameter (`rbfnav params` lists them)"},
-      {"train --set learner.eta" + out, "option 'learner.eta': --set needs KEY=VALUE"},
+      {"train --set learner.nope=1" + out, "option 'learner.nope': unknown parameter"},
+      {"train --set learner.eta" + out, "option 'learner.eta': a parameter assignment needs KEY=VALUE"},
       {"train --set network.lattice_spacing=0.0001" + out,
        "option 'network.lattice_spacing': 1e-04 gives 40000400001 neurons on env1, more than the 4e9 a network "
        "can index"},
@@ -260,6 +260,12 @@ TEST_F(Cli, ParamsListsEveryKey) {
   EXPECT_NE(d.out.find("learner.gamma = 0.99\n"), std::string::npos);
   const Result m = run_stdout("params --markdown");
   EXPECT_NE(m.out.find("| `learner.eta` |"), std::string::npos);
+  // The README's parameter table is this table, every row (it had drifted:
+  // a key was missing).
+  const std::string readme = slurp((fs::path(RBFNAV_TEST_MAPS_DIR).parent_path() / "README.md").string());
+  const std::size_t first = readme.find(m.out.substr(0, m.out.find('\n') + 1));
+  ASSERT_NE(first, std::string::npos) << "README.md holds no parameter table";
+  EXPECT_EQ(readme.substr(first, m.out.size()), m.out);
 }
 
 }  // namespace

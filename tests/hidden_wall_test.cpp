@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "rbfnav/scoring/dstar_lite_robot.hpp"
+#include "rbfnav/experiment/evaluation_files.hpp"
 #include "rbfnav/scoring/evaluation.hpp"
 #include "rbfnav/experiment/experiment.hpp"
 #include "rbfnav/learning/options.hpp"

@@ -2,11 +2,13 @@
 // with a message naming its key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
+#include "rbfnav/base/csv_format.hpp"
 #include "rbfnav/base/error.hpp"
 #include "rbfnav/learning/learner.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 #include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
@@ -110,18 +112,42 @@ TEST(Options, ImpossibleValuesNameTheirKey) {
   EXPECT_EQ(validation_error("output.value_grid_points", "100000"),
             "option 'output.value_grid_points': must be from 2 to 4096, got 100000");
   EXPECT_EQ(validation_error("learner.horizon", "-1"), "option 'learner.horizon': must be >= 0, got -1");
-  EXPECT_EQ(validation_error("sensor.range", "0"), "option 'sensor.range': must be > 0 (map units), got 0");
-  EXPECT_EQ(validation_error("sensor.range", "-2"), "option 'sensor.range': must be > 0 (map units), got -2");
-  EXPECT_EQ(validation_error("sensor.beams", "0"), "option 'sensor.beams': must be in [1, 100000], got 0");
-  EXPECT_EQ(validation_error("sensor.scan_spacing", "0"), "option 'sensor.scan_spacing': must be > 0 (map units), got 0");
+  EXPECT_EQ(validation_error("sensor.range", "0"), "option 'sensor.range': must be > 0, got 0");
+  EXPECT_EQ(validation_error("sensor.range", "-2"), "option 'sensor.range': must be > 0, got -2");
+  EXPECT_EQ(validation_error("sensor.beams", "0"), "option 'sensor.beams': must be from 1 to 100000, got 0");
+  EXPECT_EQ(validation_error("sensor.scan_spacing", "0"), "option 'sensor.scan_spacing': must be > 0, got 0");
   EXPECT_EQ(validation_error("sensor.scan_spacing", "-0.5"),
-            "option 'sensor.scan_spacing': must be > 0 (map units), got -0.5");
+            "option 'sensor.scan_spacing': must be > 0, got -0.5");
   EXPECT_EQ(validation_error("sensor.range", "0.2"),
             "option 'robot.sensor_range': must be <= sensor.range (0.2): the reflex reads the range sensor, got 0.3");
   EXPECT_EQ(validation_error("learner.sensing_radius", "4"),
-            "option 'learner.sensing_radius': unknown parameter (`rbfnav params` lists them)");
+            "option 'learner.sensing_radius': unknown parameter");
   EXPECT_EQ(validation_error("learner.replan_steps_per_node", "-0.5"),
             "option 'learner.replan_steps_per_node': must be >= 0, got -0.5");
+}
+
+// validate() walks the table: every range the table states is enforced, at
+// both ends, for every parameter (a range written but not checked fails here).
+TEST(Options, EveryRangeOfTheTableIsEnforced) {
+  int ranges = 0;
+  for (const ParameterInfo& p : parameter_table()) {
+    if (!p.range) continue;
+    ++ranges;
+    const bool integer = p.paper_preset.find_first_of(".e") == std::string::npos;
+    const auto outside = [&](double bound, bool open, double step) {
+      const double v = open ? bound : bound + step;
+      return integer ? std::to_string(static_cast<long long>(v)) : format_double(v);
+    };
+    const std::string low = outside(p.range->lo, p.range->lo_open, -1);
+    EXPECT_EQ(validation_error(p.key, low).rfind("option '" + p.key + "': must be", 0), 0u) << p.key << "=" << low;
+    if (std::isfinite(p.range->hi)) {
+      const std::string high = outside(p.range->hi, p.range->hi_open, 1);
+      EXPECT_EQ(validation_error(p.key, high).rfind("option '" + p.key + "': must be", 0), 0u)
+          << p.key << "=" << high;
+    }
+    EXPECT_EQ(validation_error(p.key, p.mapping_preset), "valid") << p.key;  // validation_error starts from mapping
+  }
+  EXPECT_GE(ranges, 40);
 }
 
 TEST(Options, HorizonSetsGammaFromTheMapsDiagonal) {
@@ -161,7 +187,7 @@ TEST(Options, SetParameterParsesAndRefuses) {
     return std::string("accepted");
   };
   EXPECT_EQ(message("learner.etta", "0.1"),
-            "option 'learner.etta': unknown parameter (`rbfnav params` lists them)");
+            "option 'learner.etta': unknown parameter (did you mean learner.eta?)");
   EXPECT_EQ(message("learner.eta", "fast"), "option 'learner.eta': expected a number, got 'fast'");
   EXPECT_EQ(message("learner.eta", "0.1x"), "option 'learner.eta': expected a number, got '0.1x'");
   EXPECT_EQ(message("learner.candidates", "3.5"), "option 'learner.candidates': expected an integer, got '3.5'");

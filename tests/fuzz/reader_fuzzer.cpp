@@ -38,7 +38,7 @@
 #include "rbfnav/experiment/model_io.hpp"
 #include "rbfnav/world/movingai_map.hpp"
 #include "rbfnav/world/occupancy_image.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 #include "rbfnav/world/ros_map.hpp"
 #include "rbfnav/figures/run_figures.hpp"
 #include "rbfnav/experiment/run_outputs.hpp"

@@ -6,7 +6,7 @@
 #include "experiment/yaml_parameters.hpp"
 
 #include "rbfnav/base/error.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 
 namespace rbfnav {
 

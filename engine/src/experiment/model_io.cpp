@@ -12,7 +12,7 @@
 #include "rbfnav/base/error.hpp"
 #include "rbfnav/learning/learner.hpp"
 #include "rbfnav/world/map_loader.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 
 namespace rbfnav {
 

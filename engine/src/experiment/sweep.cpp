@@ -18,10 +18,11 @@
 #include "experiment/json_input.hpp"
 #include "rbfnav/base/atomic_file.hpp"
 #include "rbfnav/base/error.hpp"
+#include "rbfnav/experiment/evaluation_files.hpp"
 #include "rbfnav/scoring/evaluation.hpp"
 #include "rbfnav/experiment/experiment.hpp"
 #include "rbfnav/world/map_loader.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 #include "rbfnav/experiment/run_outputs.hpp"
 #include "rbfnav/world/shortest_path.hpp"
 #include "rbfnav/base/summary_statistics.hpp"
@@ -42,19 +43,21 @@ std::string run_id(std::size_t combination, std::uint64_t seed) {
   return buf;
 }
 
-// The parameters under these prefixes shape a map (map.*) or the network's
-// shared structure (the rest: the lattice, widths, index, and R through the
-// robot's speed, which sets the pruning depth).
-std::string key_of(const ExperimentOptions& o, std::initializer_list<const char*> prefixes) {
+// The values of the parameters that shape a map (map.*), and of those that
+// shape the network's structure (the table's structural ones: the map, the
+// lattice, widths, index, and R through the robot's speed, which sets the
+// pruning depth).
+std::string map_key(const ExperimentOptions& o) {
   std::string key;
   for (const ParameterInfo& p : parameter_table())
-    for (const char* prefix : prefixes)
-      if (p.key.rfind(prefix, 0) == 0) key += p.key + "=" + get_parameter(o, p.key) + ";";
+    if (p.key.rfind("map.", 0) == 0) key += p.key + "=" + get_parameter(o, p.key) + ";";
   return key;
 }
-std::string map_key(const ExperimentOptions& o) { return key_of(o, {"map."}); }
 std::string structure_key(const ExperimentOptions& o) {
-  return key_of(o, {"map.", "network.", "robot.", "search."});
+  std::string key;
+  for (const ParameterInfo& p : parameter_table())
+    if (p.structural) key += p.key + "=" + get_parameter(o, p.key) + ";";
+  return key;
 }
 
 fs::path runs_dir(const std::string& dir) { return fs::path(dir) / "runs"; }
@@ -157,24 +160,23 @@ std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::si
 }
 
 std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
-  if (spec.last_seed < spec.first_seed) throw OptionError("--seeds", "the last seed is below the first");
-  if (spec.epochs < 1) throw OptionError("--epochs", "must be >= 1");
+  if (spec.last_seed < spec.first_seed) throw OptionError("seeds", "the last seed is below the first");
+  if (spec.epochs < 1) throw OptionError("epochs", "must be >= 1");
   for (const SweepAxis& a : spec.grid) {
     if (a.values.empty()) throw OptionError(a.key, "a grid axis needs at least one value");
-    if (a.key == "seed" || a.key == "epochs") throw OptionError(a.key, "set by the sweep itself (--seeds, --epochs)");
+    if (a.key == "seed" || a.key == "epochs") throw OptionError(a.key, "set by the sweep itself (its seeds and epochs)");
   }
   // Counted before anything is made: 1-100000000 would fill the memory.
   const std::uint64_t seeds = spec.last_seed - spec.first_seed;  // + 1, which may overflow
   const std::size_t combinations = sweep_combinations(spec);
   if (seeds >= kMaxSweepRuns || combinations * (seeds + 1) > kMaxSweepRuns)
-    throw OptionError("--seeds", "a sweep of " +
+    throw OptionError("seeds", "a sweep of " +
                                      (seeds >= kMaxSweepRuns ? std::string("more than ") + std::to_string(kMaxSweepRuns)
                                                              : std::to_string(combinations * (seeds + 1))) +
                                      " runs (seeds x grid combinations): at most " + std::to_string(kMaxSweepRuns) +
                                      " in one sweep; split it into several");
   const auto from_preset = [&](const std::string& preset) {
-    ExperimentOptions o = preset_options(preset);
-    for (const std::string& s : spec.sets) set_parameter_assignment(o, s);
+    ExperimentOptions o = options_from(preset, spec.sets);
     o.epochs = spec.epochs;
     return o;
   };
@@ -233,7 +235,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
   const fs::path spec_path = fs::path(dir) / "sweep.json";
   if (fs::is_regular_file(spec_path) && read_file(spec_path.string()) != sweep_spec_json(spec))
     throw InputError(spec_path.string(), 0,
-                     "the folder holds a different sweep: give a new --out, or --resume " + dir + " to finish that one");
+                     "the folder holds a different sweep: sweep into another folder, or resume that sweep to finish it");
   // A folder holding anything else (a train run's outputs): the sweep would
   // mix into it. Only what a sweep writes may be there already.
   if (fs::is_directory(dir)) {
@@ -250,7 +252,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
       if (foreign.empty() || name < foreign) foreign = name;
     }
     if (!foreign.empty())
-      throw InputError(dir, 0, "holds " + foreign + ", which no sweep writes (not a sweep folder): give a new or empty --out");
+      throw InputError(dir, 0, "holds " + foreign + ", which no sweep writes (not a sweep folder): sweep into a new or empty folder");
   }
   fs::create_directories(runs_dir(dir));
   if (share.part == 0) write_file_atomic(spec_path.string(), sweep_spec_json(spec));

@@ -1,7 +1,7 @@
 #include "rbfnav/experiment/sweep_config.hpp"
 
 #include "rbfnav/base/error.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 #include "base/yaml_input.hpp"
 #include "experiment/yaml_parameters.hpp"
 

@@ -2,7 +2,7 @@
 
 #include "base/yaml_input.hpp"
 #include "rbfnav/base/error.hpp"
-#include "rbfnav/experiment/parameters.hpp"
+#include "rbfnav/learning/parameters.hpp"
 
 namespace rbfnav {
 

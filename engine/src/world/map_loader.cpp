@@ -1,9 +1,11 @@
 #include "rbfnav/world/map_loader.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <mutex>
+#include <utility>
+#include <vector>
 
 #include "rbfnav/base/error.hpp"
 #include "rbfnav/world/grid_world.hpp"
@@ -13,28 +15,41 @@
 
 namespace rbfnav {
 
-std::string shipped_maps_dir() {
-  if (const char* env = std::getenv("RBFNAV_MAPS_DIR"); env && *env) return env;
-  return RBFNAV_DEFAULT_MAPS_DIR;
+namespace {
+
+std::mutex search_path_mutex;
+std::vector<std::string> search_path;  // guarded by search_path_mutex
+
+}  // namespace
+
+void set_map_search_path(std::vector<std::string> folders) {
+  const std::lock_guard<std::mutex> lock(search_path_mutex);
+  search_path = std::move(folders);
 }
 
-std::string shared_maps_dir() {
-  if (const char* env = std::getenv("RBFNAV_SHARED_MAPS_DIR"); env && *env) return env;
-  return RBFNAV_DEFAULT_SHARED_MAPS_DIR;
+std::vector<std::string> map_search_path() {
+  const std::lock_guard<std::mutex> lock(search_path_mutex);
+  return search_path;
 }
 
 std::string resolve_map_path(const std::string& name_or_path) {
   namespace fs = std::filesystem;
   if (fs::is_regular_file(name_or_path)) return fs::absolute(name_or_path).lexically_normal().string();
   if (name_or_path.find('/') == std::string::npos && fs::path(name_or_path).extension().empty()) {
-    const fs::path candidates[] = {fs::path(shipped_maps_dir()) / (name_or_path + ".map"),
-                                   fs::path(shared_maps_dir()) / "movingai" / (name_or_path + ".map"),
-                                   fs::path(shared_maps_dir()) / "ros" / (name_or_path + ".yaml")};
-    for (const fs::path& c : candidates)
-      if (fs::is_regular_file(c)) return fs::absolute(c).lexically_normal().string();
+    const std::vector<std::string> folders = map_search_path();
+    std::string searched;
+    for (const std::string& folder : folders) {
+      const fs::path candidates[] = {fs::path(folder) / (name_or_path + ".map"),
+                                     fs::path(folder) / "movingai" / (name_or_path + ".map"),
+                                     fs::path(folder) / "ros" / (name_or_path + ".yaml")};
+      for (const fs::path& c : candidates)
+        if (fs::is_regular_file(c)) return fs::absolute(c).lexically_normal().string();
+      searched += (searched.empty() ? "" : ", ") + folder;
+    }
+    if (folders.empty()) throw InputError(name_or_path, 0, "no such map file (and no map search path is set)");
     throw InputError(name_or_path, 0,
-                     "no such map file, nor a map of that name in " + shipped_maps_dir() + " or " +
-                         shared_maps_dir() + "/{movingai,ros}");
+                     "no such map file, nor a map of that name (NAME.map, movingai/NAME.map, ros/NAME.yaml) in " +
+                         searched);
   }
   throw InputError(name_or_path, 0, "no such map file");
 }

@@ -11,10 +11,13 @@
 //   mapping     model-free plus graph planning: the robot builds an
 //               occupancy map from its range sensor and plans V on it,
 //               TD where it has not sensed.
-// `default` names the preset the measurements favour (options.cpp).
+// `default` names the preset the measurements favour. Each preset's values
+// are written in the parameter table (parameters.cpp), the paper preset's as
+// the member initialisers below; why each departs: docs/learning.md.
 //
 // Units: lengths in map units, steps in simulation steps unless named
-// "learning steps". validate() checks everything, once, at the boundary.
+// "learning steps". validate() checks everything, once, at the boundary:
+// the table's ranges, then what relates two parameters.
 #pragma once
 
 #include <algorithm>
@@ -234,7 +237,7 @@ struct OutputOptions {
 };
 
 /// All parameters. The member initialisers are the `paper` preset;
-/// preset_options() applies the departures of the others.
+/// preset_options() applies the departures of the others (the table's).
 struct ExperimentOptions {
   std::string preset = "paper";
   /// Learning epochs of a run.
@@ -273,10 +276,13 @@ inline constexpr const char* kPresetNames[] = {"default", "paper", "model-free",
 inline constexpr const char* kDefaultPreset = "mapping";
 
 /// The named preset (kPresetNames); throws OptionError otherwise. "default"
-/// gives kDefaultPreset's options, with preset "default".
+/// gives kDefaultPreset's options, with preset "default". The presets'
+/// values are the parameter table's (parameters.hpp; defined there).
 ExperimentOptions preset_options(const std::string& name);
 
-/// Throws OptionError naming the first parameter with an impossible value.
+/// Throws OptionError naming the first parameter with an impossible value:
+/// each one out of the table's range (in table order), then the rules that
+/// relate two parameters.
 void validate(const ExperimentOptions& options);
 
 }  // namespace rbfnav

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "rbfnav/world/grid_world.hpp"
 #include "rbfnav/world/map_options.hpp"
@@ -15,20 +16,20 @@
 
 namespace rbfnav {
 
-/// The folder of rbfnav's shipped maps: $RBFNAV_MAPS_DIR if set, else the
-/// repository's maps/ (fixed at build time).
-std::string shipped_maps_dir();
+/// The folders where resolve_map_path() looks up a short map name, in order.
+/// Empty unless a program sets it: where maps live is the program's policy,
+/// not the library's (the rbfnav program: its shipped maps/, then the
+/// team's benchmark maps; apps/map_search_policy.cpp). Thread safety: both
+/// functions may be called from any thread; a load sees the path as it was
+/// when it began.
+void set_map_search_path(std::vector<std::string> folders);
+std::vector<std::string> map_search_path();
 
-/// The folder of the team's benchmark maps (movingai/, ros/):
-/// $RBFNAV_SHARED_MAPS_DIR if set, else the CMake cache variable
-/// RBFNAV_SHARED_MAPS_DIR (default: ../shared/maps beside the checkout).
-std::string shared_maps_dir();
-
-/// A file path as given if it exists; else a short name as
-/// shipped_maps_dir()/NAME.map, shared_maps_dir()/movingai/NAME.map or
-/// shared_maps_dir()/ros/NAME.yaml, the first that exists (a short name has
-/// no '/' and no extension), as an absolute, normalized path. Throws
-/// InputError if none does.
+/// A file path as given if it exists; else a short name (no '/' and no
+/// extension) as FOLDER/NAME.map, FOLDER/movingai/NAME.map or
+/// FOLDER/ros/NAME.yaml for each folder of map_search_path() in turn, the
+/// first that exists, as an absolute, normalized path. Throws InputError
+/// if none does.
 std::string resolve_map_path(const std::string& name_or_path);
 
 /// Loads the map that resolve_map_path() names: `.yaml`/`.yml` as ROS,
