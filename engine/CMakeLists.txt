@@ -15,6 +15,7 @@ add_library(rbfnav_engine STATIC
   src/learning/learner.cpp
   src/learning/options.cpp
   src/learning/parameters.cpp
+  src/learning/robot.cpp
   src/learning/scan_schedule.cpp
   src/learning/sensed_graph_planner.cpp
   src/learning/start_curriculum.cpp

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "rbfnav/learning/dyna_planner.hpp"
+#include "rbfnav/learning/robot.hpp"
 #include "rbfnav/base/error.hpp"
 #include "rbfnav/learning/sensed_graph_planner.hpp"
 #include "rbfnav/world/shortest_path.hpp"
@@ -86,11 +87,12 @@ PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structu
 
 namespace {
 
-// One episode's state machine: simulation steps, reflexes, learning steps.
+// One episode's controller: the learning steps (greedy search, reward, TD
+// update), the stuck detector and its escapes, steering the Robot.
 class Episode {
  public:
   Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
-          Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved)
+          Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
         sensor_(sensor),
@@ -98,62 +100,44 @@ class Episode {
         o_(o),
         learn_(learn),
         rng_(rng),
-        trajectory_(trajectory),
+        robot_(sensor, o.robot, target, start, trajectory),
         search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search,
                 o.candidate_reach()),
-        turn_(o.robot.reflex_turn_degrees * std::numbers::pi / 180.0),
-        update_(o.learner, moved) {
+        update_(o.learner, moved),
+        anchor_(start) {
     ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
   }
 
-  EpisodeStats run(Vec2 start, const EpisodeLimits& limits) {
-    pos_ = start;
-    stats_.start = start;
-    stats_.straight_line = distance(start, target_);
-    anchor_ = start;
-    record();
-    if (distance(pos_, target_) <= o_.robot.target_radius) {
-      stats_.reached = true;
-      return stats_;
+  EpisodeStats run(const EpisodeLimits& limits) {
+    robot_.record();
+    if (robot_.at_target()) {
+      robot_.stats().reached = true;
+      return robot_.stats();
     }
     learning_step(/*first=*/true);
-    const RobotOptions& r = o_.robot;
-    while (stats_.simulation_steps < limits.max_simulation_steps &&
-           stats_.path_length < limits.max_path_length) {
-      ++stats_.simulation_steps;
-      // Obstacle reflex, checked every simulation step: the ray ahead stops
-      // short of robot.sensor_range -> stop, turn 135 degrees left or right
-      // at random, then go straight. (Skipped where the proximity bound
-      // proves the way ahead free: the same reading.)
-      if (clearance_at_least(r.sensor_range) < r.sensor_range + kMargin &&
-          !sensor_.reaches(pos_, pos_ + r.sensor_range * dir_)) {
-        set_heading(heading_ + (rng_.coin() ? turn_ : -turn_));
-        straight_left_ = r.reflex_straight_steps;
-        ++stats_.reflexes;
+    while (robot_.stats().simulation_steps < limits.max_simulation_steps &&
+           robot_.stats().path_length < limits.max_path_length) {
+      const Robot::Step step = robot_.step(rng_);
+      if (step == Robot::Step::Reflex) {
         reflex_since_learning_ = true;
-        record();
         continue;
       }
-      pos_ = pos_ + r.speed * dir_;
-      free_lb_ -= r.speed;
-      stats_.path_length += r.speed;
-      if (distance(pos_, target_) <= r.target_radius) {
-        stats_.reached = true;
-        if (previous_) td_update(o_.learner.reward_target, net_.value(pos_, ws_));
+      if (step == Robot::Step::Reached) {
+        if (previous_) td_update(o_.learner.reward_target, net_.value(robot_.position(), ws_));
         break;
       }
       if (escape_left_ > 0) {  // random escape: no learning until it ends
         if (--escape_left_ == 0) learning_step(/*first=*/true);
         continue;
       }
-      if (straight_left_ > 0) {  // after a reflex, learning resumes at its end
-        if (--straight_left_ == 0) learning_step(false);
+      if (robot_.going_straight()) {  // after a reflex, learning resumes at its end
+        if (robot_.count_straight_step()) learning_step(false);
         continue;
       }
-      if (++steps_since_learning_ >= r.steps_per_learning_step) learning_step(false);
+      if (++steps_since_learning_ >= o_.robot.steps_per_learning_step) learning_step(false);
     }
-    record();
-    return stats_;
+    robot_.record();
+    return robot_.stats();
   }
 
  private:
@@ -163,66 +147,44 @@ class Episode {
     double chosen_value;  // V of the candidate chosen at pos
   };
 
-  // Rounding slack of the clearance bound (map units).
-  static constexpr double kMargin = 1e-9;
-
-  void record() {
-    if (trajectory_) trajectory_->push_back(pos_);
-  }
-
-  void set_heading(double h) {
-    heading_ = h;
-    dir_ = direction(h);
-  }
-
-  // free_lb_ is a lower bound on the proximity reading at pos_ (a bound or
-  // the reading where it was last taken, minus the distance moved since).
-  // Returns it, read again first if it is below `need` (exactly, unless the
-  // sensor's cheap lower bound already reaches `need`). need <= sensor.range.
-  double clearance_at_least(double need) {
-    if (free_lb_ < need + kMargin) {
-      free_lb_ = sensor_.proximity_lower_bound(pos_);
-      if (free_lb_ < need + kMargin) free_lb_ = sensor_.proximity(pos_, need);
-    }
-    return free_lb_;
-  }
-
   // first: a fresh start of the greedy chain (epoch start, end of an escape):
   // choose a direction, no TD update.
   void learning_step(bool first) {
     steps_since_learning_ = 0;
-    CandidateChoice choice = search_.choose(net_, sensor_, pos_, ws_, clearance_at_least(search_.reach()));
+    const Vec2 pos = robot_.position();
+    EpisodeStats& stats = robot_.stats();
+    CandidateChoice choice = search_.choose(net_, sensor_, pos, ws_, robot_.clearance_at_least(search_.reach()));
     if (!first) {
-      ++stats_.learning_steps;
+      ++stats.learning_steps;
       if (previous_) {
         const bool near_obstacle =
-            reflex_since_learning_ || clearance_at_least(o_.robot.reward_radius) < o_.robot.reward_radius;
+            reflex_since_learning_ || robot_.clearance_at_least(o_.robot.reward_radius) < o_.robot.reward_radius;
         const double r = near_obstacle ? o_.learner.reward_obstacle : 0.0;
-        // The search's gather holds pos_'s and (unless reflexes took the
+        // The search's gather holds pos's and (unless reflexes took the
         // robot farther than R) prev's cutoff balls: one gather per step.
         const double v_next = o_.learner.bootstrap != BootstrapRule::Position ? previous_->chosen_value
-                              : net_.covers(ws_.search, pos_)               ? net_.value_in(ws_.search, pos_)
-                                                                            : net_.value(pos_, ws_);
+                              : net_.covers(ws_.search, pos)                ? net_.value_in(ws_.search, pos)
+                                                                            : net_.value(pos, ws_);
         td_update(r, v_next, &ws_.search);
       }
     }
     reflex_since_learning_ = false;
     if (const std::optional<CandidateChoice> t = target_choice()) choice = *t;
-    if (choice.found) set_heading(choice.heading);
+    if (choice.found) robot_.set_heading(choice.heading);
     const bool need_nearest = learn_ && o_.learner.update == UpdateRule::Nearest;
-    previous_ = Previous{pos_, need_nearest ? net_.nearest(pos_) : 0u, choice.value};
-    record();
-    if (!first && stats_.learning_steps % o_.learner.stuck_check_interval == 0) {
+    previous_ = Previous{pos, need_nearest ? net_.nearest(pos) : 0u, choice.value};
+    robot_.record();
+    if (!first && stats.learning_steps % o_.learner.stuck_check_interval == 0) {
       // Stuck detector: moved too little since the last check -> escape.
-      if (distance(pos_, anchor_) < o_.learner.stuck_threshold && o_.learner.escape_steps > 0) {
-        set_heading(rng_.uniform(0.0, 2.0 * std::numbers::pi));
+      if (distance(pos, anchor_) < o_.learner.stuck_threshold && o_.learner.escape_steps > 0) {
+        robot_.set_heading(rng_.uniform(0.0, 2.0 * std::numbers::pi));
         escape_left_ = o_.learner.escape_steps;
-        ++stats_.escapes;
-        stats_.escaped_at.push_back(pos_);
+        ++stats.escapes;
+        stats.escaped_at.push_back(pos);
         previous_.reset();
         update_.reset();
       }
-      anchor_ = pos_;
+      anchor_ = pos;
     }
   }
 
@@ -230,15 +192,15 @@ class Episode {
   // and in the sensor's line of sight. It wins over the circle: a step into
   // it earns V_T, the largest value there is (the planner's Bellman equation
   // counts on that step), though V there, a blend with the neurons around,
-  // may be below V on the circle (a thin wall beside the target pulls it
-  // down by a few units: 32room_000).
+  // may be below V on the circle.
   std::optional<CandidateChoice> target_choice() {
     if (!o_.learner.target_candidate) return std::nullopt;
-    const double d = distance(pos_, target_);
-    if (d > search_.radius() + o_.robot.target_radius || d <= 0.0 || !sensor_.reaches(pos_, target_))
+    const Vec2 pos = robot_.position();
+    const double d = distance(pos, target_);
+    if (d > search_.radius() + o_.robot.target_radius || d <= 0.0 || !sensor_.reaches(pos, target_))
       return std::nullopt;
     const double v = net_.covers(ws_.search, target_) ? net_.value_in(ws_.search, target_) : net_.value(target_, ws_);
-    const Vec2 to = target_ - pos_;
+    const Vec2 to = target_ - pos;
     const double heading = std::atan2(to.y, to.x);
     return CandidateChoice{true, -1, target_, v, heading < 0.0 ? heading + 2.0 * std::numbers::pi : heading};
   }
@@ -257,19 +219,12 @@ class Episode {
   const ExperimentOptions& o_;
   bool learn_;
   Rng& rng_;
-  Trajectory* trajectory_;
+  Robot robot_;
   CandidateSearch search_;
-  double turn_;
   TdUpdate update_;
-  EpisodeStats stats_;
-  Vec2 pos_;
-  double heading_ = 0.0;
-  Vec2 dir_{1.0, 0.0};     // direction(heading_)
-  double free_lb_ = 0.0;   // lower bound on the proximity reading at pos_
   Vec2 anchor_;
   std::optional<Previous> previous_;
   int steps_since_learning_ = 0;
-  int straight_left_ = 0;
   int escape_left_ = 0;
   bool reflex_since_learning_ = false;
 };
@@ -279,7 +234,7 @@ class Episode {
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
                          EvalWorkspace* scratch, MovedNeurons* moved) {
-  return Episode(net, sensor, target, options, learn, rng, trajectory, scratch, moved).run(start, limits);
+  return Episode(net, sensor, target, options, learn, rng, start, trajectory, scratch, moved).run(limits);
 }
 
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,

@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "rbfnav/base/error.hpp"
 #include "rbfnav/base/grid_walk.hpp"
+#include "rbfnav/learning/robot.hpp"
 
 namespace rbfnav {
 
 namespace {
 
-constexpr double kMargin = 1e-9;  // rounding slack of the proximity bound (map units)
 // The obstacle is just past where a ray stopped: a hair along it (in cells),
 // so that a stop on a cell's edge blocks the cell beyond.
 constexpr double kHair = 1e-7;
@@ -135,59 +134,41 @@ bool DStarLiteRobot::decide(Vec2 pos, double& heading) {
 }
 
 EpisodeStats DStarLiteRobot::run(Vec2 start, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory) {
-  const double turn = robot_.reflex_turn_degrees * std::numbers::pi / 180.0;
-  EpisodeStats s;
-  s.start = start;
-  s.straight_line = distance(start, target_);
-  Vec2 pos = start;
-  auto record = [&] {
-    if (trajectory) trajectory->push_back(pos);
-  };
-  record();
-  s.reached = distance(pos, target_) <= robot_.target_radius;
+  Robot robot(*sensor_, robot_, target_, start, trajectory);
+  EpisodeStats& s = robot.stats();
+  robot.record();
+  s.reached = robot.at_target();
   if (s.reached) return s;
-  scan_if_new(pos);
+  scan_if_new(start);
   double heading = 0.0;
-  if (!decide(pos, heading)) {
-    record();
+  if (!decide(start, heading)) {
+    robot.record();
     return s;
   }
-  Vec2 dir = direction(heading);
-  int since_decision = 0, straight_left = 0;
+  robot.set_heading(heading);
+  int since_decision = 0;
   while (s.simulation_steps < limits.max_simulation_steps && s.path_length < limits.max_path_length) {
-    ++s.simulation_steps;
-    if (sensor_->proximity_lower_bound(pos) < robot_.sensor_range + kMargin &&
-        !sensor_->reaches(pos, pos + robot_.sensor_range * dir)) {
+    const Robot::Step step = robot.step(rng);
+    const Vec2 pos = robot.position();
+    if (step == Robot::Step::Reflex) {
       // The reflex's ray is a reading too: the cell past where it stopped.
+      const Vec2 dir = robot.reflex_direction();
       block_at(pos + (sensor_->ray(pos, dir, robot_.sensor_range) + kHair * spacing_) * dir);
-      heading += rng.coin() ? turn : -turn;
-      dir = direction(heading);
-      straight_left = robot_.reflex_straight_steps;
-      ++s.reflexes;
-      record();
       continue;
     }
-    pos = pos + robot_.speed * dir;
-    s.path_length += robot_.speed;
-    if (distance(pos, target_) <= robot_.target_radius) {
-      s.reached = true;
-      break;
-    }
+    if (step == Robot::Step::Reached) break;
     const bool new_walls = scan_if_new(pos);
-    bool due = false;
-    if (straight_left > 0) {
-      due = --straight_left == 0;
-    } else {
-      due = new_walls || ++since_decision >= steps_per_decision_;
-    }
+    const bool due = robot.going_straight() ? robot.count_straight_step()
+                                            : new_walls || ++since_decision >= steps_per_decision_;
     if (!due) continue;
     since_decision = 0;
     ++s.learning_steps;
+    heading = robot.heading();
     if (!decide(pos, heading)) break;
-    dir = direction(heading);
-    record();
+    robot.set_heading(heading);
+    robot.record();
   }
-  record();
+  robot.record();
   return s;
 }
 

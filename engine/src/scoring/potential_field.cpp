@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "rbfnav/base/rng.hpp"
+#include "rbfnav/learning/robot.hpp"
+#include "rbfnav/world/range_sensor.hpp"
 
 namespace rbfnav {
 
@@ -27,43 +28,23 @@ Vec2 potential_field_force(const MapSpec& map, const PotentialFieldOptions& o, V
 
 EpisodeStats potential_field_rollout(const MapSpec& map, const ExperimentOptions& options, Vec2 start,
                                      const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory) {
-  const RobotOptions& r = options.robot;
-  const World& w = *map.world;
-  const double turn = r.reflex_turn_degrees * std::numbers::pi / 180.0;
-  EpisodeStats s;
-  s.start = start;
-  s.straight_line = distance(start, map.target);
-  Vec2 pos = start;
-  double heading = 0.0;
-  int straight_left = 0;
-  auto record = [&] {
-    if (trajectory) trajectory->push_back(pos);
-  };
-  record();
-  s.reached = distance(pos, map.target) <= r.target_radius;
+  const RangeSensor sensor(map.world, options.sensor);
+  Robot robot(sensor, options.robot, map.target, start, trajectory);
+  EpisodeStats& s = robot.stats();
+  robot.record();
+  s.reached = robot.at_target();
   while (!s.reached && s.simulation_steps < limits.max_simulation_steps && s.path_length < limits.max_path_length) {
-    ++s.simulation_steps;
-    if (straight_left > 0) {
-      --straight_left;
+    if (robot.going_straight()) {
+      robot.count_straight_step();
     } else {
-      const Vec2 f = potential_field_force(map, options.potential, pos);
-      if (norm_sq(f) > 0) heading = std::atan2(f.y, f.x);
+      const Vec2 f = potential_field_force(map, options.potential, robot.position());
+      if (norm_sq(f) > 0) robot.set_heading(std::atan2(f.y, f.x));
       ++s.learning_steps;
     }
-    const Vec2 dir = direction(heading);
-    if (!w.segment_free(pos, pos + r.sensor_range * dir)) {
-      heading += rng.coin() ? turn : -turn;
-      straight_left = r.reflex_straight_steps;
-      ++s.reflexes;
-      record();
-      continue;
-    }
-    pos = pos + r.speed * dir;
-    s.path_length += r.speed;
-    record();  // the heading may change at every step: every point, so the polyline is the path
-    s.reached = distance(pos, map.target) <= r.target_radius;
+    if (robot.step(rng) == Robot::Step::Reflex) continue;  // (a reflex records its point)
+    robot.record();  // the heading may change at every step: every point, so the polyline is the path
   }
-  record();
+  robot.record();
   return s;
 }
 

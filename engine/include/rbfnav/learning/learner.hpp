@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "rbfnav/learning/candidate_search.hpp"
+#include "rbfnav/learning/episode.hpp"
 #include "rbfnav/learning/options.hpp"
 #include "rbfnav/network/prbf_network.hpp"
 #include "rbfnav/world/range_sensor.hpp"
@@ -35,28 +36,6 @@
 #include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
-
-/// What one epoch (or one evaluation rollout) did. Positions and lengths in
-/// map units; steps, reflexes and escapes are counts.
-struct EpisodeStats {
-  Vec2 start;
-  double straight_line = 0.0;     ///< start-to-target distance
-  long learning_steps = 0;
-  long simulation_steps = 0;
-  double path_length = 0.0;
-  int reflexes = 0;
-  int escapes = 0;                ///< stuck-detector escapes
-  std::vector<Vec2> escaped_at;   ///< where each escape began (the robot was stuck there)
-  bool reached = false;
-  /// The smallest clearance along the path, exact along every segment
-  /// (World::segment_clearance): set by evaluation (score_path), 0 in
-  /// learning epochs.
-  double min_clearance = 0.0;
-};
-
-/// Positions of one episode (map units): the start, every learning step,
-/// every reflex turn, and the end.
-using Trajectory = std::vector<Vec2>;
 
 /// Builds the shared structure of a map's network from the options. Throws
 /// OptionError (network.lattice_spacing) if the lattice would hold
@@ -74,13 +53,6 @@ ExperimentOptions options_for_map(ExperimentOptions options, const MapSpec& map)
 /// options.network.init, one per neuron. The network shares `structure`.
 PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
                                  const MapSpec& map, const ExperimentOptions& options);
-
-/// Limits of one episode.
-struct EpisodeLimits {
-  long max_simulation_steps;
-  /// Map units.
-  double max_path_length;  ///< infinity: none
-};
 
 /// Runs one episode from `start` with `net`, the robot reading `sensor`,
 /// toward `target`. learn: TD updates as the paper's section 3 (net

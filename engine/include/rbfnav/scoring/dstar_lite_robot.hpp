@@ -1,7 +1,7 @@
 // The planner a robotics user would pick for an unknown static map, as a
 // baseline beside the learned V: D* Lite (dstar_lite.hpp) on the occupancy
 // map the robot's own sensor builds, with the free-space assumption, driving
-// the learner's robot (same speed, same reflex, same target radius, same
+// the learner's robot (Robot, robot.hpp: same speed, same reflex, same target radius, same
 // decision cadence).
 //
 // Mapping, from the same range sensor as graph planning

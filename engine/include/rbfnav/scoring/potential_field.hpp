@@ -1,8 +1,9 @@
 // The potential field baseline the paper compares its trajectories with: an
 // attractive conic potential toward the target plus the classic repulsive
-// one of Khatib (1986) near obstacles. The robot is the learner's: same
-// speed, same obstacle reflex (turn 135 degrees, then straight), same
-// target radius; only the heading comes from the field instead of V.
+// one of Khatib (1986) near obstacles. The robot is the learner's (Robot,
+// robot.hpp): same speed, same obstacle reflex (turn 135 degrees, then
+// straight), same target radius; only the heading comes from the field
+// instead of V.
 // Local minima (a U-shaped trap facing the target) hold it: that is the
 // point of the comparison.
 //
