@@ -29,12 +29,12 @@ bool mpi_all(const MpiContext& ctx, bool ok) {
   return all == 1;
 }
 
-void mpi_gather_runs(const MpiContext& ctx, const SweepSpec& spec, const std::string& dir) {
+void mpi_gather_runs(const MpiContext& ctx, const SweepPlan& plan, const std::string& dir) {
   if (!ctx.active || ctx.size == 1) return;
   if (ctx.rank != 0) {
     nlohmann::json runs = nlohmann::json::object();
-    for (const std::string& id : sweep_share_ids(spec, {ctx.rank, ctx.size}))
-      for (const auto& [name, content] : finished_run_files(dir, id)) runs[id][name] = content;
+    for (const SweepRun* r : plan.share({ctx.rank, ctx.size}))
+      for (const auto& [name, content] : finished_run_files(dir, r->id)) runs[r->id][name] = content;
     const std::string blob = runs.dump();
     const unsigned long long n = blob.size();
     MPI_Send(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, 1, MPI_COMM_WORLD);
@@ -63,7 +63,7 @@ void mpi_finish(const MpiContext& ctx) {
 
 MpiContext mpi_start() { return {}; }
 bool mpi_all(const MpiContext&, bool ok) { return ok; }
-void mpi_gather_runs(const MpiContext&, const SweepSpec&, const std::string&) {}
+void mpi_gather_runs(const MpiContext&, const SweepPlan&, const std::string&) {}
 void mpi_finish(const MpiContext&) {}
 
 #endif

@@ -21,7 +21,7 @@ MpiContext mpi_start();
 bool mpi_all(const MpiContext& ctx, bool ok);
 /// Ships every rank's finished runs (the files the summary reads) to rank 0,
 /// which stores those it does not already see (a filesystem not shared).
-void mpi_gather_runs(const MpiContext& ctx, const SweepSpec& spec, const std::string& dir);
+void mpi_gather_runs(const MpiContext& ctx, const SweepPlan& plan, const std::string& dir);
 void mpi_finish(const MpiContext& ctx);
 
 }  // namespace rbfnav::app

@@ -121,7 +121,8 @@ Command add_sweep_command(CLI::App& app) {
         spec.grid.insert(spec.grid.begin(), axis);
       }
     }
-    const std::size_t total = plan_sweep(spec).size();  // refuses bad keys and values before any output
+    const SweepPlan plan = plan_sweep(spec);  // refuses bad keys and values before any output
+    const std::size_t total = plan.runs.size();
     const int threads = f->threads > 0 ? f->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     // While runs run, a signal stops them at their next epoch (each leaves
     // nothing; finished runs are kept); before (maps, fields and networks
@@ -130,10 +131,10 @@ Command add_sweep_command(CLI::App& app) {
     Interrupt& interrupt =
         install_interrupt("rbfnav: interrupted outside the runs: stopped (`rbfnav sweep --resume` continues)\n");
     const MpiContext mpi = mpi_start();  // under mpirun: this rank's share of the runs
-    Progress progress(static_cast<long>(sweep_share_ids(spec, {mpi.rank, mpi.size}).size()), f->quiet);
+    Progress progress(static_cast<long>(plan.share({mpi.rank, mpi.size}).size()), f->quiet);
     std::mutex progress_mutex;
     bool complete = run_sweep(
-        spec, dir, threads, &interrupt.stop,
+        plan, dir, threads, &interrupt.stop,
         [&](const SweepRun& r, std::size_t n, std::size_t) {
           const std::lock_guard<std::mutex> lock(progress_mutex);  // called from the worker threads
           progress.update(static_cast<long>(n), (mpi.size > 1 ? "runs of rank " + std::to_string(mpi.rank) : "runs") +
@@ -148,12 +149,12 @@ Command add_sweep_command(CLI::App& app) {
       mpi_finish(mpi);
       return 130;
     }
-    mpi_gather_runs(mpi, spec, dir);
+    mpi_gather_runs(mpi, plan, dir);
     if (mpi.rank != 0) {
       mpi_finish(mpi);
       return 0;
     }
-    write_sweep_summary(spec, dir);
+    write_sweep_summary(plan, dir);
     write_sweep_figures(dir, dir);
     mpi_finish(mpi);
     std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, "

@@ -271,8 +271,9 @@ TEST_F(Figures, SweepCurvesShowTheMeanAndTheBandAcrossSeeds) {
   spec.first_seed = 1;
   spec.last_seed = 4;
   spec.grid = {{"learner.eta", {"0.3", "0.6"}}};
-  ASSERT_TRUE(run_sweep(spec, (dir_ / "sweep").string(), 2));
-  write_sweep_summary(spec, (dir_ / "sweep").string());
+  const SweepPlan plan = plan_sweep(spec);
+  ASSERT_TRUE(run_sweep(plan, (dir_ / "sweep").string(), 2));
+  write_sweep_summary(plan, (dir_ / "sweep").string());
   write_sweep_figures((dir_ / "sweep").string(), (dir_ / "fig").string());
   const auto series = sweep_curve_series((dir_ / "sweep" / "summary.csv").string());
   ASSERT_EQ(series.size(), 2u);

@@ -188,7 +188,7 @@ TEST_F(Sweep, TooManyRunsAreRefusedBeforeAnyIsPlanned) {
   rbfnav::SweepSpec spec;
   spec.first_seed = 1;
   spec.last_seed = 100000;  // exactly the bound: planned
-  EXPECT_EQ(rbfnav::plan_sweep(spec).size(), rbfnav::kMaxSweepRuns);
+  EXPECT_EQ(rbfnav::plan_sweep(spec).runs.size(), rbfnav::kMaxSweepRuns);
 }
 
 TEST(SummaryStatistics, MeanSdAndConfidenceInterval) {

@@ -159,7 +159,7 @@ std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::si
   return v;
 }
 
-std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
+SweepPlan plan_sweep(const SweepSpec& spec) {
   if (spec.last_seed < spec.first_seed) throw OptionError("seeds", "the last seed is below the first");
   if (spec.epochs < 1) throw OptionError("epochs", "must be >= 1");
   for (const SweepAxis& a : spec.grid) {
@@ -198,15 +198,14 @@ std::vector<SweepRun> plan_sweep(const SweepSpec& spec) {
       if (seed == spec.last_seed) break;
     }
   }
-  return runs;
+  return SweepPlan{spec, std::move(runs)};
 }
 
-std::vector<std::string> sweep_share_ids(const SweepSpec& spec, SweepShare share) {
-  std::vector<std::string> ids;
-  const std::vector<SweepRun> runs = plan_sweep(spec);
+std::vector<const SweepRun*> SweepPlan::share(SweepShare share) const {
+  std::vector<const SweepRun*> mine;
   for (std::size_t k = 0; k < runs.size(); ++k)
-    if (static_cast<int>(k % static_cast<std::size_t>(share.parts)) == share.part) ids.push_back(runs[k].id);
-  return ids;
+    if (static_cast<int>(k % static_cast<std::size_t>(share.parts)) == share.part) mine.push_back(&runs[k]);
+  return mine;
 }
 
 std::vector<std::pair<std::string, std::string>> finished_run_files(const std::string& dir, const std::string& id) {
@@ -228,44 +227,77 @@ void store_finished_run(const std::string& dir, const std::string& id,
   fs::rename(tmp, final_dir);
 }
 
-bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop,
-               const SweepCallback& on_run, SweepShare share, std::atomic<bool>* in_runs) {
-  const std::vector<SweepRun> runs = plan_sweep(spec);
-  // A folder holding another sweep: its runs would pass for this one's.
+namespace {
+
+// A folder holding another sweep (its runs would pass for this one's), or
+// anything a sweep does not write (a train run's outputs: the sweep would
+// mix into it), is refused.
+void check_sweep_folder(const SweepSpec& spec, const std::string& dir) {
   const fs::path spec_path = fs::path(dir) / "sweep.json";
   if (fs::is_regular_file(spec_path) && read_file(spec_path.string()) != sweep_spec_json(spec))
     throw InputError(spec_path.string(), 0,
                      "the folder holds a different sweep: sweep into another folder, or resume that sweep to finish it");
-  // A folder holding anything else (a train run's outputs): the sweep would
-  // mix into it. Only what a sweep writes may be there already.
-  if (fs::is_directory(dir)) {
-    static const char* const kSweepFiles[] = {"sweep.json", "runs", "summary.csv", "final.json",
-                                              "learning_curves.png", "learning_curves.svg"};
-    std::string foreign;  // the first in name order, so the message is the same every time
-    for (const auto& e : fs::directory_iterator(dir)) {
-      std::string name = e.path().filename().string();
-      // (another rank's write of one in progress: NAME.tmp-PID, atomic_file.hpp)
-      if (const std::size_t tmp = name.find(".tmp-"); tmp != std::string::npos) name.resize(tmp);
-      if (name.empty() || name.front() == '.' ||
-          std::find(std::begin(kSweepFiles), std::end(kSweepFiles), name) != std::end(kSweepFiles))
-        continue;
-      if (foreign.empty() || name < foreign) foreign = name;
-    }
-    if (!foreign.empty())
-      throw InputError(dir, 0, "holds " + foreign + ", which no sweep writes (not a sweep folder): sweep into a new or empty folder");
+  if (!fs::is_directory(dir)) return;
+  static const char* const kSweepFiles[] = {"sweep.json", "runs", "summary.csv", "final.json",
+                                            "learning_curves.png", "learning_curves.svg"};
+  std::string foreign;  // the first in name order, so the message is the same every time
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::string name = e.path().filename().string();
+    // (another rank's write of one in progress: NAME.tmp-PID, atomic_file.hpp)
+    if (const std::size_t tmp = name.find(".tmp-"); tmp != std::string::npos) name.resize(tmp);
+    if (name.empty() || name.front() == '.' ||
+        std::find(std::begin(kSweepFiles), std::end(kSweepFiles), name) != std::end(kSweepFiles))
+      continue;
+    if (foreign.empty() || name < foreign) foreign = name;
   }
-  fs::create_directories(runs_dir(dir));
-  if (share.part == 0) write_file_atomic(spec_path.string(), sweep_spec_json(spec));
-  // Leftovers of this share's runs that were stopped or killed: never complete.
-  std::vector<const SweepRun*> mine;
-  for (std::size_t k = 0; k < runs.size(); ++k)
-    if (static_cast<int>(k % static_cast<std::size_t>(share.parts)) == share.part) mine.push_back(&runs[k]);
+  if (!foreign.empty())
+    throw InputError(dir, 0, "holds " + foreign + ", which no sweep writes (not a sweep folder): sweep into a new or empty folder");
+}
+
+// Leftovers of these runs that were stopped or killed: never complete.
+void remove_leftovers(const std::string& dir, const std::vector<const SweepRun*>& runs) {
   for (const auto& e : fs::directory_iterator(runs_dir(dir))) {
     const std::string name = e.path().filename().string();
     if (name.rfind(".tmp-", 0) != 0) continue;
-    for (const SweepRun* r : mine)
+    for (const SweepRun* r : runs)
       if (name.rfind(".tmp-" + r->id + "-", 0) == 0) fs::remove_all(e.path());
   }
+}
+
+// Runs body(k) for k in [0, n) on `threads` threads of their own arena (1:
+// inline, in order).
+template <class Body>
+void for_each_run(std::size_t n, int threads, const Body& body) {
+  if (threads <= 1) {
+    for (std::size_t k = 0; k < n; ++k) body(k);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  detail::TsanHandoff handoff;
+  handoff.before_loop();
+  arena.execute([&] {
+    handoff.enter_body();  // (the arena's thread: it may not be this one)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const auto& range) {
+      handoff.enter_body();
+      for (std::size_t k = range.begin(); k != range.end(); ++k) body(k);
+      handoff.leave_body();
+    });
+    handoff.after_loop();
+    handoff.leave_body();
+  });
+  handoff.after_loop();
+}
+
+}  // namespace
+
+bool run_sweep(const SweepPlan& plan, const std::string& dir, int threads, const std::atomic<bool>* stop,
+               const SweepCallback& on_run, SweepShare share, std::atomic<bool>* in_runs) {
+  const SweepSpec& spec = plan.spec;
+  check_sweep_folder(spec, dir);
+  fs::create_directories(runs_dir(dir));
+  if (share.part == 0) write_file_atomic((fs::path(dir) / "sweep.json").string(), sweep_spec_json(spec));
+  const std::vector<const SweepRun*> mine = plan.share(share);
+  remove_leftovers(dir, mine);
 
   std::vector<const SweepRun*> todo;
   for (const SweepRun* r : mine)
@@ -312,24 +344,7 @@ bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const
     const std::size_t n = ++done;
     if (on_run) on_run(r, n, mine.size());
   };
-  if (threads <= 1) {
-    for (const SweepRun* r : todo) run_one(*r);
-  } else {
-    tbb::task_arena arena(threads);
-    detail::TsanHandoff handoff;
-    handoff.before_loop();
-    arena.execute([&] {
-      handoff.enter_body();  // (the arena's thread: it may not be this one)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1), [&](const auto& range) {
-        handoff.enter_body();
-        for (std::size_t k = range.begin(); k != range.end(); ++k) run_one(*todo[k]);
-        handoff.leave_body();
-      });
-      handoff.after_loop();
-      handoff.leave_body();
-    });
-    handoff.after_loop();
-  }
+  for_each_run(todo.size(), threads, [&](std::size_t k) { run_one(*todo[k]); });
   if (in_runs) in_runs->store(false);
   return done.load() == mine.size();
 }
@@ -346,8 +361,65 @@ nlohmann::ordered_json stats_json(const SampleSummary& s) {
 
 }  // namespace
 
-void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
-  const std::vector<SweepRun> runs = plan_sweep(spec);
+namespace {
+
+// summary.csv's rows of combination c: per epoch, each figure's mean, sd and
+// ci95 over the seeds (path ratios over the seeds whose epoch succeeded).
+void put_epoch_rows(std::ostringstream& csv, const SweepSpec& spec, std::size_t c,
+                    const std::vector<std::string>& values, const std::vector<std::vector<EpochMetrics>>& metrics,
+                    const AnyAngleField& field, double target_radius) {
+  for (int e = 0; e < spec.epochs; ++e) {
+    std::vector<double> steps, success, length, ratio;
+    for (const auto& m : metrics) {
+      const EpochMetrics& row = m.at(static_cast<std::size_t>(e));
+      steps.push_back(static_cast<double>(row.learning_steps));
+      success.push_back(row.reached ? 1.0 : 0.0);
+      length.push_back(row.path_length);
+      if (row.reached) {
+        const double shortest = field.distance(row.start);
+        if (std::isfinite(shortest)) ratio.push_back(row.path_length / std::max(shortest - target_radius, 1e-9));
+      }
+    }
+    csv << c;
+    for (const std::string& v : values) csv << ',' << csv_field(v);
+    csv << ',' << e << ',' << metrics.size();
+    put(csv, summarize(steps));
+    put(csv, summarize(success));
+    put(csv, summarize(length));
+    put(csv, summarize(ratio));
+    csv << ',' << ratio.size() << '\n';
+  }
+}
+
+// final.json's entry of combination c: its parameters and each evaluation
+// figure over the seeds.
+nlohmann::ordered_json combination_json(const SweepSpec& spec, std::size_t c, const std::vector<std::string>& values,
+                                        const std::vector<nlohmann::json>& evals) {
+  nlohmann::ordered_json combo;
+  combo["combination"] = c;
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  for (std::size_t k = 0; k < values.size(); ++k) params[spec.grid[k].key] = values[k];
+  combo["parameters"] = params;
+  combo["seeds"] = {spec.first_seed, spec.last_seed};
+  // Path figures (true) are over successful rollouts: seeds without one have none.
+  const std::pair<const char*, bool> figures[] = {
+      {"success_rate", false},     {"mean_reflexes", false},       {"min_clearance", false},
+      {"mean_path_ratio", true},   {"worst_path_ratio", true},     {"mean_straight_ratio", true},
+      {"mean_path_length", true}};
+  for (const auto& [key, path_figure] : figures) {
+    std::vector<double> xs;
+    for (const auto& j : evals)
+      if (!path_figure || j.at("success_rate").get<double>() > 0) xs.push_back(j.at(key).get<double>());
+    combo[key] = stats_json(summarize(xs));
+  }
+  return combo;
+}
+
+}  // namespace
+
+void write_sweep_summary(const SweepPlan& plan, const std::string& dir) {
+  const SweepSpec& spec = plan.spec;
+  const std::vector<SweepRun>& runs = plan.runs;
   for (const SweepRun& r : runs)
     if (!finished(dir, r)) throw std::runtime_error("sweep " + dir + ": run " + r.id + " has not finished");
   MapCache maps(spec.map);
@@ -366,8 +438,6 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
   for (std::size_t c = 0; c < sweep_combinations(spec); ++c) {
     const auto values = sweep_combination_values(spec, c);
     const SweepRun& first = runs[c * seeds];
-    const AnyAngleField& field = *maps.get(first.options).field;
-    const double target_radius = first.options.robot.target_radius;
     std::vector<std::vector<EpochMetrics>> metrics;
     std::vector<nlohmann::json> evals;
     for (std::size_t s = 0; s < seeds; ++s) {
@@ -375,45 +445,8 @@ void write_sweep_summary(const SweepSpec& spec, const std::string& dir) {
       metrics.push_back(read_metrics_csv((run / "metrics.csv").string()));
       evals.push_back(nlohmann::json::parse(read_file((run / "eval.json").string())));
     }
-    for (int e = 0; e < spec.epochs; ++e) {
-      std::vector<double> steps, success, length, ratio;
-      for (const auto& m : metrics) {
-        const EpochMetrics& row = m.at(static_cast<std::size_t>(e));
-        steps.push_back(static_cast<double>(row.learning_steps));
-        success.push_back(row.reached ? 1.0 : 0.0);
-        length.push_back(row.path_length);
-        if (row.reached) {
-          const double shortest = field.distance(row.start);
-          if (std::isfinite(shortest)) ratio.push_back(row.path_length / std::max(shortest - target_radius, 1e-9));
-        }
-      }
-      csv << c;
-      for (const std::string& v : values) csv << ',' << csv_field(v);
-      csv << ',' << e << ',' << seeds;
-      put(csv, summarize(steps));
-      put(csv, summarize(success));
-      put(csv, summarize(length));
-      put(csv, summarize(ratio));
-      csv << ',' << ratio.size() << '\n';
-    }
-    nlohmann::ordered_json combo;
-    combo["combination"] = c;
-    nlohmann::ordered_json params = nlohmann::ordered_json::object();
-    for (std::size_t k = 0; k < values.size(); ++k) params[spec.grid[k].key] = values[k];
-    combo["parameters"] = params;
-    combo["seeds"] = {spec.first_seed, spec.last_seed};
-    // Path figures (true) are over successful rollouts: seeds without one have none.
-    const std::pair<const char*, bool> figures[] = {
-        {"success_rate", false},     {"mean_reflexes", false},       {"min_clearance", false},
-        {"mean_path_ratio", true},   {"worst_path_ratio", true},     {"mean_straight_ratio", true},
-        {"mean_path_length", true}};
-    for (const auto& [key, path_figure] : figures) {
-      std::vector<double> xs;
-      for (const auto& j : evals)
-        if (!path_figure || j.at("success_rate").get<double>() > 0) xs.push_back(j.at(key).get<double>());
-      combo[key] = stats_json(summarize(xs));
-    }
-    combos.push_back(combo);
+    put_epoch_rows(csv, spec, c, values, metrics, *maps.get(first.options).field, first.options.robot.target_radius);
+    combos.push_back(combination_json(spec, c, values, evals));
   }
   final_json["combinations"] = combos;
   write_file_atomic((fs::path(dir) / "summary.csv").string(), csv.str());

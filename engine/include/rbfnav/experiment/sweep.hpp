@@ -73,26 +73,36 @@ std::size_t sweep_combinations(const SweepSpec& spec);
 /// The values of combination c < sweep_combinations(spec), one per axis.
 std::vector<std::string> sweep_combination_values(const SweepSpec& spec, std::size_t c);
 
-/// Every run, by combination then seed. Throws OptionError for an unknown
-/// key, a bad value, or an impossible combination (naming it), and for a
-/// last seed below the first, epochs < 1, an empty axis or an axis on seed
-/// or epochs, and for more than kMaxSweepRuns runs (before any is made).
-std::vector<SweepRun> plan_sweep(const SweepSpec& spec);
-
 /// Called as each run finishes (from the worker thread; keep it short).
 /// With threads > 1 it may run on several threads at once: it must be
 /// thread safe. finished: the share's finished runs so far (earlier ones
 /// included); total: the share's runs.
 using SweepCallback = std::function<void(const SweepRun& run, std::size_t finished, std::size_t total)>;
 
-/// Which runs a process takes: run k (in plan order) belongs to part
-/// k % parts. One process: {0, 1}; MPI rank r of R: {r, R}. 0 <= part < parts.
+/// Which runs a process takes (SweepPlan::share). One process: {0, 1}; MPI
+/// rank r of R: {r, R}. 0 <= part < parts.
 struct SweepShare {
   int part = 0;
   int parts = 1;
 };
 
-/// Runs every run of `spec` in `share` not yet finished under dir/runs/
+/// A sweep's runs, expanded from its spec and validated once (plan_sweep);
+/// every step of a sweep takes the plan.
+struct SweepPlan {
+  SweepSpec spec;
+  std::vector<SweepRun> runs;  ///< by combination then seed
+  /// The runs a share takes, in plan order: run k belongs to part k % parts.
+  /// Pointers into runs: valid while the plan lives.
+  std::vector<const SweepRun*> share(SweepShare share) const;
+};
+
+/// Every run, by combination then seed. Throws OptionError for an unknown
+/// key, a bad value, or an impossible combination (naming it), and for a
+/// last seed below the first, epochs < 1, an empty axis or an axis on seed
+/// or epochs, and for more than kMaxSweepRuns runs (before any is made).
+SweepPlan plan_sweep(const SweepSpec& spec);
+
+/// Runs every run of the plan's `share` not yet finished under dir/runs/
 /// with `threads` threads (1: inline), seed by seed (seed 1 of every
 /// combination, then seed 2, ...: a drift in the machine's speed during the
 /// sweep falls on every combination alike). Writes dir/sweep.json
@@ -103,13 +113,11 @@ struct SweepShare {
 /// nothing half-done) and false before, while the maps, fields and network
 /// structures are built (where a signal handler can end the process at
 /// once: nothing of the runs exists yet). Not owned.
-/// Throws OptionError from plan_sweep, InputError for a bad map, and
-/// whatever a run throws (its temporary folder removed first).
-bool run_sweep(const SweepSpec& spec, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
+/// Throws InputError for a folder holding another sweep or what no sweep
+/// writes, or for a bad map, and whatever a run throws (its temporary
+/// folder removed first).
+bool run_sweep(const SweepPlan& plan, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
                const SweepCallback& on_run = {}, SweepShare share = {}, std::atomic<bool>* in_runs = nullptr);
-
-/// The ids of the share's runs, in plan order.
-std::vector<std::string> sweep_share_ids(const SweepSpec& spec, SweepShare share);
 
 /// The files of a finished run that the summary reads (metrics.csv,
 /// eval.json), for shipping them between machines, and back: (file name,
@@ -122,6 +130,6 @@ void store_finished_run(const std::string& dir, const std::string& id,
 /// Writes dir/summary.csv and dir/final.json from the finished runs, in a
 /// fixed order: the same bytes however and in whatever order they ran.
 /// Throws std::runtime_error if a run is missing.
-void write_sweep_summary(const SweepSpec& spec, const std::string& dir);
+void write_sweep_summary(const SweepPlan& plan, const std::string& dir);
 
 }  // namespace rbfnav
