@@ -97,6 +97,188 @@ struct Pool {
   }
 };
 
+// The targets: the scenario's goals, else the map's own and G - 1 sampled.
+std::vector<Vec2> bench_targets(const BenchMapFlags& f, const MapSpec& base, const GridWorld* grid,
+                                const ExperimentOptions& o) {
+  if (!f.scen.empty()) {
+    if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
+    return scenario_goal_targets(f.scen, *grid, f.goals);
+  }
+  std::vector<Vec2> targets;
+  Rng rng(f.seed, /*stream=*/7);
+  for (int g = 0; g < f.goals; ++g)
+    targets.push_back(g == 0 ? base.target : base.world->sample_free(rng, o.learner.start_clearance, base.target, 0.0));
+  return targets;
+}
+
+// The learner on one target: trained, then evaluated.
+struct LearnedRun {
+  EvalSummary eval;
+  double eval_seconds = 0, train_seconds = 0, train_distance = 0;
+  long learning_steps = 0;
+  int epochs_reached = 0;
+  bool mapped = false;  // graph planning: the unsensed counts below hold
+  int unsensed_starts = 0, unsensed_successes = 0;
+};
+
+LearnedRun learn_and_evaluate(const MapSpec& map, const ExperimentOptions& o, const AnyAngleField& field,
+                              std::uint64_t eval_seed, std::size_t& neurons, std::size_t& network_bytes) {
+  LearnedRun run;
+  auto structure = make_network_structure(map, o);
+  neurons = structure->layout().size();
+  network_bytes = structure->memory_bytes() + neurons * sizeof(double);
+  Learner learner(map, structure, o);
+  const auto t_train = std::chrono::steady_clock::now();
+  for (int e = 0; e < o.epochs; ++e) {
+    const EpisodeStats s = learner.run_epoch();
+    run.learning_steps += s.learning_steps;
+    run.train_distance += s.path_length;
+    run.epochs_reached += s.reached;
+  }
+  learner.finish_training();
+  run.train_seconds = seconds_since(t_train);
+  const auto t_eval = std::chrono::steady_clock::now();
+  run.eval = evaluate(learner.network(), map, o, eval_seed, &field);
+  run.eval_seconds = seconds_since(t_eval);
+  if (const SensedGraphPlanner* g = learner.graph_planner()) {
+    // Where the learned policy failed: evaluation starts in cells training
+    // never sensed (V there is still the optimistic initial value) against
+    // the rest.
+    run.mapped = true;
+    for (const Rollout& roll : run.eval.rollouts)
+      if (g->cell_at(roll.stats.start) == SensedGraphPlanner::Cell::Unknown) {
+        ++run.unsensed_starts;
+        run.unsensed_successes += roll.success;
+      }
+  }
+  return run;
+}
+
+// D* Lite on one target: driven over as many training starts as the
+// learner's epochs (drawn as epochs draw them), then evaluated from the
+// evaluation's starts on its first traversal and with what it mapped.
+struct DStarRun {
+  EvalSummary first, mapped;
+  double first_seconds = 0, mapped_seconds = 0, train_seconds = 0, train_distance = 0;
+  int epochs_reached = 0;
+  std::size_t blocked_cells = 0, expansions = 0;
+};
+
+DStarRun dstar_lite_baseline(const MapSpec& map, const ExperimentOptions& o, const AnyAngleField& field,
+                             std::uint64_t seed, std::size_t t, std::uint64_t eval_seed) {
+  DStarRun run;
+  const ExperimentOptions run_options = options_for_map(o, map);
+  const RangeSensor sensor(map.world, run_options.sensor);
+  DStarLiteRobot dstar(sensor, map.target, run_options);
+  const Box bounds = map.world->bounds();
+  const EpisodeLimits epoch_limits{run_options.max_epoch_simulation_steps(std::hypot(bounds.width(), bounds.height())),
+                                   std::numeric_limits<double>::infinity()};
+  Rng dstar_rng(seed, /*stream=*/11 + t);
+  const auto t_train = std::chrono::steady_clock::now();
+  for (const Vec2& start : draw_starts(map, run_options, o.epochs, seed * 1000 + 500 + t)) {
+    const EpisodeStats s = dstar.run(start, epoch_limits, dstar_rng);
+    run.train_distance += s.path_length;
+    run.epochs_reached += s.reached;
+  }
+  run.train_seconds = seconds_since(t_train);
+  auto t_eval = std::chrono::steady_clock::now();
+  run.first = evaluate_dstar_lite(map, run_options, eval_seed, &field);
+  run.first_seconds = seconds_since(t_eval);
+  t_eval = std::chrono::steady_clock::now();
+  run.mapped = evaluate_dstar_lite(map, run_options, eval_seed, &field, &dstar);
+  run.mapped_seconds = seconds_since(t_eval);
+  run.blocked_cells = dstar.blocked_cells();
+  run.expansions = dstar.expansions();
+  return run;
+}
+
+// One target's entry of the JSON.
+nlohmann::ordered_json target_json(Vec2 target, const LearnedRun& rl, const EvalSummary& pf, const DStarRun& d,
+                                   double field_seconds) {
+  nlohmann::ordered_json j;
+  j["target"] = {target.x, target.y};
+  j["epochs_reached"] = rl.epochs_reached;
+  j.update(timed_json(rl.eval, rl.eval_seconds));
+  j["train_seconds"] = rl.train_seconds;
+  j["train_distance"] = rl.train_distance;
+  j["learning_steps_per_second"] = rl.train_seconds > 0 ? rl.learning_steps / rl.train_seconds : 0.0;
+  j["shortest_path_seconds"] = field_seconds;
+  if (rl.mapped) {
+    j["unsensed_starts"] = rl.unsensed_starts;
+    j["unsensed_successes"] = rl.unsensed_successes;
+  }
+  j["potential_field"] = summary_json(pf);
+  nlohmann::ordered_json dj;
+  dj["train_epochs_reached"] = d.epochs_reached;
+  dj["train_distance"] = d.train_distance;
+  dj["train_seconds"] = d.train_seconds;
+  dj["blocked_cells"] = d.blocked_cells;
+  dj["expansions"] = d.expansions;
+  dj["first_traversal"] = timed_json(d.first, d.first_seconds);
+  dj["after_training"] = timed_json(d.mapped, d.mapped_seconds);
+  j["dstar_lite"] = dj;
+  return j;
+}
+
+// The whole JSON: the map, the settings, the pooled figures, the targets.
+struct BenchTotals {
+  Pool rl, pf, dstar_first, dstar_mapped;
+  bool mapped = false;
+  int unsensed_starts = 0, unsensed_successes = 0;
+  std::size_t neurons = 0, network_bytes = 0;
+
+  void add(const LearnedRun& learned, const EvalSummary& potential, const DStarRun& d) {
+    rl.add(learned.eval, learned.eval_seconds);
+    rl.train_seconds += learned.train_seconds;
+    rl.learning_steps += static_cast<double>(learned.learning_steps);
+    rl.train_distance += learned.train_distance;
+    pf.add(potential, 0.0);
+    dstar_first.add(d.first, d.first_seconds);
+    dstar_mapped.add(d.mapped, d.mapped_seconds);
+    dstar_mapped.train_seconds += d.train_seconds;
+    dstar_mapped.train_distance += d.train_distance;
+    mapped |= learned.mapped;
+    unsensed_starts += learned.unsensed_starts;
+    unsensed_successes += learned.unsensed_successes;
+  }
+};
+
+nlohmann::ordered_json bench_json(const BenchMapFlags& f, const MapSpec& base, const GridWorld* grid,
+                                  const ExperimentOptions& o, double load_seconds, const BenchTotals& totals,
+                                  const nlohmann::ordered_json& per_target) {
+  nlohmann::ordered_json j;
+  j["map"] = base.path;
+  if (!f.scen.empty()) j["scenario"] = std::filesystem::absolute(f.scen).lexically_normal().string();
+  if (grid) {
+    j["width"] = grid->width();
+    j["height"] = grid->height();
+    j["cell_size"] = grid->cell_size();
+    j["free_cells"] = grid->free_cells();
+    j["world_bytes"] = grid->memory_bytes();
+  }
+  j["load_seconds"] = load_seconds;
+  j["neurons"] = totals.neurons;
+  j["network_bytes"] = totals.network_bytes;
+  j["preset"] = o.preset;
+  j["epochs"] = o.epochs;
+  j["starts_per_target"] = o.eval.starts;
+  j["seed"] = f.seed;
+  j.update(totals.rl.json(true));
+  if (totals.mapped) {
+    j["unsensed_starts"] = totals.unsensed_starts;
+    j["unsensed_successes"] = totals.unsensed_successes;
+  }
+  j["targets"] = per_target;
+  j["potential_field"] = totals.pf.json(false);
+  nlohmann::ordered_json d;
+  d["first_traversal"] = totals.dstar_first.json(false);
+  d["after_training"] = totals.dstar_mapped.json(false);
+  d["train_seconds"] = totals.dstar_mapped.train_seconds;
+  d["train_distance"] = totals.dstar_mapped.train_distance;
+  j["dstar_lite"] = d;
+  return j;
+}
+
 }  // namespace
 
 Command add_bench_map_command(CLI::App& app) {
@@ -124,156 +306,31 @@ Command add_bench_map_command(CLI::App& app) {
     const MapSpec base = load_map(f->map, o.map);
     const double load_seconds = seconds_since(t_load);
     const auto* grid = dynamic_cast<const GridWorld*>(base.world.get());
-    std::vector<Vec2> targets;
-    if (!f->scen.empty()) {
-      if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
-      targets = scenario_goal_targets(f->scen, *grid, f->goals);
-    } else {
-      Rng rng(f->seed, /*stream=*/7);
-      for (int g = 0; g < f->goals; ++g)
-        targets.push_back(g == 0 ? base.target : base.world->sample_free(rng, o.learner.start_clearance, base.target, 0.0));
-    }
-    Pool rl, pf, dstar_first, dstar_mapped;
+    const std::vector<Vec2> targets = bench_targets(*f, base, grid, o);
+    BenchTotals totals;
     nlohmann::ordered_json per_target = nlohmann::ordered_json::array();
-    int all_unsensed = 0, all_unsensed_successes = 0;  // mapping: evaluation starts training never sensed
-    bool mapped = false;
-    std::size_t neurons = 0, network_bytes = 0;
     for (std::size_t t = 0; t < targets.size(); ++t) {
       MapSpec map = base;
       map.target = targets[t];
       const auto t_field = std::chrono::steady_clock::now();
       const AnyAngleField field = AnyAngleField::for_map(map);
       const double field_seconds = seconds_since(t_field);
-      auto structure = make_network_structure(map, o);
-      neurons = structure->layout().size();
-      network_bytes = structure->memory_bytes() + neurons * sizeof(double);
-      Learner learner(map, structure, o);
-      long steps = 0;
-      double train_distance = 0;
-      const auto t_train = std::chrono::steady_clock::now();
-      int reached = 0;
-      for (int e = 0; e < o.epochs; ++e) {
-        const EpisodeStats s = learner.run_epoch();
-        steps += s.learning_steps;
-        train_distance += s.path_length;
-        reached += s.reached;
-      }
-      learner.finish_training();
-      const double train_seconds = seconds_since(t_train);
       const std::uint64_t eval_seed = f->seed * 1000 + t;
-      auto t_eval = std::chrono::steady_clock::now();
-      const EvalSummary r = evaluate(learner.network(), map, o, eval_seed, &field);
-      const double r_seconds = seconds_since(t_eval);
-      const EvalSummary p = evaluate_potential_field(map, o, eval_seed, &field);
-      rl.add(r, r_seconds);
-      rl.train_seconds += train_seconds;
-      rl.learning_steps += static_cast<double>(steps);
-      rl.train_distance += train_distance;
-      pf.add(p, 0.0);
-
-      // D* Lite over as many training starts (drawn as epochs draw them),
-      // then from the evaluation's starts: first traversal and mapped.
-      const ExperimentOptions run_options = options_for_map(o, map);
-      const RangeSensor sensor(map.world, run_options.sensor);
-      DStarLiteRobot dstar(sensor, map.target, run_options);
-      const Box bounds = map.world->bounds();
-      const EpisodeLimits epoch_limits{run_options.max_epoch_simulation_steps(std::hypot(bounds.width(), bounds.height())),
-                                       std::numeric_limits<double>::infinity()};
-      Rng dstar_rng(f->seed, /*stream=*/11 + t);
-      double dstar_distance = 0;
-      int dstar_reached = 0;
-      const auto t_dstar = std::chrono::steady_clock::now();
-      for (const Vec2& start : draw_starts(map, run_options, o.epochs, f->seed * 1000 + 500 + t)) {
-        const EpisodeStats s = dstar.run(start, epoch_limits, dstar_rng);
-        dstar_distance += s.path_length;
-        dstar_reached += s.reached;
-      }
-      const double dstar_train_seconds = seconds_since(t_dstar);
-      t_eval = std::chrono::steady_clock::now();
-      const EvalSummary d_first = evaluate_dstar_lite(map, run_options, eval_seed, &field);
-      const double first_seconds = seconds_since(t_eval);
-      t_eval = std::chrono::steady_clock::now();
-      const EvalSummary d_mapped = evaluate_dstar_lite(map, run_options, eval_seed, &field, &dstar);
-      const double mapped_seconds = seconds_since(t_eval);
-      dstar_first.add(d_first, first_seconds);
-      dstar_mapped.add(d_mapped, mapped_seconds);
-      dstar_mapped.train_seconds += dstar_train_seconds;
-      dstar_mapped.train_distance += dstar_distance;
-
-      nlohmann::ordered_json j;
-      j["target"] = {map.target.x, map.target.y};
-      j["epochs_reached"] = reached;
-      j.update(timed_json(r, r_seconds));
-      j["train_seconds"] = train_seconds;
-      j["train_distance"] = train_distance;
-      j["learning_steps_per_second"] = train_seconds > 0 ? steps / train_seconds : 0.0;
-      j["shortest_path_seconds"] = field_seconds;
-      if (const SensedGraphPlanner* g = learner.graph_planner()) {
-        // Where the learned policy failed: evaluation starts in cells
-        // training never sensed (V there is still the optimistic initial
-        // value) against the rest.
-        int unsensed = 0, unsensed_successes = 0;
-        for (const Rollout& roll : r.rollouts)
-          if (g->cell_at(roll.stats.start) == SensedGraphPlanner::Cell::Unknown) {
-            ++unsensed;
-            unsensed_successes += roll.success;
-          }
-        j["unsensed_starts"] = unsensed;
-        j["unsensed_successes"] = unsensed_successes;
-        all_unsensed += unsensed;
-        all_unsensed_successes += unsensed_successes;
-        mapped = true;
-      }
-      j["potential_field"] = summary_json(p);
-      nlohmann::ordered_json d;
-      d["train_epochs_reached"] = dstar_reached;
-      d["train_distance"] = dstar_distance;
-      d["train_seconds"] = dstar_train_seconds;
-      d["blocked_cells"] = dstar.blocked_cells();
-      d["expansions"] = dstar.expansions();
-      d["first_traversal"] = timed_json(d_first, first_seconds);
-      d["after_training"] = timed_json(d_mapped, mapped_seconds);
-      j["dstar_lite"] = d;
-      per_target.push_back(j);
+      const LearnedRun rl = learn_and_evaluate(map, o, field, eval_seed, totals.neurons, totals.network_bytes);
+      const EvalSummary pf = evaluate_potential_field(map, o, eval_seed, &field);
+      const DStarRun d = dstar_lite_baseline(map, o, field, f->seed, t, eval_seed);
+      totals.add(rl, pf, d);
+      per_target.push_back(target_json(map.target, rl, pf, d, field_seconds));
       if (!f->quiet)
         std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, "
                      "potential field success %.2f path ratio %.3f, D* Lite first %.2f / %.3f, mapped %.2f / %.3f, "
                      "%.1f s\n",
-                     t + 1, targets.size(), map.target.x, map.target.y, reached, o.epochs, r.success_rate,
-                     r.mean_path_ratio, p.success_rate, p.mean_path_ratio, d_first.success_rate,
-                     d_first.mean_path_ratio, d_mapped.success_rate, d_mapped.mean_path_ratio, train_seconds);
+                     t + 1, targets.size(), map.target.x, map.target.y, rl.epochs_reached, o.epochs,
+                     rl.eval.success_rate, rl.eval.mean_path_ratio, pf.success_rate, pf.mean_path_ratio,
+                     d.first.success_rate, d.first.mean_path_ratio, d.mapped.success_rate, d.mapped.mean_path_ratio,
+                     rl.train_seconds);
     }
-    nlohmann::ordered_json j;
-    j["map"] = base.path;
-    if (!f->scen.empty()) j["scenario"] = std::filesystem::absolute(f->scen).lexically_normal().string();
-    if (grid) {
-      j["width"] = grid->width();
-      j["height"] = grid->height();
-      j["cell_size"] = grid->cell_size();
-      j["free_cells"] = grid->free_cells();
-      j["world_bytes"] = grid->memory_bytes();
-    }
-    j["load_seconds"] = load_seconds;
-    j["neurons"] = neurons;
-    j["network_bytes"] = network_bytes;
-    j["preset"] = o.preset;
-    j["epochs"] = o.epochs;
-    j["starts_per_target"] = o.eval.starts;
-    j["seed"] = f->seed;
-    j.update(rl.json(true));
-    if (mapped) {
-      j["unsensed_starts"] = all_unsensed;
-      j["unsensed_successes"] = all_unsensed_successes;
-    }
-    j["targets"] = per_target;
-    j["potential_field"] = pf.json(false);
-    nlohmann::ordered_json d;
-    d["first_traversal"] = dstar_first.json(false);
-    d["after_training"] = dstar_mapped.json(false);
-    d["train_seconds"] = dstar_mapped.train_seconds;
-    d["train_distance"] = dstar_mapped.train_distance;
-    j["dstar_lite"] = d;
-    const std::string text = j.dump(2) + "\n";
+    const std::string text = bench_json(*f, base, grid, o, load_seconds, totals, per_target).dump(2) + "\n";
     if (!f->out.empty()) write_file_atomic(f->out, text);
     std::fputs(text.c_str(), stdout);
     return 0;

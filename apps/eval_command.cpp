@@ -31,6 +31,55 @@ struct EvalFlags {
   std::string paths;
   std::vector<std::string> sets;
 };
+// The evaluation's options: the model's (loaded into m) or the default
+// preset's with --map, then --set (with a model, eval.* and potential.*
+// only) and --starts; validated.
+ExperimentOptions eval_options(const EvalFlags& f, std::optional<LoadedModel>& m) {
+  const bool learned = f.policy == "learned";
+  if (f.model.empty() && (learned || f.map.empty()))
+    throw OptionError("--model", learned ? "the learned policy needs --model DIR" : "give --model DIR or --map FILE");
+  if (!f.model.empty() && !f.map.empty())
+    throw OptionError("--map", "the model names its map: give --model or --map, not both");
+  ExperimentOptions options = preset_options("default");
+  if (!f.model.empty()) {
+    m.emplace(load_model(f.model));
+    options = m->options;
+  }
+  for (const std::string& s : f.sets) {
+    const auto eq = s.find('=');
+    const std::string key = eq == std::string::npos ? s : s.substr(0, eq);
+    if (eq == std::string::npos) throw OptionError(key, "--set takes KEY=VALUE");
+    if (m && key.rfind("eval.", 0) != 0 && key.rfind("potential.", 0) != 0)
+      throw OptionError(key, "with --model, --set takes eval.* or potential.* (the rest is the model's)");
+    set_parameter(options, key, s.substr(eq + 1));
+  }
+  if (f.starts_flag->count() > 0) options.eval.starts = f.starts;
+  validate(options);
+  return options;
+}
+
+// --details: every rollout's figures.
+nlohmann::ordered_json rollouts_json(const EvalSummary& s) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const Rollout& r : s.rollouts) {
+    nlohmann::ordered_json escaped_at = nlohmann::ordered_json::array();
+    for (const Vec2& p : r.stats.escaped_at) escaped_at.push_back({p.x, p.y});
+    rows.push_back({{"start", {r.stats.start.x, r.stats.start.y}},
+                    {"success", r.success},
+                    {"reached", r.stats.reached},
+                    {"path_length", r.stats.path_length},
+                    {"shortest_path", r.shortest},
+                    {"path_ratio", r.success ? nlohmann::ordered_json(r.path_ratio) : nlohmann::ordered_json()},
+                    {"points", r.path.size()},
+                    {"budget", r.budget},
+                    {"reflexes", r.stats.reflexes},
+                    {"escapes", r.stats.escapes},
+                    {"escaped_at", escaped_at},
+                    {"min_clearance", r.stats.min_clearance}});
+  }
+  return rows;
+}
+
 }  // namespace
 
 Command add_eval_command(CLI::App& app) {
@@ -59,29 +108,10 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--set", f->sets,
                   "override a parameter, KEY=VALUE (repeatable): eval.* and potential.* with a model, any without");
   return [f] {
-    const bool learned = f->policy == "learned";
-    if (f->model.empty() && (learned || f->map.empty()))
-      throw OptionError("--model", learned ? "the learned policy needs --model DIR"
-                                           : "give --model DIR or --map FILE");
-    if (!f->model.empty() && !f->map.empty())
-      throw OptionError("--map", "the model names its map: give --model or --map, not both");
     std::optional<LoadedModel> m;
-    ExperimentOptions options = preset_options("default");
-    if (!f->model.empty()) {
-      m.emplace(load_model(f->model));
-      options = m->options;
-    }
-    for (const std::string& s : f->sets) {
-      const auto eq = s.find('=');
-      const std::string key = eq == std::string::npos ? s : s.substr(0, eq);
-      if (eq == std::string::npos) throw OptionError(key, "--set takes KEY=VALUE");
-      if (m && key.rfind("eval.", 0) != 0 && key.rfind("potential.", 0) != 0)
-        throw OptionError(key, "with --model, --set takes eval.* or potential.* (the rest is the model's)");
-      set_parameter(options, key, s.substr(eq + 1));
-    }
-    if (f->starts_flag->count() > 0) options.eval.starts = f->starts;
-    validate(options);
+    const ExperimentOptions options = eval_options(*f, m);
     const MapSpec map = m ? m->map : load_map(f->map, options.map);
+    const bool learned = f->policy == "learned";
     EvalSummary s;
     if (learned) {
       const PrbfNetwork net = f->initial ? make_initial_network(m->network.shared_structure(), map, options)
@@ -101,26 +131,7 @@ Command add_eval_command(CLI::App& app) {
     j.update(summary_json(s));
     j["budget"] = get_parameter(options, "eval.budget_factor") + " * shortest path + " +
                   get_parameter(options, "eval.budget_extra_steps") + " * R";
-    if (f->details) {
-      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-      for (const Rollout& r : s.rollouts) {
-        nlohmann::ordered_json escaped_at = nlohmann::ordered_json::array();
-        for (const Vec2& p : r.stats.escaped_at) escaped_at.push_back({p.x, p.y});
-        rows.push_back({{"start", {r.stats.start.x, r.stats.start.y}},
-                        {"success", r.success},
-                        {"reached", r.stats.reached},
-                        {"path_length", r.stats.path_length},
-                        {"shortest_path", r.shortest},
-                        {"path_ratio", r.success ? nlohmann::ordered_json(r.path_ratio) : nlohmann::ordered_json()},
-                        {"points", r.path.size()},
-                        {"budget", r.budget},
-                        {"reflexes", r.stats.reflexes},
-                        {"escapes", r.stats.escapes},
-                        {"escaped_at", escaped_at},
-                        {"min_clearance", r.stats.min_clearance}});
-      }
-      j["rollouts"] = rows;
-    }
+    if (f->details) j["rollouts"] = rollouts_json(s);
     if (!f->paths.empty()) write_file_atomic(f->paths, rollout_paths_csv(s));
     std::printf("%s\n", j.dump(2).c_str());
     return 0;

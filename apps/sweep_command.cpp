@@ -46,6 +46,106 @@ struct SweepFlags {
   ExperimentFlags experiment;
 };
 
+// One --grid flag, KEY=V1,V2,...: an axis of the grid.
+SweepAxis grid_axis(const std::string& g) {
+  const auto eq = g.find('=');
+  if (eq == std::string::npos || eq + 1 >= g.size()) throw OptionError("--grid", "expected KEY=V1,V2,..., got '" + g + "'");
+  SweepAxis axis{g.substr(0, eq), {}};
+  const std::string rest = g.substr(eq + 1);
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = rest.find(',', start);
+    axis.values.push_back(rest.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return axis;
+}
+
+// --scen: a map.target axis of the scenario's goals.
+SweepAxis scenario_target_axis(const SweepFlags& f, const SweepSpec& spec) {
+  const ExperimentOptions o = options_from(spec.preset, spec.sets);
+  const MapSpec map = load_map(spec.map, o.map);
+  const auto* grid = dynamic_cast<const GridWorld*>(map.world.get());
+  if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
+  SweepAxis axis{"map.target", {}};
+  for (const Vec2 t : scenario_goal_targets(f.scen, *grid, f.goals))
+    axis.values.push_back(format_double(t.x) + "," + format_double(t.y));
+  return axis;
+}
+
+// The sweep the flags describe (a new one: --out, with or without --config).
+SweepSpec spec_from_flags(const SweepFlags& f) {
+  SweepSpec spec;
+  if (!f.config.empty()) {
+    spec = load_sweep_config(f.config);
+    if (f.map_flag->count() > 0) spec.map = f.map;
+    if (f.experiment.preset_given()) spec.preset = f.experiment.preset;
+    spec.sets.insert(spec.sets.end(), f.experiment.sets.begin(), f.experiment.sets.end());
+    if (f.epochs_flag->count() > 0) spec.epochs = f.epochs;
+  } else {
+    spec.map = f.map;
+    spec.preset = f.experiment.preset;
+    spec.sets = f.experiment.sets;
+    spec.epochs = f.epochs_flag->count() > 0 ? f.epochs : preset_options(spec.preset).epochs;
+  }
+  if (f.config.empty() || f.seeds_flag->count() > 0) {
+    const auto range = parse_seed_range(f.seeds);
+    if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f.seeds + "'");
+    spec.first_seed = range->first;
+    spec.last_seed = range->second;
+  }
+  for (const std::string& g : f.grid) spec.grid.push_back(grid_axis(g));
+  if (!f.scen.empty()) spec.grid.insert(spec.grid.begin(), scenario_target_axis(f, spec));
+  return spec;
+}
+
+// Runs this process's share of the plan into dir (under mpirun: this
+// rank's), then, on rank 0, the summary and figures. Exit status: 130 if
+// stopped by a signal.
+int run_planned_sweep(const SweepFlags& f, const SweepPlan& plan, const std::string& dir) {
+  const SweepSpec& spec = plan.spec;
+  const std::size_t total = plan.runs.size();
+  const int threads = f.threads > 0 ? f.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // While runs run, a signal stops them at their next epoch (each leaves
+  // nothing; finished runs are kept); before (maps, fields and networks
+  // built for every run) and after (the summary and figures, which
+  // `sweep --resume` writes again) the process ends at once.
+  Interrupt& interrupt =
+      install_interrupt("rbfnav: interrupted outside the runs: stopped (`rbfnav sweep --resume` continues)\n");
+  const MpiContext mpi = mpi_start();  // under mpirun: this rank's share of the runs
+  Progress progress(static_cast<long>(plan.share({mpi.rank, mpi.size}).size()), f.quiet);
+  std::mutex progress_mutex;
+  bool complete = run_sweep(
+      plan, dir, threads, &interrupt.stop,
+      [&](const SweepRun& r, std::size_t n, std::size_t) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);  // called from the worker threads
+        progress.update(static_cast<long>(n), (mpi.size > 1 ? "runs of rank " + std::to_string(mpi.rank) : "runs") +
+                                                  ", last " + r.id);
+      },
+      {mpi.rank, mpi.size}, &interrupt.in_work);
+  complete = mpi_all(mpi, complete);
+  if (!complete) {
+    if (mpi.rank == 0)
+      std::fprintf(stderr, "rbfnav: interrupted: finished runs are kept in %s/runs/; "
+                           "`rbfnav sweep --resume %s` runs the rest\n", dir.c_str(), dir.c_str());
+    mpi_finish(mpi);
+    return 130;
+  }
+  mpi_gather_runs(mpi, plan, dir);
+  if (mpi.rank != 0) {
+    mpi_finish(mpi);
+    return 0;
+  }
+  write_sweep_summary(plan, dir);
+  write_sweep_figures(dir, dir);
+  mpi_finish(mpi);
+  std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, "
+              "learning_curves.png/.svg, runs/\n", total,
+              sweep_combinations(spec), static_cast<unsigned long long>(spec.last_seed - spec.first_seed + 1),
+              dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
 Command add_sweep_command(CLI::App& app) {
@@ -78,90 +178,9 @@ Command add_sweep_command(CLI::App& app) {
     } else {
       if (f->out.empty()) throw OptionError("--out", "a sweep needs an output folder (--out DIR)");
       dir = f->out;
-      if (!f->config.empty()) {
-        spec = load_sweep_config(f->config);
-        if (f->map_flag->count() > 0) spec.map = f->map;
-        if (f->experiment.preset_given()) spec.preset = f->experiment.preset;
-        spec.sets.insert(spec.sets.end(), f->experiment.sets.begin(), f->experiment.sets.end());
-        if (f->epochs_flag->count() > 0) spec.epochs = f->epochs;
-      } else {
-        spec.map = f->map;
-        spec.preset = f->experiment.preset;
-        spec.sets = f->experiment.sets;
-        spec.epochs = f->epochs_flag->count() > 0 ? f->epochs : preset_options(spec.preset).epochs;
-      }
-      if (f->config.empty() || f->seeds_flag->count() > 0) {
-        const auto range = parse_seed_range(f->seeds);
-        if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f->seeds + "'");
-        spec.first_seed = range->first;
-        spec.last_seed = range->second;
-      }
-      for (const std::string& g : f->grid) {
-        const auto eq = g.find('=');
-        if (eq == std::string::npos || eq + 1 >= g.size())
-          throw OptionError("--grid", "expected KEY=V1,V2,..., got '" + g + "'");
-        SweepAxis axis{g.substr(0, eq), {}};
-        std::string rest = g.substr(eq + 1);
-        for (std::size_t start = 0;;) {
-          const std::size_t comma = rest.find(',', start);
-          axis.values.push_back(rest.substr(start, comma - start));
-          if (comma == std::string::npos) break;
-          start = comma + 1;
-        }
-        spec.grid.push_back(axis);
-      }
-      if (!f->scen.empty()) {
-        const ExperimentOptions o = options_from(spec.preset, spec.sets);
-        const MapSpec map = load_map(spec.map, o.map);
-        const auto* grid = dynamic_cast<const GridWorld*>(map.world.get());
-        if (!grid) throw OptionError("--scen", "scenario files go with MovingAI grid maps");
-        SweepAxis axis{"map.target", {}};
-        for (const Vec2 t : scenario_goal_targets(f->scen, *grid, f->goals))
-          axis.values.push_back(format_double(t.x) + "," + format_double(t.y));
-        spec.grid.insert(spec.grid.begin(), axis);
-      }
+      spec = spec_from_flags(*f);
     }
-    const SweepPlan plan = plan_sweep(spec);  // refuses bad keys and values before any output
-    const std::size_t total = plan.runs.size();
-    const int threads = f->threads > 0 ? f->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    // While runs run, a signal stops them at their next epoch (each leaves
-    // nothing; finished runs are kept); before (maps, fields and networks
-    // built for every run) and after (the summary and figures, which
-    // `sweep --resume` writes again) the process ends at once.
-    Interrupt& interrupt =
-        install_interrupt("rbfnav: interrupted outside the runs: stopped (`rbfnav sweep --resume` continues)\n");
-    const MpiContext mpi = mpi_start();  // under mpirun: this rank's share of the runs
-    Progress progress(static_cast<long>(plan.share({mpi.rank, mpi.size}).size()), f->quiet);
-    std::mutex progress_mutex;
-    bool complete = run_sweep(
-        plan, dir, threads, &interrupt.stop,
-        [&](const SweepRun& r, std::size_t n, std::size_t) {
-          const std::lock_guard<std::mutex> lock(progress_mutex);  // called from the worker threads
-          progress.update(static_cast<long>(n), (mpi.size > 1 ? "runs of rank " + std::to_string(mpi.rank) : "runs") +
-                                                    ", last " + r.id);
-        },
-        {mpi.rank, mpi.size}, &interrupt.in_work);
-    complete = mpi_all(mpi, complete);
-    if (!complete) {
-      if (mpi.rank == 0)
-        std::fprintf(stderr, "rbfnav: interrupted: finished runs are kept in %s/runs/; "
-                             "`rbfnav sweep --resume %s` runs the rest\n", dir.c_str(), dir.c_str());
-      mpi_finish(mpi);
-      return 130;
-    }
-    mpi_gather_runs(mpi, plan, dir);
-    if (mpi.rank != 0) {
-      mpi_finish(mpi);
-      return 0;
-    }
-    write_sweep_summary(plan, dir);
-    write_sweep_figures(dir, dir);
-    mpi_finish(mpi);
-    std::printf("sweep of %zu runs (%zu combinations x %llu seeds) in %s/: summary.csv, final.json, "
-                "learning_curves.png/.svg, runs/\n", total,
-                sweep_combinations(spec), static_cast<unsigned long long>(spec.last_seed - spec.first_seed + 1),
-                dir.c_str());
-    return 0;
+    return run_planned_sweep(*f, plan_sweep(spec), dir);  // the plan refuses bad keys and values before any output
   };
 }
 

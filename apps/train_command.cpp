@@ -54,6 +54,86 @@ struct TrainFlags {
   bool no_figures = false;
   ExperimentFlags experiment;
 };
+// A run a signal stopped: its checkpoint is saved. Exit status 130.
+int report_interrupted(const std::string& dir, const TrainingInterrupted& e) {
+  std::fprintf(stderr, "rbfnav: %s; checkpoint saved: `rbfnav train --resume %s` continues\n", e.what(), dir.c_str());
+  return 130;
+}
+
+// train --resume DIR: the stopped run continued from its checkpoint, or a
+// finished run's missing figures drawn (a run killed while they were drawn).
+int resume_run(const TrainFlags& f, const TrainControl& control) {
+  if (!f.no_figures && run_stage(f.resume) == RunStage::finished && !missing_run_figures(f.resume).empty()) {
+    remove_interrupted_writes(f.resume);
+    write_run_figures(load_run_outputs(f.resume), f.resume);
+    std::printf("the run had finished without its figures: drew them in %s/\n", f.resume.c_str());
+    return 0;
+  }
+  try {
+    const TrainResult r = resume_training(f.resume, {}, control);
+    if (!f.no_figures) write_run_figures(load_run_outputs(f.resume), f.resume);
+    std::printf("resumed and finished %zu more epochs in %.2f s; outputs in %s/\n", r.epochs.size(), r.seconds,
+                f.resume.c_str());
+  } catch (const TrainingInterrupted& e) {
+    return report_interrupted(f.resume, e);
+  }
+  return 0;
+}
+
+// The run's options and map name: --config's (then --set), else the
+// preset's with --set; --epochs and --seed over either.
+ExperimentOptions run_options(const TrainFlags& f, std::string& map_name) {
+  ExperimentOptions o;
+  map_name = f.map;
+  if (!f.config.empty()) {
+    ExperimentConfig c = load_experiment_config(f.config);
+    o = c.options;
+    if (f.map_flag->count() == 0) map_name = c.map;
+    f.experiment.apply_sets(o);
+  } else {
+    o = f.experiment.options();
+  }
+  if (f.epochs_flag->count() > 0) o.epochs = f.epochs;
+  if (f.seed_flag->count() > 0) o.seed = f.seed;
+  validate(o);
+  return o;
+}
+
+// A new run into a new or empty folder, with progress lines.
+int train_new_run(const TrainFlags& f, const TrainControl& control) {
+  std::string map_name;
+  const ExperimentOptions o = run_options(f, map_name);
+  const MapSpec map = load_map(map_name, o.map);
+  const std::string out = f.out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f.out;
+  refuse_used_folder(out);
+  int reached = 0;
+  long steps = 0;
+  double seconds = 0.0;
+  Progress progress(o.epochs, f.quiet);
+  const auto on_epoch = [&](int epoch, const EpisodeStats& s, double epoch_seconds) {
+    reached += s.reached ? 1 : 0;
+    steps += s.learning_steps;
+    seconds += epoch_seconds;
+    char what[160];
+    std::snprintf(what, sizeof what, "epochs, %.0f learning steps/s, reached %d/%d",
+                  seconds > 0 ? static_cast<double>(steps) / seconds : 0.0, reached, epoch + 1);
+    progress.update(epoch + 1, what);
+  };
+  TrainResult r;
+  try {
+    r = run_training(map, make_network_structure(map, o), o, out, on_epoch, control);
+  } catch (const TrainingInterrupted& e) {
+    return report_interrupted(out, e);
+  }
+  if (!f.no_figures) write_run_figures(load_run_outputs(out), out);
+  std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
+              "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
+              "value_after.csv, model.json, model.bin, config.yaml%s)\n",
+              o.epochs, map.name.c_str(), o.preset.c_str(), static_cast<unsigned long long>(o.seed), r.seconds,
+              reached, out.c_str(), f.no_figures ? "" : "; figures: trajectories, value, learning_curves .png/.svg");
+  return 0;
+}
+
 }  // namespace
 
 Command add_train_command(CLI::App& app) {
@@ -83,72 +163,7 @@ Command add_train_command(CLI::App& app) {
     // them, and an earlier checkpoint still resumes).
     Interrupt& interrupt = install_interrupt("rbfnav: interrupted outside the epochs: stopped, nothing saved\n");
     const TrainControl control{f->checkpoint_every, &interrupt.stop, &interrupt.in_work};
-    auto interrupted = [](const std::string& dir, const TrainingInterrupted& e) {
-      std::fprintf(stderr, "rbfnav: %s; checkpoint saved: `rbfnav train --resume %s` continues\n", e.what(),
-                   dir.c_str());
-      return 130;
-    };
-    if (!f->resume.empty()) {
-      // A run killed while its figures were drawn has finished without them.
-      if (!f->no_figures && run_stage(f->resume) == RunStage::finished && !missing_run_figures(f->resume).empty()) {
-        remove_interrupted_writes(f->resume);
-        write_run_figures(load_run_outputs(f->resume), f->resume);
-        std::printf("the run had finished without its figures: drew them in %s/\n", f->resume.c_str());
-        return 0;
-      }
-      try {
-        const TrainResult r = resume_training(f->resume, {}, control);
-        if (!f->no_figures) write_run_figures(load_run_outputs(f->resume), f->resume);
-        std::printf("resumed and finished %zu more epochs in %.2f s; outputs in %s/\n", r.epochs.size(), r.seconds,
-                    f->resume.c_str());
-      } catch (const TrainingInterrupted& e) {
-        return interrupted(f->resume, e);
-      }
-      return 0;
-    }
-    ExperimentOptions o;
-    std::string map_name = f->map;
-    if (!f->config.empty()) {
-      ExperimentConfig c = load_experiment_config(f->config);
-      o = c.options;
-      if (f->map_flag->count() == 0) map_name = c.map;
-      f->experiment.apply_sets(o);
-    } else {
-      o = f->experiment.options();
-    }
-    if (f->epochs_flag->count() > 0) o.epochs = f->epochs;
-    if (f->seed_flag->count() > 0) o.seed = f->seed;
-    validate(o);
-    const MapSpec map = load_map(map_name, o.map);
-    const std::string out =
-        f->out.empty() ? "runs/" + map.name + "-seed" + std::to_string(o.seed) : f->out;
-    refuse_used_folder(out);
-    int reached = 0;
-    long steps = 0;
-    double seconds = 0.0;
-    Progress progress(o.epochs, f->quiet);
-    TrainResult r;
-    try {
-      r = run_training(map, make_network_structure(map, o), o, out, [&](int epoch, const EpisodeStats& s, double epoch_seconds) {
-      reached += s.reached ? 1 : 0;
-      steps += s.learning_steps;
-      seconds += epoch_seconds;
-      char what[160];
-      std::snprintf(what, sizeof what, "epochs, %.0f learning steps/s, reached %d/%d",
-                    seconds > 0 ? static_cast<double>(steps) / seconds : 0.0, reached, epoch + 1);
-      progress.update(epoch + 1, what);
-    }, control);
-    } catch (const TrainingInterrupted& e) {
-      return interrupted(out, e);
-    }
-    if (!f->no_figures) write_run_figures(load_run_outputs(out), out);
-    std::printf("trained %d epochs on %s (preset %s, seed %llu) in %.2f s; %d reached the target\n"
-                "outputs in %s/ (metrics.csv, timing.csv, trajectories.csv, value_before.csv, "
-                "value_after.csv, model.json, model.bin, config.yaml%s)\n",
-                o.epochs, map.name.c_str(), o.preset.c_str(), static_cast<unsigned long long>(o.seed),
-                r.seconds, reached, out.c_str(),
-                f->no_figures ? "" : "; figures: trajectories, value, learning_curves .png/.svg");
-    return 0;
+    return f->resume.empty() ? train_new_run(*f, control) : resume_run(*f, control);
   };
 }
 
