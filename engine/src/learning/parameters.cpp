@@ -379,10 +379,11 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 const Entry& find_entry(const std::string& key) {
+  for (const Entry& e : entries())
+    if (e.info.key == key) return e;
   const Entry* nearest = nullptr;
   std::size_t nearest_distance = 3;  // a suggestion only within 2 edits
   for (const Entry& e : entries()) {
-    if (e.info.key == key) return e;
     if (const std::size_t d = edit_distance(key, e.info.key); d < nearest_distance) {
       nearest = &e;
       nearest_distance = d;

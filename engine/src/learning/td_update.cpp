@@ -7,22 +7,24 @@
 
 namespace rbfnav {
 
+double TdUpdate::features(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, EvalWorkspace& ws,
+                          const Neighbourhood* covering) const {
+  if (o_.update == UpdateRule::Nearest) {
+    ws.index.assign(1, prev_nearest);
+    ws.phi.assign(1, 1.0);
+    return net.y(prev_nearest);
+  }
+  // With traces, only the entries with phi >= trace_threshold are kept (the
+  // rest would be dropped before entering).
+  const double min_phi = o_.lambda == 0.0 ? 0.0 : o_.trace_threshold;
+  return covering && net.covers(*covering, prev) ? net.support_in(*covering, prev, ws, min_phi)
+                                                 : net.support(prev, ws, min_phi);
+}
+
 double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, double reward,
                        double v_next, EvalWorkspace& ws, const Neighbourhood* covering) {
   const double target = reward + o_.gamma * v_next;
-  double prediction = 0.0;
-  if (o_.update == UpdateRule::Nearest) {
-    prediction = net.y(prev_nearest);
-    ws.index.assign(1, prev_nearest);
-    ws.phi.assign(1, 1.0);
-  } else {
-    // With traces, only the entries with phi >= trace_threshold are kept
-    // (the rest would be dropped before entering).
-    const double min_phi = o_.lambda == 0.0 ? 0.0 : o_.trace_threshold;
-    prediction = covering && net.covers(*covering, prev) ? net.support_in(*covering, prev, ws, min_phi)
-                                                         : net.support(prev, ws, min_phi);
-  }
-  const double delta = target - prediction;
+  const double delta = target - features(net, prev, prev_nearest, ws, covering);
   if (o_.lambda == 0.0) {
     for (std::size_t k = 0; k < ws.index.size(); ++k) {
       net.set_y(ws.index[k], net.y(ws.index[k]) + o_.eta * delta * ws.phi[k]);
@@ -30,11 +32,15 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     }
     return delta;
   }
-  const double decay = o_.gamma * o_.lambda;
+  const std::size_t nf = traced_features(ws);
+  merge_traces(net, ws, nf, o_.eta * delta);
+  return delta;
+}
+
+std::size_t TdUpdate::traced_features(EvalWorkspace& ws) {
+  // The entries with |phi| >= threshold (support_in left out the rest of a
+  // gradient support), sorted by neuron (a KD-tree support comes unsorted).
   const double threshold = o_.trace_threshold;
-  // The features: the entries with |phi| >= threshold (support_in left
-  // out the rest of a gradient support), sorted by neuron (a KD-tree
-  // support comes unsorted).
   std::uint32_t* f_index = ws.index.data();
   double* f_phi = ws.phi.data();
   std::size_t nf = 0;
@@ -49,11 +55,18 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
     std::sort(sorted_features_.begin(), sorted_features_.end());
     for (std::size_t k = 0; k < nf; ++k) std::tie(ws.index[k], ws.phi[k]) = sorted_features_[k];
   }
+  return nf;
+}
+
+void TdUpdate::merge_traces(PrbfNetwork& net, const EvalWorkspace& ws, std::size_t nf, double step) {
   // Merge the decayed traces with the features, dropping what falls below
   // the threshold, and move every traced neuron by step e in the same pass
   // (each neuron once). Between two features, the traces only decay: a
   // tight loop.
-  const double step = o_.eta * delta;
+  const double decay = o_.gamma * o_.lambda;
+  const double threshold = o_.trace_threshold;
+  const std::uint32_t* f_index = ws.index.data();
+  const double* f_phi = ws.phi.data();
   double* const y = net.ys_for_writing().data();
   const std::size_t nt = trace_index_.size();
   next_index_.resize(nt + nf);
@@ -92,7 +105,6 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
   next_e_.resize(m);
   std::swap(trace_index_, next_index_);
   std::swap(trace_e_, next_e_);
-  return delta;
 }
 
 }  // namespace rbfnav

@@ -74,32 +74,28 @@ void copy_values(std::uint32_t f, std::uint32_t count, const double* __restrict 
     out[t] = static_cast<float>(src[t]);
   }
 }
-}  // namespace
-
-void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
-  structure_->index().radius_spans(origin, radius * radius, ws.spans);
-  const NeuronLayout& layout = structure_->layout();
-  // Lattice rows: spans in index order (the lattice index gives one per row
-  // segment; the KD-tree, on a pruned layout, runs of consecutive neurons),
-  // then the target's (if near), become rows of consecutive columns, which
-  // need no centre copies. Spans in any other order (the KD-tree on a
-  // complete layout) take the general form. Either way the sums depend only
-  // on the neurons gathered, not on the index (the pruning tests).
-  const std::uint32_t target = layout.target_index();
+// Whether the spans can become lattice rows: the lattice neurons' spans in
+// index order (the lattice index gives one per row segment; the KD-tree,
+// on a pruned layout, runs of consecutive neurons), then the off-lattice
+// ones (the target's, if near). Spans in any other order (the KD-tree on a
+// complete layout) take the general form. n: the neurons they hold.
+bool spans_form_rows(const std::vector<IndexSpan>& spans, std::uint32_t target, std::size_t& n) {
   bool rows = true;
-  std::size_t n = 0;
+  n = 0;
   std::uint32_t next = 0;  // lattice spans must start at or after it
   bool off_lattice_seen = false;
-  for (const IndexSpan& s : ws.spans) {
+  for (const IndexSpan& s : spans) {
     n += s.count;
     const bool off = s.first >= target;
     if (!off && (off_lattice_seen || s.first < next)) rows = false;
     if (!off) next = s.first + s.count;
     off_lattice_seen = off_lattice_seen || off;
   }
-  nb.network_id = id_;
-  nb.origin = origin;
-  nb.radius = radius;
+  return rows;
+}
+
+// Sized for n neurons, rows cleared.
+void reset_neighbourhood(Neighbourhood& nb, std::size_t n) {
   nb.index.resize(n);
   nb.cx.resize(n);
   nb.cy.resize(n);
@@ -110,21 +106,97 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   nb.len.clear();
   nb.lattice_count = 0;
   nb.columns = 0;
+}
+
+// Splits lattice spans into rows of consecutive columns (relative to the
+// lattice cell (ib, jb)) and appends them to nb, tracking the columns they
+// cover.
+class RowRuns {
+ public:
+  RowRuns(const NeuronLayout& layout, std::int64_t ib, std::int64_t jb)
+      : layout_(layout), l_(layout.lattice()), ib_(ib), jb_(jb) {}
+
+  // A lattice span: neurons start .. start + left - 1.
+  void add(std::uint32_t start, std::uint32_t left, Neighbourhood& nb) {
+    while (left > 0) {
+      // A run: neurons of consecutive columns of one row (a span breaks
+      // where a pruned layout left slots out, or where it crosses rows).
+      std::int64_t i, j;
+      std::uint32_t m = left;
+      if (layout_.complete()) {
+        // The lattice index's spans are rows, in order: the row after the
+        // last run's, most often (else one division).
+        j = last_row_ + 1;
+        i = static_cast<std::int64_t>(start) - j * l_.nx;
+        if (i < 0 || i >= static_cast<std::int64_t>(l_.nx)) {
+          j = start / l_.nx;
+          i = start - j * l_.nx;
+        }
+        last_row_ = j;
+        m = std::min<std::uint32_t>(left, l_.nx - static_cast<std::uint32_t>(i));
+      } else {
+        std::tie(i, j) = cell(start);
+        const auto [il, jl] = cell(start + left - 1);
+        if (jl != j || il - i + 1 != static_cast<std::int64_t>(left)) {
+          m = 1;
+          while (m < left && cell(start + m) == std::pair{i + m, j}) ++m;
+        }
+      }
+      nb.row.push_back(static_cast<std::int32_t>(j - jb_));
+      nb.col.push_back(static_cast<std::int32_t>(i - ib_));
+      nb.len.push_back(m);
+      c0_ = nb.lattice_count == 0 ? i - ib_ : std::min(c0_, i - ib_);
+      c1_ = std::max(nb.lattice_count == 0 ? i - ib_ : c1_, i - ib_ + static_cast<std::int64_t>(m));
+      nb.lattice_count += m;
+      start += m;
+      left -= m;
+    }
+  }
+
+  // The columns the rows cover.
+  std::size_t columns() const { return static_cast<std::size_t>(c1_ - c0_); }
+
+ private:
+  // The (column, row) of lattice neuron k of a pruned layout, from its centre.
+  std::pair<std::int64_t, std::int64_t> cell(std::uint32_t k) const {
+    return {std::llround((layout_.cx()[k] - l_.origin.x) / l_.spacing),
+            std::llround((layout_.cy()[k] - l_.origin.y) / l_.spacing)};
+  }
+
+  const NeuronLayout& layout_;
+  const Lattice& l_;
+  std::int64_t ib_, jb_;
+  std::int64_t c0_ = 0, c1_ = 0;
+  std::int64_t last_row_ = -2;  // the row of the last run (complete layouts)
+};
+
+}  // namespace
+
+void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWorkspace& ws) const {
+  structure_->index().radius_spans(origin, radius * radius, ws.spans);
+  const NeuronLayout& layout = structure_->layout();
+  // Lattice rows need no centre copies; either form gives the same sums
+  // (they depend only on the neurons gathered, not on the index: the
+  // pruning tests).
+  const std::uint32_t target = layout.target_index();
+  std::size_t n = 0;
+  const bool rows = spans_form_rows(ws.spans, target, n);
+  nb.network_id = id_;
+  nb.origin = origin;
+  nb.radius = radius;
+  reset_neighbourhood(nb, n);
   const Lattice& l = layout.lattice();
-  std::int64_t ib = 0, jb = 0, c0 = 0, c1 = 0;
+  std::int64_t ib = 0, jb = 0;
   if (rows) {
     const double bi = std::round((origin.x - l.origin.x) / l.spacing), bj = std::round((origin.y - l.origin.y) / l.spacing);
     nb.lattice_base = {l.origin.x + bi * l.spacing, l.origin.y + bj * l.spacing};
     ib = static_cast<std::int64_t>(bi);
     jb = static_cast<std::int64_t>(bj);
   }
+  RowRuns runs(layout, ib, jb);
   const double* __restrict cx = layout.cx();
   const double* __restrict cy = layout.cy();
   const double* __restrict y = y_.data();
-  // The (column, row) of lattice neuron k of a pruned layout, from its centre.
-  auto lattice_cell = [&](std::uint32_t k) -> std::pair<std::int64_t, std::int64_t> {
-    return {std::llround((cx[k] - l.origin.x) / l.spacing), std::llround((cy[k] - l.origin.y) / l.spacing)};
-  };
   std::uint32_t* __restrict out_index = nb.index.data();
   float* __restrict out_cx = nb.cx.data();
   float* __restrict out_cy = nb.cy.data();
@@ -134,44 +206,10 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   const float wn = static_cast<float>(structure_->w_negative());
   const double ox = origin.x, oy = origin.y;
   std::size_t k = 0;
-  std::int64_t last_row = -2;  // the row of the last run (complete layouts)
   for (const IndexSpan& s : ws.spans) {
     const std::uint32_t f = s.first;
     if (rows && f < target) {  // row runs: values only
-      std::uint32_t start = f, left = s.count;
-      while (left > 0) {
-        // A run: neurons of consecutive columns of one row (a span breaks
-        // where a pruned layout left slots out, or where it crosses rows).
-        std::int64_t i, j;
-        std::uint32_t m = left;
-        if (layout.complete()) {
-          // The lattice index's spans are rows, in order: the row after
-          // the last run's, most often (else one division).
-          j = last_row + 1;
-          i = static_cast<std::int64_t>(start) - j * l.nx;
-          if (i < 0 || i >= static_cast<std::int64_t>(l.nx)) {
-            j = start / l.nx;
-            i = start - j * l.nx;
-          }
-          last_row = j;
-          m = std::min<std::uint32_t>(left, l.nx - static_cast<std::uint32_t>(i));
-        } else {
-          std::tie(i, j) = lattice_cell(start);
-          const auto [il, jl] = lattice_cell(start + left - 1);
-          if (jl != j || il - i + 1 != static_cast<std::int64_t>(left)) {
-            m = 1;
-            while (m < left && lattice_cell(start + m) == std::pair{i + m, j}) ++m;
-          }
-        }
-        nb.row.push_back(static_cast<std::int32_t>(j - jb));
-        nb.col.push_back(static_cast<std::int32_t>(i - ib));
-        nb.len.push_back(m);
-        c0 = nb.lattice_count == 0 ? i - ib : std::min(c0, i - ib);
-        c1 = std::max(nb.lattice_count == 0 ? i - ib : c1, i - ib + static_cast<std::int64_t>(m));
-        nb.lattice_count += m;
-        start += m;
-        left -= m;
-      }
+      runs.add(f, s.count, nb);
       copy_values(f, s.count, y, out_index + k, out_y + k);
     } else {
       for (std::uint32_t t = 0; t < s.count; ++t) {
@@ -184,7 +222,7 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
     }
     k += s.count;
   }
-  nb.columns = static_cast<std::size_t>(c1 - c0);
+  nb.columns = rows ? runs.columns() : 0;
   nb.version = version_;
 }
 

@@ -85,6 +85,16 @@ class TdUpdate {
   std::size_t live_traces() const { return trace_index_.size(); }
 
  private:
+  // The prediction V(prev) and its features into ws.index / ws.phi.
+  double features(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, EvalWorkspace& ws,
+                  const Neighbourhood* covering) const;
+  // Keeps the features with |phi| >= trace_threshold, sorted by neuron, at
+  // the front of ws.index / ws.phi; returns how many.
+  std::size_t traced_features(EvalWorkspace& ws);
+  // Merges the decayed traces with the nf features and moves every traced
+  // neuron by step * e.
+  void merge_traces(PrbfNetwork& net, const EvalWorkspace& ws, std::size_t nf, double step);
+
   const LearnerOptions& o_;
   MovedNeurons* moved_;
   // The traces, sorted by neuron: neuron and e (and the next step's, built
