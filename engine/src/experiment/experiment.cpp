@@ -241,14 +241,101 @@ RunStage run_stage(const std::string& dir) {
   return RunStage::none;
 }
 
+namespace {
+
+// Bounds of a checkpoint's counts (checked before they size or index anything).
+constexpr int kMaxCount = std::numeric_limits<int>::max();
+constexpr std::size_t kMaxCells = std::size_t{1} << 40;  // map changes, walls, plan nodes: far past any lattice
+
+// The checkpoint's y values, generator and curriculum, into the learner.
+void restore_values(const nlohmann::json& j, const std::filesystem::path& dir, const std::string& json_path,
+                    const ExperimentOptions& options, Learner& learner) {
+  std::array<std::uint64_t, 4> rng{};
+  for (int k = 0; k < 4; ++k) rng[k] = std::stoull(j.at("rng").at(k).get<std::string>(), nullptr, 16);
+  const std::string bin = read_checked(dir / j.at("values_file").get<std::string>(), j, "values_fnv1a64", json_path);
+  const auto n = json_integer<std::size_t>(j, "neurons", 1, learner.network().size(), json_path);
+  if (n != learner.network().size() || bin.size() != n * sizeof(double))
+    throw InputError(json_path, 0, "the checkpoint's " + std::to_string(n) + " values do not fit the run's " +
+                                       std::to_string(learner.network().size()) + " neurons");
+  std::vector<double> y(n);
+  std::memcpy(y.data(), bin.data(), bin.size());
+  std::optional<CurriculumState> curriculum;
+  if (j.contains("curriculum")) {
+    const auto& c = j.at("curriculum");
+    curriculum = CurriculumState{c.at("radius").get<double>(), json_integer<int>(c, "epochs", 0, kMaxCount, json_path),
+                                 json_integer<int>(c, "successes", 0, kMaxCount, json_path)};
+  }
+  if (curriculum.has_value() != options.curriculum.enabled)
+    throw InputError(json_path, 0, "the checkpoint's curriculum state does not fit the run's curriculum.enabled");
+  learner.restore(std::move(y), rng, curriculum);
+}
+
+// The checkpoint's planner memories (Dyna's, the graph planner's sensing and
+// last plan), into the learner.
+void restore_planners(const nlohmann::json& j, const std::filesystem::path& dir, const std::string& json_path,
+                      const ExperimentOptions& options, Learner& learner) {
+  if (j.contains("planning_memory"))
+    learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
+  if (j.contains("sensing") != options.learner.graph_planning)
+    throw InputError(json_path, 0, "the checkpoint's sensing state does not fit the run's learner.graph_planning");
+  if (!j.contains("sensing")) return;
+  const auto& s = j.at("sensing");
+  SensingState state;
+  state.memory = parse_points_text(s.at("memory").get<std::string>());
+  state.steps_since_plan = json_integer<long>(s, "steps_since_plan", 0, kMaxCount, json_path);
+  state.changes_at_plan = json_integer<std::size_t>(s, "changes_at_plan", 0, kMaxCells, json_path);
+  state.walls_at_plan = json_integer<std::size_t>(s, "walls_at_plan", 0, kMaxCells, json_path);
+  const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
+  const std::string plan = read_checked(plan_path, s, "plan_fnv1a64", json_path);
+  const auto nodes = json_integer<std::size_t>(s, "plan_nodes", 0, kMaxCells, json_path);
+  if (plan.size() % sizeof(double) != 0 || plan.size() / sizeof(double) != nodes)
+    throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
+                                       std::to_string(nodes) + " nodes' graph plan the checkpoint names");
+  state.plan_value.resize(nodes);
+  if (nodes > 0) std::memcpy(state.plan_value.data(), plan.data(), nodes * sizeof(double));
+  try {
+    learner.restore_sensing_state(state);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(plan_path, 0, e.what());
+  }
+}
+
+// checkpoint.json into the learner; returns the rows written so far.
+RunState restore_checkpoint(const std::filesystem::path& dir, const ExperimentOptions& options, Learner& learner) {
+  const std::string json_path = (dir / "checkpoint.json").string();
+  RunState st;
+  try {
+    const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
+    if (!j.is_object() || j.value("format", nlohmann::json()) != "rbfnav-checkpoint")
+      throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 3)");
+    if (!json_format_is(j, "rbfnav-checkpoint", 3))
+      throw InputError(json_path, 0, "a checkpoint of version " + j.value("version", nlohmann::json(0)).dump() +
+                                         ", written by an older rbfnav: this one resumes version 3 only");
+    st.epochs_done = json_integer<int>(j, "epochs_done", 0, options.epochs, json_path);
+    st.metrics_rows = j.at("metrics_rows").get<std::string>();
+    st.timing_rows = j.at("timing_rows").get<std::string>();
+    st.trajectory_rows = j.at("trajectory_rows").get<std::string>();
+    if (hex64(rows_checksum(st)) != j.at("rows_fnv1a64").get<std::string>())
+      throw InputError(json_path, 0, "damaged: its rows do not match their checksum rows_fnv1a64");
+    restore_values(j, dir, json_path, options, learner);
+    restore_planners(j, dir, json_path, options, learner);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
+  } catch (const std::logic_error&) {  // std::stoull / std::stod on a damaged field
+    throw InputError(json_path, 0, "bad checkpoint: a number in it does not parse");
+  }
+  if (st.epochs_done < 0 || st.epochs_done > options.epochs)
+    throw InputError(json_path, 0, "epochs_done " + std::to_string(st.epochs_done) + " outside the run's " +
+                                       std::to_string(options.epochs) + " epochs");
+  return st;
+}
+
+}  // namespace
+
 TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_epoch, const TrainControl& control) {
-  // Bounds of a checkpoint's counts (checked before they size or index anything).
-  constexpr int kMaxCount = std::numeric_limits<int>::max();
-  constexpr std::size_t kMaxCells = std::size_t{1} << 40;  // map changes, walls, plan nodes: far past any lattice
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path dir(out_dir);
-  const std::string json_path = (dir / "checkpoint.json").string();
   if (const RunStage stage = run_stage(out_dir); stage != RunStage::stopped) {
     throw InputError(out_dir, 0,
                      stage == RunStage::finished ? "the run has finished: nothing to resume"
@@ -266,71 +353,7 @@ TrainResult resume_training(const std::string& out_dir, const EpochCallback& on_
     throw InputError(config_path, 0, e.what());
   }
   Learner learner(map, std::move(structure), config.options);
-  RunState st;
-  try {
-    const nlohmann::json j = parse_json_input(read_file(json_path), json_path);
-    if (!j.is_object() || j.value("format", nlohmann::json()) != "rbfnav-checkpoint")
-      throw InputError(json_path, 0, "not an rbfnav checkpoint (format rbfnav-checkpoint, version 3)");
-    if (!json_format_is(j, "rbfnav-checkpoint", 3))
-      throw InputError(json_path, 0, "a checkpoint of version " + j.value("version", nlohmann::json(0)).dump() +
-                                         ", written by an older rbfnav: this one resumes version 3 only");
-    st.epochs_done = json_integer<int>(j, "epochs_done", 0, config.options.epochs, json_path);
-    st.metrics_rows = j.at("metrics_rows").get<std::string>();
-    st.timing_rows = j.at("timing_rows").get<std::string>();
-    st.trajectory_rows = j.at("trajectory_rows").get<std::string>();
-    if (hex64(rows_checksum(st)) != j.at("rows_fnv1a64").get<std::string>())
-      throw InputError(json_path, 0, "damaged: its rows do not match their checksum rows_fnv1a64");
-    std::array<std::uint64_t, 4> rng{};
-    for (int k = 0; k < 4; ++k) rng[k] = std::stoull(j.at("rng").at(k).get<std::string>(), nullptr, 16);
-    const std::string bin = read_checked(dir / j.at("values_file").get<std::string>(), j, "values_fnv1a64", json_path);
-    const auto n = json_integer<std::size_t>(j, "neurons", 1, learner.network().size(), json_path);
-    if (n != learner.network().size() || bin.size() != n * sizeof(double))
-      throw InputError(json_path, 0, "the checkpoint's " + std::to_string(n) + " values do not fit the run's " +
-                                         std::to_string(learner.network().size()) + " neurons");
-    std::vector<double> y(n);
-    std::memcpy(y.data(), bin.data(), bin.size());
-    std::optional<CurriculumState> curriculum;
-    if (j.contains("curriculum")) {
-      const auto& c = j.at("curriculum");
-      curriculum = CurriculumState{c.at("radius").get<double>(), json_integer<int>(c, "epochs", 0, kMaxCount, json_path),
-                                   json_integer<int>(c, "successes", 0, kMaxCount, json_path)};
-    }
-    if (curriculum.has_value() != config.options.curriculum.enabled)
-      throw InputError(json_path, 0, "the checkpoint's curriculum state does not fit the run's curriculum.enabled");
-    learner.restore(std::move(y), rng, curriculum);
-    if (j.contains("planning_memory"))
-      learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
-    if (j.contains("sensing") != config.options.learner.graph_planning)
-      throw InputError(json_path, 0, "the checkpoint's sensing state does not fit the run's learner.graph_planning");
-    if (j.contains("sensing")) {
-      const auto& s = j.at("sensing");
-      SensingState state;
-      state.memory = parse_points_text(s.at("memory").get<std::string>());
-      state.steps_since_plan = json_integer<long>(s, "steps_since_plan", 0, kMaxCount, json_path);
-      state.changes_at_plan = json_integer<std::size_t>(s, "changes_at_plan", 0, kMaxCells, json_path);
-      state.walls_at_plan = json_integer<std::size_t>(s, "walls_at_plan", 0, kMaxCells, json_path);
-      const std::string plan_path = (dir / s.at("plan_file").get<std::string>()).string();
-      const std::string plan = read_checked(plan_path, s, "plan_fnv1a64", json_path);
-      const auto nodes = json_integer<std::size_t>(s, "plan_nodes", 0, kMaxCells, json_path);
-      if (plan.size() % sizeof(double) != 0 || plan.size() / sizeof(double) != nodes)
-        throw InputError(plan_path, 0, "holds " + std::to_string(plan.size()) + " bytes, not the " +
-                                           std::to_string(nodes) + " nodes' graph plan the checkpoint names");
-      state.plan_value.resize(nodes);
-      if (nodes > 0) std::memcpy(state.plan_value.data(), plan.data(), nodes * sizeof(double));
-      try {
-        learner.restore_sensing_state(state);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(plan_path, 0, e.what());
-      }
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(json_path, 0, std::string("bad checkpoint: ") + e.what());
-  } catch (const std::logic_error&) {  // std::stoull / std::stod on a damaged field
-    throw InputError(json_path, 0, "bad checkpoint: a number in it does not parse");
-  }
-  if (st.epochs_done < 0 || st.epochs_done > config.options.epochs)
-    throw InputError(json_path, 0, "epochs_done " + std::to_string(st.epochs_done) + " outside the run's " +
-                                       std::to_string(config.options.epochs) + " epochs");
+  RunState st = restore_checkpoint(dir, config.options, learner);
   return continue_training(map, config.options, learner, std::move(st), out_dir, on_epoch, control, t0);
 }
 

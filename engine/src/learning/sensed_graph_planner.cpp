@@ -248,8 +248,27 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
 }
 
 void SensedGraphPlanner::derive_graph() {
-  const Lattice& l = structure_->layout().lattice();
   const std::size_t n = node_slot_.size();
+  rebuild_shadows();
+  // Per node: its edges and frontier read the cells within 2 of it, its
+  // reward its own, its sight of the target the cells on the way. A node
+  // none of whose cells changed since the last derivation keeps what it had.
+  const std::int64_t target_slot = slot_of(target_);
+  if (derived_nodes_ == 0) {
+    edges_.assign(n, 0);
+    frontier_.assign(n, 0);
+    reward_.assign(n, 0.0f);
+    sees_target_.assign(n, 0);
+    for (std::size_t a = 0; a < n; ++a) derive_node(a, target_slot);
+  } else {
+    rederive_nodes(target_slot);
+  }
+  dirty_.clear();
+  derived_nodes_ = n;
+}
+
+void SensedGraphPlanner::rebuild_shadows() {
+  const Lattice& l = structure_->layout().lattice();
   // Behind the walls: unknown cells beside a wall and beside no free cell
   // (the first layer), then, layer by layer out to the network's cutoff,
   // unknown cells beside a shadow and beside no free cell: no neuron within
@@ -289,54 +308,45 @@ void SensedGraphPlanner::derive_graph() {
     if (state_[s] != kShadow) dirty_.push_back(s);  // no longer one
     was_shadow_[s] = 0;
   }
-  // Per node: its edges and frontier read the cells within 2 of it, its
-  // reward its own, its sight of the target the cells on the way. A node
-  // none of whose cells changed since the last derivation keeps what it had.
-  const std::int64_t target_slot = slot_of(target_);
-  if (derived_nodes_ == 0) {
-    edges_.assign(n, 0);
-    frontier_.assign(n, 0);
-    reward_.assign(n, 0.0f);
-    sees_target_.assign(n, 0);
-    for (std::size_t a = 0; a < n; ++a) derive_node(a, target_slot);
-  } else {
-    edges_.resize(n, 0);
-    frontier_.resize(n, 0);
-    reward_.resize(n, 0.0f);
-    sees_target_.resize(n, 0);
-    node_stamp_.resize(n, 0);
-    if (++stamp_ == 0) {  // wrapped: no node may look stamped
-      std::fill(node_stamp_.begin(), node_stamp_.end(), 0);
-      stamp_ = 1;
-    }
-    auto touch = [&](std::int64_t slot) {
-      if (slot < 0) return;
-      const std::int32_t a = node_of_[static_cast<std::size_t>(slot)];
-      if (a == kNone || node_stamp_[static_cast<std::size_t>(a)] == stamp_) return;
-      node_stamp_[static_cast<std::size_t>(a)] = stamp_;
-      derive_node(static_cast<std::size_t>(a), target_slot);
-    };
-    const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
-    bool near_target = false;
-    const double sight = target_reach_ + l.spacing;  // a cell on the way to the target is within this of it
-    for (const std::uint32_t d : dirty_) {
-      const int i = static_cast<int>(d % l.nx), j = static_cast<int>(d / l.nx);
-      for (int jj = std::max(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
-        for (int ii = std::max(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
-          touch(static_cast<std::int64_t>(jj) * nx + ii);
-      near_target = near_target || distance(slot_centre(d), target_) <= sight;
-    }
-    for (std::size_t a = derived_nodes_; a < n; ++a) touch(node_slot_[a]);
-    if (near_target && target_slot >= 0) {
-      const int r = static_cast<int>(std::ceil(target_reach_ / l.spacing)) + 1;
-      const int ti = static_cast<int>(target_slot % nx), tj = static_cast<int>(target_slot / nx);
-      for (int jj = std::max(0, tj - r); jj <= std::min(ny - 1, tj + r); ++jj)
-        for (int ii = std::max(0, ti - r); ii <= std::min(nx - 1, ti + r); ++ii)
-          touch(static_cast<std::int64_t>(jj) * nx + ii);
-    }
+}
+
+void SensedGraphPlanner::rederive_nodes(std::int64_t target_slot) {
+  const Lattice& l = structure_->layout().lattice();
+  const std::size_t n = node_slot_.size();
+  edges_.resize(n, 0);
+  frontier_.resize(n, 0);
+  reward_.resize(n, 0.0f);
+  sees_target_.resize(n, 0);
+  node_stamp_.resize(n, 0);
+  if (++stamp_ == 0) {  // wrapped: no node may look stamped
+    std::fill(node_stamp_.begin(), node_stamp_.end(), 0);
+    stamp_ = 1;
   }
-  dirty_.clear();
-  derived_nodes_ = n;
+  auto touch = [&](std::int64_t slot) {
+    if (slot < 0) return;
+    const std::int32_t a = node_of_[static_cast<std::size_t>(slot)];
+    if (a == kNone || node_stamp_[static_cast<std::size_t>(a)] == stamp_) return;
+    node_stamp_[static_cast<std::size_t>(a)] = stamp_;
+    derive_node(static_cast<std::size_t>(a), target_slot);
+  };
+  const int nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
+  bool near_target = false;
+  const double sight = target_reach_ + l.spacing;  // a cell on the way to the target is within this of it
+  for (const std::uint32_t d : dirty_) {
+    const int i = static_cast<int>(d % l.nx), j = static_cast<int>(d / l.nx);
+    for (int jj = std::max(0, j - 2); jj <= std::min(ny - 1, j + 2); ++jj)
+      for (int ii = std::max(0, i - 2); ii <= std::min(nx - 1, i + 2); ++ii)
+        touch(static_cast<std::int64_t>(jj) * nx + ii);
+    near_target = near_target || distance(slot_centre(d), target_) <= sight;
+  }
+  for (std::size_t a = derived_nodes_; a < n; ++a) touch(node_slot_[a]);
+  if (near_target && target_slot >= 0) {
+    const int r = static_cast<int>(std::ceil(target_reach_ / l.spacing)) + 1;
+    const int ti = static_cast<int>(target_slot % nx), tj = static_cast<int>(target_slot / nx);
+    for (int jj = std::max(0, tj - r); jj <= std::min(ny - 1, tj + r); ++jj)
+      for (int ii = std::max(0, ti - r); ii <= std::min(nx - 1, ti + r); ++ii)
+        touch(static_cast<std::int64_t>(jj) * nx + ii);
+  }
 }
 
 void SensedGraphPlanner::derive_node(std::size_t a, std::int64_t target_slot) {
@@ -397,10 +407,16 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   const double v_target = target_value();
   const double target_offer = reward_target_ + gamma_ * v_target;
   net.set_y(structure_->layout().target_index(), v_target);
-  constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
   value_.assign(n, kNoValue);
-  detail::IndexedMaxHeap& heap = *heap_;
-  heap.reset(value_);
+  heap_->reset(value_);
+  seed_own_offers(net, floor, target_offer);
+  heap_->heapify();
+  propagate_values(floor);
+  return write(net);
+}
+
+void SensedGraphPlanner::seed_own_offers(const PrbfNetwork& net, double floor, double target_offer) {
+  const std::size_t n = node_slot_.size();
   // What each node offers on its own: the target in sight, or a step onto
   // the frontier (the unknown cell keeps its network value).
   for (std::size_t a = 0; a < n; ++a) {
@@ -421,9 +437,13 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
       best = std::max(best, edge_factor_[k] * net.y(static_cast<std::size_t>(neuron_of(s))));
     }
     value_[a] = std::max(floor, reward_[a] + best);
-    heap.add_unordered(static_cast<std::int32_t>(a));
+    heap_->add_unordered(static_cast<std::int32_t>(a));
   }
-  heap.heapify();
+}
+
+void SensedGraphPlanner::propagate_values(double floor) {
+  constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
+  detail::IndexedMaxHeap& heap = *heap_;
   // Label-correcting best-first search: a node may improve after it was
   // expanded (values below zero can grow along an edge), so an improved
   // node goes back into the heap.
@@ -441,7 +461,6 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
       }
     }
   }
-  return write(net);
 }
 
 std::size_t SensedGraphPlanner::plan_to_exploit(PrbfNetwork& net) {
@@ -455,10 +474,9 @@ std::size_t SensedGraphPlanner::plan_to_exploit(PrbfNetwork& net) {
 void SensedGraphPlanner::write_pessimistic_fringe(PrbfNetwork& net) {
   const Lattice& l = structure_->layout().lattice();
   const std::size_t slots = state_.size();
-  constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   // Per slot: its value once set (the valued nodes and the walls first),
-  // and the layer that set it.
-  std::vector<double> v(slots, kUnset);
+  // and the layer that set it (v is read only where layer_of >= 0).
+  std::vector<double> v(slots, 0.0);
   std::vector<std::int32_t> layer_of(slots, -1);
   std::vector<std::uint32_t> layer;
   for (std::size_t a = 0; a < value_.size(); ++a) {

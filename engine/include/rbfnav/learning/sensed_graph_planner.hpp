@@ -195,6 +195,10 @@ class SensedGraphPlanner {
   // The graph of the current map, per node: edges, frontier, reward,
   // target in sight.
   void derive_graph();
+  void seed_own_offers(const PrbfNetwork& net, double floor, double target_offer);  // plan: into value_ and the heap
+  void propagate_values(double floor);  // plan: the best-first search over the edges
+  void rebuild_shadows();  // the layers of unknown cells behind the walls; changed cells into dirty_
+  void rederive_nodes(std::int64_t target_slot);  // the nodes near a dirty cell, and the new ones
   void derive_node(std::size_t a, std::int64_t target_slot);  // node a's entries, from the map
   std::size_t write(PrbfNetwork& net);  // every valued node and wall
   void write_pessimistic_fringe(PrbfNetwork& net);  // plan_to_exploit's layers around the valued cells
