@@ -55,6 +55,33 @@ void expect_count(const LineReader& at, const std::vector<double>& v, std::size_
             std::to_string(v.size()));
 }
 
+// A 'polygon' line: at least 3 vertices, a simple polygon.
+PolygonObstacle parse_polygon(const LineReader& at, const std::vector<std::string>& words) {
+  const auto v = parse_numbers(at, words, "polygon");
+  if (v.size() % 2 != 0) at.fail("'polygon' needs pairs of numbers X Y, got an odd count");
+  if (v.size() < 6) at.fail("'polygon' needs at least 3 vertices");
+  PolygonObstacle g;
+  for (std::size_t i = 0; i < v.size(); i += 2) g.vertices.push_back({v[i], v[i + 1]});
+  for (std::size_t i = 0, j = g.vertices.size() - 1; i < g.vertices.size(); j = i++)
+    for (std::size_t k = 0, l = g.vertices.size() - 1; k < g.vertices.size(); l = k++) {
+      // Non-adjacent edges must not meet: the polygon must be simple.
+      if (i == k || i == l || j == k || j == l) continue;
+      if (segments_intersect(g.vertices[j], g.vertices[i], g.vertices[l], g.vertices[k]))
+        at.fail("'polygon' edges cross: the polygon must be simple");
+    }
+  return g;
+}
+
+// The target inside the bounds and outside every obstacle (named by line).
+void check_target(const std::string& source, const Box& bounds, Vec2 target, int target_line,
+                  const std::vector<Obstacle>& obstacles, const std::vector<int>& obstacle_lines) {
+  if (!bounds.contains(target)) throw InputError(source, target_line, "target is outside the bounds");
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (obstacle_contains(obstacles[i], target))
+      throw InputError(source, target_line,
+                       "target is inside the obstacle of line " + std::to_string(obstacle_lines[i]));
+}
+
 }  // namespace
 
 MapSpec parse_text_map(const std::string& text, const std::string& source) {
@@ -103,19 +130,7 @@ MapSpec parse_text_map(const std::string& text, const std::string& source) {
       obstacles.push_back(CircleObstacle{{v[0], v[1]}, v[2]});
       obstacle_lines.push_back(line_no);
     } else if (d == "polygon") {
-      const auto v = parse_numbers(at, words, "polygon");
-      if (v.size() % 2 != 0) at.fail("'polygon' needs pairs of numbers X Y, got an odd count");
-      if (v.size() < 6) at.fail("'polygon' needs at least 3 vertices");
-      PolygonObstacle g;
-      for (std::size_t i = 0; i < v.size(); i += 2) g.vertices.push_back({v[i], v[i + 1]});
-      for (std::size_t i = 0, j = g.vertices.size() - 1; i < g.vertices.size(); j = i++)
-        for (std::size_t k = 0, l = g.vertices.size() - 1; k < g.vertices.size(); l = k++) {
-          // Non-adjacent edges must not meet: the polygon must be simple.
-          if (i == k || i == l || j == k || j == l) continue;
-          if (segments_intersect(g.vertices[j], g.vertices[i], g.vertices[l], g.vertices[k]))
-            at.fail("'polygon' edges cross: the polygon must be simple");
-        }
-      obstacles.push_back(std::move(g));
+      obstacles.push_back(parse_polygon(at, words));
       obstacle_lines.push_back(line_no);
     } else {
       at.fail("unknown directive '" + d +
@@ -124,11 +139,7 @@ MapSpec parse_text_map(const std::string& text, const std::string& source) {
   }
   if (!bounds) throw InputError(source, 0, "no 'bounds' line");
   if (!target) throw InputError(source, 0, "no 'target' line");
-  if (!bounds->contains(*target)) throw InputError(source, target_line, "target is outside the bounds");
-  for (std::size_t i = 0; i < obstacles.size(); ++i)
-    if (obstacle_contains(obstacles[i], *target))
-      throw InputError(source, target_line,
-                       "target is inside the obstacle of line " + std::to_string(obstacle_lines[i]));
+  check_target(source, *bounds, *target, target_line, obstacles, obstacle_lines);
   if (spec.name.empty()) spec.name = std::filesystem::path(source).stem().string();
   spec.world = std::make_shared<VectorWorld>(*bounds, std::move(obstacles));
   spec.target = *target;
