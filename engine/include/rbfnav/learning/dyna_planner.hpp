@@ -1,4 +1,4 @@
-// Dyna-style planning sweeps (issue 7): between epochs the learner replays
+// Dyna-style planning sweeps: between epochs the learner replays
 // what it has seen. It remembers one visited position per neuron cell (the
 // positions its epochs passed through), and each sweep backs up V at every
 // remembered position, nearest the target first, with the same greedy

@@ -199,17 +199,13 @@ struct SearchOptions {
   /// One spatial query for all K candidates, then the batched kernel.
   bool shared_gather = true;
   /// Reuse the gathered set while the robot is within this distance (map
-  /// units) of where it was gathered; 0: gather every search. Measured
-  /// (bench/RESULTS.md): at the default widths it does not pay with either
-  /// index: the larger gather (R + cutoff + margin) costs about 30% more
-  /// kernel work and a y refresh per search, more than the query it saves
-  /// (0.7 us on the lattice, 2.5 us on the KD-tree along a walk).
+  /// units) of where it was gathered; 0: gather every search. The gather
+  /// grows to R + cutoff + margin (more kernel work and a y refresh per
+  /// search); whether that pays is measured in bench/RESULTS.md.
   double cache_margin = 0.0;
   /// Candidates x neighbours from which TBB evaluates the candidates in
-  /// parallel; 0: never. Measured (bench/RESULTS.md): on this 2-vCPU VM,
-  /// 2 threads lose below K x n = 16384 and gain at most about 1.15x above
-  /// 32768 (K = 32 candidates with 1000 neighbours each: wide neurons); the
-  /// defaults give 32 x 155, so they run serially.
+  /// parallel; 0: never. The default comes from the crossover measured in
+  /// bench/RESULTS.md (the default widths stay below it: serial).
   long parallel_threshold = 32768;
 };
 

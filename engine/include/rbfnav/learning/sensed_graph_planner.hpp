@@ -1,73 +1,22 @@
-// Planning on the map the robot's sensor builds (learner.graph_planning).
+// Planning on the map the robot's sensor builds (learner.graph_planning):
+// from the first position it has in each square of sensor.scan_spacing the
+// robot scans with its range sensor; the planner keeps an occupancy map of
+// the lattice cells (free where a ray ran, a wall just past where a ray
+// stopped, unknown everywhere else, and a reward of r_n within
+// robot.reward_radius of a stopping point), derives a graph (free cells in
+// 16 directions, the frontier of unknown cells beside them, the walls and
+// the layers of unknown cells behind them out to the network's cutoff),
+// solves the Bellman equation on it exactly, and writes the values into the
+// network's neurons (nodes, walls, the layers behind walls; V_T at the
+// target). Neurons of unknown cells are left to the online TD updates.
+// When it plans: after an epoch if the map changed and the epochs since made
+// learner.replan_steps_per_node learning steps per node. The design and its
+// reasons: docs/design/graph_planner.md.
 //
-// Mapping: from the first position it has in each square of
-// sensor.scan_spacing (scan_schedule.hpp), the robot scans with its range
-// sensor (range_sensor.hpp: sensor.beams rays out to sensor.range). It keeps an occupancy map of the
-// lattice cells (the square of side h around each centre):
-//   - a cell a ray ran through is free (known free), unless it is a wall;
-//   - the cell just past where a ray stopped short of the range is a wall,
-//     for good: a wall found in a cell once known free turns it into a wall
-//     (the cell's centre may be free, but the robot knows an obstacle is in
-//     it);
-//   - the cell the robot stands in is free unless it is a wall already;
-//   - everything else is unknown: nothing behind where a ray stopped.
-// Every stopping point also marks the cells whose centres are within
-// robot.reward_radius of it: their reward is r_n (the robot has sensed an
-// obstacle that near them).
-//
-// The graph, derived from the occupancy map at each plan:
-//   - nodes: the free cells (their neurons get the plan's values);
-//   - edges: between free cells in 16 directions (the 8 around and the 8
-//     knight's moves: lattice paths at most 2.7% longer than straight ones)
-//     whose straight line runs through free cells only (a diagonal's two
-//     side cells, a knight's move's two cells on the way), worth
-//     gamma^(length / R), length between the centres;
-//   - the frontier: unknown cells next to a node (8-neighbourhood). They
-//     keep the network's value, which with optimistic initial values is a
-//     straight path's: unexplored space stays inviting, as the free-space
-//     assumption of incremental planners (D* Lite) has it;
-//   - walls: the wall cells. The robot never learns anything else of them;
-//   - behind the walls: unknown cells beside a wall and beside no free cell
-//     (the inside of a wall one cell thick, the first row inside a thicker
-//     one), then unknown cells beside those and beside no free cell, layer
-//     by layer out to the network's cutoff (in cells). Unknown, but not
-//     where the robot could go next: they are not frontier, and their
-//     neurons get the lowest value of the walls and nearer layers beside
-//     them, so the optimistic initial values there do not leak through the
-//     wall into the free space (with sigma 0.25 / 0.5, a neuron 1 unit
-//     behind a wall's face still weighs about 4% in V in front of it; on
-//     lak303d such leaks made V peak at wall faces, where greedy robots
-//     stuck).
-// A plan solves the Bellman equation on that graph,
-//   V(a) = r(a) + max( gamma^(d / R) V_T   (the target within R + the target
-//                                         radius, every cell on the way
-//                                         free; d = |a T| - target radius,
-//                                         the step into the target's disk),
-//                      gamma^(|a b| / R) V(b) over a's edges and frontier b )
-// exactly, by a label-correcting best-first search from the target and the
-// frontier (V_T = r_p / (1 - gamma), the fixed point of the bootstrap at the
-// target), and writes it into the network: y = V(a) for each node's neuron,
-// V_T for the target's, and for each wall's the lowest planned value of the
-// nodes beside it (0 if none): not the optimistic value that would leak
-// through the wall, and no hole either. Neurons of unknown cells are left
-// to the online TD updates.
-//
-// Nothing here reads the World: only the sensor's readings, kept in the
-// occupancy map. Two maps that differ only where no ray has reached give the
-// same map and the same plans.
-//
-// When: a plan reads every node, so the learner plans after an epoch only if
-// the map changed since its last plan and the epochs since made at least
-// learner.replan_steps_per_node learning steps per node (0: after every
-// epoch). With the default 0.1 a plan's cost per learning step stays bounded
-// however large the mapped space grows; once the robot stops finding new
-// space, plans stop. Between plans the planned neurons are set back to their
-// planned values after every epoch (the online updates moved them; the
-// target's neuron goes back to V_T too), and the cells mapped since are left
-// to the online updates; after the last epoch the learner plans once more
-// if the map changed (Learner::finish_training). Every plan starts from
-// nothing, so a plan is a function of the map and the network alone (a
-// resumed run plans the same bits).
+// What it knows: nothing here reads the World, only the sensor's readings.
+// Two maps that differ only where no ray has reached give the same map and
+// the same plans; every plan starts from nothing, so a plan is a function of
+// the map and the network alone (a resumed run plans the same bits).
 //
 // Thread safety: one per run (it grows with every epoch).
 #pragma once
@@ -107,9 +56,9 @@ class SensedGraphPlanner {
   std::size_t plan(PrbfNetwork& net);
   /// The plan a trained robot follows (Learner::finish_training with
   /// learner.exploit_final_plan): as plan(), but no step onto an unknown
-  /// cell is offered (the frontier's optimism is what sends a learning robot
-  /// to explore, and in a fixed V it holds the robot against a wall it never
-  /// sensed: 32room_000), so only paths through cells known free lead to the
+  /// cell is offered (the frontier's optimism sends a learning robot to
+  /// explore; in a fixed V it holds the robot against walls it never
+  /// sensed), so only paths through cells known free lead to the
   /// target; then every cell within the network's cutoff of the valued ones
   /// (unknown, behind walls, or free without a known path) takes, layer by
   /// layer, the lowest value beside it. Returns the nodes valued.

@@ -1,4 +1,4 @@
-// A reverse curriculum of start points (issue 7): epochs start near the
+// A reverse curriculum of start points: epochs start near the
 // target first and farther out as learning succeeds, so that correct
 // values grow outward from the target the way value iteration would grow
 // them, instead of the robot being dropped into a maze's far dead ends
