@@ -169,7 +169,7 @@ DStarRun dstar_lite_baseline(const MapSpec& map, const ExperimentOptions& o, con
   DStarRun run;
   const ExperimentOptions run_options = options_for_map(o, map);
   const RangeSensor sensor(map.world, run_options.sensor);
-  DStarLiteRobot dstar(sensor, map.target, run_options);
+  DStarLiteRobot dstar(sensor, map.target, DStarLiteOptions::from(run_options));
   const Box bounds = map.world->bounds();
   const EpisodeLimits epoch_limits{run_options.max_epoch_simulation_steps(std::hypot(bounds.width(), bounds.height())),
                                    std::numeric_limits<double>::infinity()};

@@ -196,7 +196,7 @@ void planner_costs(Json& j, const MapSpec& m, std::shared_ptr<const NetworkStruc
   const auto t_all = Clock::now();
   do {
     const RangeSensor sensor(m.world, o.sensor);
-    SensedGraphPlanner planner(sensor, m.target, st, o);
+    SensedGraphPlanner planner(sensor, m.target, st, GraphPlannerOptions::from(o));
     PrbfNetwork net = make_initial_network(st, m, o);
     const auto t0 = Clock::now();
     planner.sense(walk);

@@ -163,7 +163,7 @@ TEST(DStarLiteRobot, DrivesOutOfATrapItCannotSeeAndMapsOnlyWhatItSensed) {
   const MapSpec map = trap_map();
   ExperimentOptions o = preset_options("mapping");
   const RangeSensor sensor(map.world, o.sensor);
-  DStarLiteRobot robot(sensor, map.target, o);
+  DStarLiteRobot robot(sensor, map.target, DStarLiteOptions::from(o));
   Rng rng(1, 0);
   Trajectory path;
   const Vec2 start{9, 10};
@@ -206,7 +206,7 @@ TEST(DStarLiteRobot, WhatItMappedShortensItsNextTraversals) {
   ExperimentOptions o = preset_options("mapping");
   o.eval.starts = 40;
   const RangeSensor sensor(map.world, o.sensor);
-  DStarLiteRobot robot(sensor, map.target, o);
+  DStarLiteRobot robot(sensor, map.target, DStarLiteOptions::from(o));
   Rng rng(2, 0);
   const double diagonal = std::hypot(24.0, 20.0);
   for (const Vec2& start : draw_starts(map, o, 30, 11))

@@ -108,7 +108,7 @@ TEST(HiddenWall, SeeingThroughWallsTellsThemApart) {
 // starts, with what it mapped, as one string.
 std::string dstar_lite_paths(const MapSpec& map, const ExperimentOptions& o) {
   const RangeSensor sensor(map.world, o.sensor);
-  DStarLiteRobot robot(sensor, map.target, o);
+  DStarLiteRobot robot(sensor, map.target, DStarLiteOptions::from(o));
   Rng rng(3, 0);
   std::string out;
   Trajectory path;

@@ -50,7 +50,7 @@ TEST(SensedGraphPlanner, SolvesTheBellmanEquationOnTheOpenLattice) {
   ASSERT_DOUBLE_EQ(o.robot.target_radius, 0.3);
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const RangeSensor sensor(map.world, o.sensor);
-  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), GraphPlannerOptions::from(o));
   planner.sense({{15.0, 15.0}});  // the rays reach every cell within 4
   const std::size_t seen = planner.nodes();
   EXPECT_GE(seen, 49u);  // the lattice points within 4 of (15, 15), and cells the rays end in
@@ -93,7 +93,7 @@ TEST(SensedGraphPlanner, LowersSeenWallsAndLetsTheFrontierPull) {
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const NeuronLayout& layout = net.structure().layout();
   const RangeSensor sensor(map.world, o.sensor);
-  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), GraphPlannerOptions::from(o));
   planner.sense({{8.0, 5.0}});
   EXPECT_GT(planner.walls(), 5u);
   EXPECT_EQ(planner.cell(slot(layout, {10, 5})), SensedGraphPlanner::Cell::Wall);  // its face, where rays stop
@@ -151,7 +151,7 @@ TEST(SensedGraphPlanner, TheExploitPlanLeadsOnlyWhereAWayIsKnown) {
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const NeuronLayout& layout = net.structure().layout();
   const RangeSensor sensor(map.world, o.sensor);
-  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), GraphPlannerOptions::from(o));
   planner.sense({{15.0, 15.0}});
   ASSERT_EQ(planner.cell(slot(layout, {20, 15})), SensedGraphPlanner::Cell::Unknown);
   ASSERT_EQ(planner.cell(slot(layout, {19, 15})), SensedGraphPlanner::Cell::Free);
@@ -196,7 +196,7 @@ TEST(SensedGraphPlanner, LeadsTheGreedyRobotOutOfEnv3sCup) {
   auto rollout = [&] { return testing::greedy_rollout(net, map, o, inside); };
   EXPECT_FALSE(rollout().reached);
   const RangeSensor sensor(map.world, o.sensor);
-  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), GraphPlannerOptions::from(o));
   std::vector<Vec2> walk;  // every 2 map units over the free space
   for (double y = 1.0; y < 20.0; y += 2.0)
     for (double x = 1.0; x < 20.0; x += 2.0)
@@ -226,7 +226,7 @@ TEST(SensedGraphPlanner, PlansWhenDueAndOtherwiseSetsThePlannedValuesBack) {
   const std::size_t p = slot(net.structure().layout(), {17, 15});
   const double initial = net.y(p);
   const RangeSensor sensor(map.world, o.sensor);
-  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), GraphPlannerOptions::from(o));
   EXPECT_EQ(planner.sense_and_plan({{15.0, 15.0}}, 10, net), 0u);  // 10 steps < the nodes
   const long n = static_cast<long>(planner.nodes());
   ASSERT_GT(n, 10);
@@ -248,13 +248,13 @@ TEST(SensedGraphPlanner, RestoresFromItsMemoryExactly) {
   const ExperimentOptions o = planning_options();
   const RangeSensor sensor(map.world, o.sensor);
   PrbfNetwork a = make_initial_network(make_network_structure(map, o), map, o);
-  SensedGraphPlanner first(sensor, map.target, a.shared_structure(), o);
+  SensedGraphPlanner first(sensor, map.target, a.shared_structure(), GraphPlannerOptions::from(o));
   first.sense({{2.0, 2.0}, {2.1, 2.05}, {7.0, 2.0}, {9.0, 9.0}});  // two in one cell
   EXPECT_EQ(first.memory().size(), 3u);
   first.plan(a);
   first.sense({{18.0, 17.0}});  // mapped after the plan: not in it
   PrbfNetwork b = a;
-  SensedGraphPlanner second(sensor, map.target, b.shared_structure(), o);
+  SensedGraphPlanner second(sensor, map.target, b.shared_structure(), GraphPlannerOptions::from(o));
   second.sense({{15.0, 15.0}});
   second.restore(first.memory(), first.clock(), first.last_plan());
   EXPECT_EQ(second.nodes(), first.nodes());
@@ -299,8 +299,8 @@ TEST(SensedGraphPlanner, SettingBackTheMovedNeuronsEqualsScanningTheWindows) {
     PrbfNetwork tracked = scanned;
     ASSERT_EQ(scanned.structure().layout().complete(), !prune);
     const RangeSensor sensor(map.world, o.sensor);
-    SensedGraphPlanner scanning(sensor, map.target, scanned.shared_structure(), o),
-        tracking(sensor, map.target, tracked.shared_structure(), o);
+    SensedGraphPlanner scanning(sensor, map.target, scanned.shared_structure(), GraphPlannerOptions::from(o)),
+        tracking(sensor, map.target, tracked.shared_structure(), GraphPlannerOptions::from(o));
     MovedNeurons moved;
     moved.reset(tracked.size());
     Rng starts(5), rng_scanned(9), rng_tracked(9);
@@ -340,7 +340,7 @@ TEST(SensedGraphPlanner, APlanIsAFunctionOfTheMapAndTheNetwork) {
   const ExperimentOptions o = preset_options("mapping");
   const RangeSensor sensor(map.world, o.sensor);
   PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
-  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), o);
+  SensedGraphPlanner planner(sensor, map.target, net.shared_structure(), GraphPlannerOptions::from(o));
   Rng rng(11);
   std::size_t rounds_with_values = 0;
   for (int round = 0; round < 8; ++round) {
@@ -353,7 +353,7 @@ TEST(SensedGraphPlanner, APlanIsAFunctionOfTheMapAndTheNetwork) {
       if (planner.cell(s) == SensedGraphPlanner::Cell::Unknown) net.set_y(s, net.y(s) * rng.uniform(0.3, 1.3));
     }
     PrbfNetwork fresh = net;
-    SensedGraphPlanner rebuilt(sensor, map.target, fresh.shared_structure(), o);
+    SensedGraphPlanner rebuilt(sensor, map.target, fresh.shared_structure(), GraphPlannerOptions::from(o));
     rebuilt.restore(planner.memory(), planner.clock());
     const std::size_t valued = planner.plan(net);
     EXPECT_EQ(rebuilt.plan(fresh), valued) << "round " << round;
@@ -377,7 +377,8 @@ TEST(SensedGraphPlanner, NeverMapsWhatNoRayReached) {
       if (!rock.world->blocked({x, y})) walk.push_back({x, y});
   const RangeSensor ps(pocket.world, o.sensor), rs(rock.world, o.sensor);
   const auto structure = make_network_structure(pocket, o);
-  SensedGraphPlanner a(ps, pocket.target, structure, o), b(rs, rock.target, structure, o);
+  const GraphPlannerOptions g = GraphPlannerOptions::from(o);
+  SensedGraphPlanner a(ps, pocket.target, structure, g), b(rs, rock.target, structure, g);
   a.sense(walk);
   b.sense(walk);
   ASSERT_EQ(a.nodes(), b.nodes());

@@ -259,7 +259,8 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
   }
   if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(sensor_, target_, options_);
   if (options_.learner.graph_planning) {
-    graph_planner_ = std::make_unique<SensedGraphPlanner>(sensor_, target_, net_.shared_structure(), options_);
+    graph_planner_ = std::make_unique<SensedGraphPlanner>(sensor_, target_, net_.shared_structure(),
+                                                          GraphPlannerOptions::from(options_));
     // The planner sets back only the neurons the updates moved where every
     // one of them is within the cutoff of an update's position (as its
     // windows assume): the nearest rule, or supports cut at trace_threshold

@@ -24,22 +24,36 @@ int sign(int v) { return (v > 0) - (v < 0); }
 
 }  // namespace
 
+GraphPlannerOptions GraphPlannerOptions::from(const ExperimentOptions& o) {
+  GraphPlannerOptions g;
+  g.gamma = o.learner.gamma;
+  g.step = o.search_radius();
+  g.reward_obstacle = o.learner.reward_obstacle;
+  g.reward_target = o.learner.reward_target;
+  g.reward_radius = o.robot.reward_radius;
+  g.target_radius = o.robot.target_radius;
+  g.replan_steps_per_node = o.learner.replan_steps_per_node;
+  g.scan_spacing = o.sensor.scan_spacing;
+  g.full_writes = o.learner.planning_sweeps > 0;
+  return g;
+}
+
 SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
                                        std::shared_ptr<const NetworkStructure> structure,
-                                       const ExperimentOptions& options)
+                                       const GraphPlannerOptions& options)
     : sensor_(sensor),
       target_(target),
       structure_(std::move(structure)),
-      gamma_(options.learner.gamma),
-      step_(options.search_radius()),
-      reward_obstacle_(options.learner.reward_obstacle),
-      reward_target_(options.learner.reward_target),
-      reward_radius_(options.robot.reward_radius),
-      target_radius_(options.robot.target_radius),
-      target_reach_(options.search_radius() + options.robot.target_radius),
-      replan_steps_per_node_(options.learner.replan_steps_per_node),
-      full_writes_(options.learner.planning_sweeps > 0),
-      scans_(sensor.bounds(), options.sensor.scan_spacing) {
+      gamma_(options.gamma),
+      step_(options.step),
+      reward_obstacle_(options.reward_obstacle),
+      reward_target_(options.reward_target),
+      reward_radius_(options.reward_radius),
+      target_radius_(options.target_radius),
+      target_reach_(options.step + options.target_radius),
+      replan_steps_per_node_(options.replan_steps_per_node),
+      full_writes_(options.full_writes),
+      scans_(sensor.bounds(), options.scan_spacing) {
   const double h = structure_->layout().lattice().spacing;
   const auto nx = static_cast<std::int64_t>(structure_->layout().lattice().nx);
   for (int k = 0; k < 16; ++k) {

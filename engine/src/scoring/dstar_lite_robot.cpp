@@ -35,16 +35,19 @@ DStarLite make_dstar(const RangeSensor& sensor, Vec2 target, double spacing) {
 
 }  // namespace
 
-DStarLiteRobot::DStarLiteRobot(const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options)
+DStarLiteOptions DStarLiteOptions::from(const ExperimentOptions& options) {
+  return {options.robot, options.network.lattice_spacing, options.sensor.scan_spacing};
+}
+
+DStarLiteRobot::DStarLiteRobot(const RangeSensor& sensor, Vec2 target, const DStarLiteOptions& options)
     : sensor_(&sensor),
       target_(target),
       robot_(options.robot),
-      origin_{sensor.bounds().lo.x + 0.5 * options.network.lattice_spacing,
-              sensor.bounds().lo.y + 0.5 * options.network.lattice_spacing},
-      spacing_(options.network.lattice_spacing),
+      origin_{sensor.bounds().lo.x + 0.5 * options.grid_spacing, sensor.bounds().lo.y + 0.5 * options.grid_spacing},
+      spacing_(options.grid_spacing),
       steps_per_decision_(options.robot.steps_per_learning_step),
-      dstar_(make_dstar(sensor, target, options.network.lattice_spacing)),
-      scans_(sensor.bounds(), options.sensor.scan_spacing) {
+      dstar_(make_dstar(sensor, target, options.grid_spacing)),
+      scans_(sensor.bounds(), options.scan_spacing) {
   nx_ = dstar_.nx();
   ny_ = dstar_.ny();
 }

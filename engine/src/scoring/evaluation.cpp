@@ -91,7 +91,7 @@ EvalSummary evaluate_dstar_lite(const MapSpec& map, const ExperimentOptions& opt
                                 const AnyAngleField* field, const DStarLiteRobot* mapped) {
   const RangeSensor sensor(map.world, options.sensor);
   std::optional<DStarLiteRobot> fresh;
-  if (!mapped) fresh.emplace(sensor, map.target, options);
+  if (!mapped) fresh.emplace(sensor, map.target, DStarLiteOptions::from(options));
   return score(map, options, seed, field, [&](Vec2 start, const EpisodeLimits& limits, Rng& rng, Trajectory* path) {
     DStarLiteRobot robot = mapped ? *mapped : *fresh;  // each rollout from the same knowledge
     return robot.run(start, limits, rng, path);

@@ -42,13 +42,21 @@
 
 namespace rbfnav {
 
+/// What the D* Lite robot takes of an experiment's options.
+struct DStarLiteOptions {
+  RobotOptions robot;         ///< the learner's robot
+  double grid_spacing = 1.0;  ///< network.lattice_spacing: its cells are the learner's lattice cells
+  double scan_spacing = 1.0;  ///< sensor.scan_spacing
+
+  static DStarLiteOptions from(const ExperimentOptions& options);
+};
+
 class DStarLiteRobot {
  public:
   /// A robot that knows nothing of the map yet, reading `sensor` (kept by
-  /// reference), toward `target`, with options.robot and options.sensor,
-  /// and its grid of network.lattice_spacing. Throws OptionError
+  /// reference), toward `target`. Throws OptionError
   /// (network.lattice_spacing) if the grid would have 2^32 cells or more.
-  DStarLiteRobot(const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options);
+  DStarLiteRobot(const RangeSensor& sensor, Vec2 target, const DStarLiteOptions& options);
 
   /// One episode from `start` within `limits`, rng drawing the reflex
   /// turns. Fills the learner's statistics (learning_steps counts
