@@ -1,5 +1,7 @@
 #include "rbfnav/learning/sensed_graph_planner.hpp"
 
+#include "learning/sensed_graph_planner_impl.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <string>
 #include <utility>
 
-#include "learning/indexed_max_heap.hpp"
 #include "rbfnav/base/grid_walk.hpp"
 
 namespace rbfnav {
@@ -38,9 +39,8 @@ GraphPlannerOptions GraphPlannerOptions::from(const ExperimentOptions& o) {
   return g;
 }
 
-SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
-                                       std::shared_ptr<const NetworkStructure> structure,
-                                       const GraphPlannerOptions& options)
+SensedGraphPlanner::Impl::Impl(const RangeSensor& sensor, Vec2 target,
+                               std::shared_ptr<const NetworkStructure> structure, const GraphPlannerOptions& options)
     : sensor_(sensor),
       target_(target),
       structure_(std::move(structure)),
@@ -70,22 +70,21 @@ SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
   heap_ = std::make_unique<detail::IndexedMaxHeap>();
 }
 
-SensedGraphPlanner::~SensedGraphPlanner() = default;
 
-Vec2 SensedGraphPlanner::slot_centre(std::uint32_t slot) const {
+Vec2 SensedGraphPlanner::Impl::slot_centre(std::uint32_t slot) const {
   const Lattice& l = structure_->layout().lattice();
   return {l.origin.x + static_cast<double>(slot % l.nx) * l.spacing,
           l.origin.y + static_cast<double>(slot / l.nx) * l.spacing};
 }
 
-std::int64_t SensedGraphPlanner::slot_of(Vec2 p) const {
+std::int64_t SensedGraphPlanner::Impl::slot_of(Vec2 p) const {
   const Lattice& l = structure_->layout().lattice();
   const double u = std::round((p.x - l.origin.x) / l.spacing), v = std::round((p.y - l.origin.y) / l.spacing);
   if (!(u >= 0 && v >= 0 && u < l.nx && v < l.ny)) return -1;
   return static_cast<std::int64_t>(v) * l.nx + static_cast<std::int64_t>(u);
 }
 
-inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const {
+inline std::int64_t SensedGraphPlanner::Impl::neighbour_of(int i, int j, int k) const {
   const Lattice& l = structure_->layout().lattice();
   i += kDi[k];
   j += kDj[k];
@@ -93,25 +92,25 @@ inline std::int64_t SensedGraphPlanner::neighbour_of(int i, int j, int k) const 
   return static_cast<std::int64_t>(j) * l.nx + i;
 }
 
-inline bool SensedGraphPlanner::is_free(int i, int j) const {
+inline bool SensedGraphPlanner::Impl::is_free(int i, int j) const {
   const Lattice& l = structure_->layout().lattice();
   if (i < 0 || j < 0 || i >= static_cast<int>(l.nx) || j >= static_cast<int>(l.ny)) return false;
   return state_[static_cast<std::size_t>(j) * l.nx + static_cast<std::size_t>(i)] == kFree;
 }
 
-std::int32_t SensedGraphPlanner::neuron_of(std::uint32_t slot) const {
+std::int32_t SensedGraphPlanner::Impl::neuron_of(std::uint32_t slot) const {
   const std::uint32_t* rank = structure_->layout().slot_rank();
   if (!rank) return static_cast<std::int32_t>(slot);
   return rank[slot + 1] > rank[slot] ? static_cast<std::int32_t>(rank[slot]) : kNone;
 }
 
 template <class F>
-void SensedGraphPlanner::cells_on_segment(Vec2 a, Vec2 b, F&& f) const {
+void SensedGraphPlanner::Impl::cells_on_segment(Vec2 a, Vec2 b, F&& f) const {
   const Lattice& l = structure_->layout().lattice();
   for_each_cell_on_segment(l.origin, l.spacing, a, b, std::forward<F>(f));
 }
 
-void SensedGraphPlanner::mark_free(std::uint32_t s) {
+void SensedGraphPlanner::Impl::mark_free(std::uint32_t s) {
   if (state_[s] == kFree || state_[s] == kWall) return;
   state_[s] = kFree;
   dirty_.push_back(s);
@@ -121,7 +120,7 @@ void SensedGraphPlanner::mark_free(std::uint32_t s) {
   ++changes_;
 }
 
-void SensedGraphPlanner::mark_wall(std::uint32_t s) {
+void SensedGraphPlanner::Impl::mark_wall(std::uint32_t s) {
   if (state_[s] == kWall) return;
   // A free cell found to hold an obstacle: its node dies (node_of_ keeps
   // its id: walls beside it take their values from the last plan's until
@@ -133,7 +132,7 @@ void SensedGraphPlanner::mark_wall(std::uint32_t s) {
   ++changes_;
 }
 
-void SensedGraphPlanner::mark_hit(Vec2 q) {
+void SensedGraphPlanner::Impl::mark_hit(Vec2 q) {
   if (reward_radius_ <= 0.0) return;
   const Lattice& l = structure_->layout().lattice();
   const int r = static_cast<int>(std::ceil(reward_radius_ / l.spacing));
@@ -150,7 +149,7 @@ void SensedGraphPlanner::mark_hit(Vec2 q) {
     }
 }
 
-void SensedGraphPlanner::scan_from(Vec2 x) {
+void SensedGraphPlanner::Impl::scan_from(Vec2 x) {
   const Lattice& l = structure_->layout().lattice();
   const auto nx = static_cast<int>(l.nx), ny = static_cast<int>(l.ny);
   // The robot stands here: its cell is free, unless a wall was found in it.
@@ -200,7 +199,7 @@ void SensedGraphPlanner::scan_from(Vec2 x) {
   }
 }
 
-void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
+void SensedGraphPlanner::Impl::sense(const std::vector<Vec2>& positions) {
   for (const Vec2& p : positions) {
     if (!scans_.first_visit(p)) continue;
     memory_.push_back(p);
@@ -208,7 +207,7 @@ void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) {
   }
 }
 
-void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, std::vector<double> plan) {
+void SensedGraphPlanner::Impl::restore(const std::vector<Vec2>& memory, const Clock& clock, std::vector<double> plan) {
   const std::vector<Vec2> from = memory;  // may be memory() itself
   std::fill(state_.begin(), state_.end(), kUnknown);
   scans_.clear();
@@ -239,7 +238,7 @@ void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& c
   clock_ = clock;
 }
 
-std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& positions, long learning_steps,
+std::size_t SensedGraphPlanner::Impl::sense_and_plan(const std::vector<Vec2>& positions, long learning_steps,
                                                PrbfNetwork& net, const std::vector<std::uint32_t>* moved) {
   sense(positions);
   clock_.steps_since_plan += learning_steps;
@@ -261,7 +260,7 @@ std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& position
   return plan(net);
 }
 
-void SensedGraphPlanner::derive_graph() {
+void SensedGraphPlanner::Impl::derive_graph() {
   const std::size_t n = node_slot_.size();
   rebuild_shadows();
   // Per node: its edges and frontier read the cells within 2 of it, its
@@ -281,7 +280,7 @@ void SensedGraphPlanner::derive_graph() {
   derived_nodes_ = n;
 }
 
-void SensedGraphPlanner::rebuild_shadows() {
+void SensedGraphPlanner::Impl::rebuild_shadows() {
   const Lattice& l = structure_->layout().lattice();
   // Behind the walls: unknown cells beside a wall and beside no free cell
   // (the first layer), then, layer by layer out to the network's cutoff,
@@ -324,7 +323,7 @@ void SensedGraphPlanner::rebuild_shadows() {
   }
 }
 
-void SensedGraphPlanner::rederive_nodes(std::int64_t target_slot) {
+void SensedGraphPlanner::Impl::rederive_nodes(std::int64_t target_slot) {
   const Lattice& l = structure_->layout().lattice();
   const std::size_t n = node_slot_.size();
   edges_.resize(n, 0);
@@ -363,7 +362,7 @@ void SensedGraphPlanner::rederive_nodes(std::int64_t target_slot) {
   }
 }
 
-void SensedGraphPlanner::derive_node(std::size_t a, std::int64_t target_slot) {
+void SensedGraphPlanner::Impl::derive_node(std::size_t a, std::int64_t target_slot) {
   const Lattice& l = structure_->layout().lattice();
   const std::uint32_t slot = node_slot_[a];
   edges_[a] = 0;
@@ -406,7 +405,7 @@ void SensedGraphPlanner::derive_node(std::size_t a, std::int64_t target_slot) {
   }
 }
 
-std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
+std::size_t SensedGraphPlanner::Impl::plan(PrbfNetwork& net) {
   derive_graph();
   clock_ = Clock{0, changes_, walls_.size()};
   const std::size_t n = node_slot_.size();
@@ -429,7 +428,7 @@ std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) {
   return write(net);
 }
 
-void SensedGraphPlanner::seed_own_offers(const PrbfNetwork& net, double floor, double target_offer) {
+void SensedGraphPlanner::Impl::seed_own_offers(const PrbfNetwork& net, double floor, double target_offer) {
   const std::size_t n = node_slot_.size();
   // What each node offers on its own: the target in sight, or a step onto
   // the frontier (the unknown cell keeps its network value).
@@ -455,7 +454,7 @@ void SensedGraphPlanner::seed_own_offers(const PrbfNetwork& net, double floor, d
   }
 }
 
-void SensedGraphPlanner::propagate_values(double floor) {
+void SensedGraphPlanner::Impl::propagate_values(double floor) {
   constexpr double kTolerance = 1e-12;  // relative: smaller gains are not improvements
   detail::IndexedMaxHeap& heap = *heap_;
   // Label-correcting best-first search: a node may improve after it was
@@ -477,7 +476,7 @@ void SensedGraphPlanner::propagate_values(double floor) {
   }
 }
 
-std::size_t SensedGraphPlanner::plan_to_exploit(PrbfNetwork& net) {
+std::size_t SensedGraphPlanner::Impl::plan_to_exploit(PrbfNetwork& net) {
   exploit_ = true;
   const std::size_t valued = plan(net);
   exploit_ = false;
@@ -485,7 +484,7 @@ std::size_t SensedGraphPlanner::plan_to_exploit(PrbfNetwork& net) {
   return valued;
 }
 
-void SensedGraphPlanner::write_pessimistic_fringe(PrbfNetwork& net) {
+void SensedGraphPlanner::Impl::write_pessimistic_fringe(PrbfNetwork& net) {
   const Lattice& l = structure_->layout().lattice();
   const std::size_t slots = state_.size();
   // Per slot: its value once set (the valued nodes and the walls first),
@@ -534,7 +533,7 @@ void SensedGraphPlanner::write_pessimistic_fringe(PrbfNetwork& net) {
   }
 }
 
-std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
+std::size_t SensedGraphPlanner::Impl::write(PrbfNetwork& net) {
   double* const y = net.ys_for_writing().data();
   std::size_t valued = 0;
   for (std::size_t a = 0; a < value_.size(); ++a) {
@@ -554,7 +553,7 @@ std::size_t SensedGraphPlanner::write(PrbfNetwork& net) {
   return valued;
 }
 
-double SensedGraphPlanner::shadow_value(std::uint32_t slot) const {
+double SensedGraphPlanner::Impl::shadow_value(std::uint32_t slot) const {
   // The lowest of the walls beside it and of the shadows valued before it
   // (the layers nearer the walls).
   double low = std::numeric_limits<double>::infinity();
@@ -571,7 +570,7 @@ double SensedGraphPlanner::shadow_value(std::uint32_t slot) const {
   return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
 }
 
-double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
+double SensedGraphPlanner::Impl::wall_value(std::uint32_t slot) const {
   double low = std::numeric_limits<double>::infinity();
   const Lattice& l = structure_->layout().lattice();
   const int i = static_cast<int>(slot % l.nx), j = static_cast<int>(slot / l.nx);
@@ -585,7 +584,7 @@ double SensedGraphPlanner::wall_value(std::uint32_t slot) const {
   return low == std::numeric_limits<double>::infinity() ? 0.0 : low;
 }
 
-inline void SensedGraphPlanner::restore_slot(std::size_t s, std::int32_t p, double* y) const {
+inline void SensedGraphPlanner::Impl::restore_slot(std::size_t s, std::int32_t p, double* y) const {
   if (state_[s] == kWall) {
     y[p] = wall_value(static_cast<std::uint32_t>(s));
     return;
@@ -599,14 +598,14 @@ inline void SensedGraphPlanner::restore_slot(std::size_t s, std::int32_t p, doub
   if (a < value_.size() && value_[a] != kNoValue) y[p] = value_[a];
 }
 
-void SensedGraphPlanner::write_new_walls(PrbfNetwork& net) {
+void SensedGraphPlanner::Impl::write_new_walls(PrbfNetwork& net) {
   if (clock_.walls_at_plan >= walls_.size() || value_.empty()) return;
   double* const y = net.ys_for_writing().data();
   for (std::size_t w = clock_.walls_at_plan; w < walls_.size(); ++w)
     if (const std::int32_t p = neuron_of(walls_[w]); p != kNone) y[p] = wall_value(walls_[w]);
 }
 
-void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) {
+void SensedGraphPlanner::Impl::write_near(const std::vector<Vec2>& positions, PrbfNetwork& net) {
   if (value_.empty()) return;  // no plan yet: nothing to set back
   // The online updates changed only neurons within the cutoff of the
   // epoch's positions: the windows around their (distinct) cells, visited
@@ -647,7 +646,7 @@ void SensedGraphPlanner::write_near(const std::vector<Vec2>& positions, PrbfNetw
   }
 }
 
-void SensedGraphPlanner::write_moved(const std::vector<std::uint32_t>& moved, PrbfNetwork& net) {
+void SensedGraphPlanner::Impl::write_moved(const std::vector<std::uint32_t>& moved, PrbfNetwork& net) {
   if (value_.empty()) return;
   // Every neuron the online updates moved is passed (the nearest rule's, or
   // a support cut at trace_threshold); outside them the network still holds
@@ -662,5 +661,35 @@ void SensedGraphPlanner::write_moved(const std::vector<std::uint32_t>& moved, Pr
     restore_slot(static_cast<std::size_t>(s), static_cast<std::int32_t>(p), y);
   }
 }
+
+// The public class: an Impl, forwarded to.
+SensedGraphPlanner::SensedGraphPlanner(const RangeSensor& sensor, Vec2 target,
+                                       std::shared_ptr<const NetworkStructure> structure,
+                                       const GraphPlannerOptions& options)
+    : impl_(std::make_unique<Impl>(sensor, target, std::move(structure), options)) {}
+SensedGraphPlanner::~SensedGraphPlanner() = default;
+SensedGraphPlanner::SensedGraphPlanner(SensedGraphPlanner&&) noexcept = default;
+SensedGraphPlanner& SensedGraphPlanner::operator=(SensedGraphPlanner&&) noexcept = default;
+void SensedGraphPlanner::sense(const std::vector<Vec2>& positions) { impl_->sense(positions); }
+std::size_t SensedGraphPlanner::plan(PrbfNetwork& net) { return impl_->plan(net); }
+std::size_t SensedGraphPlanner::plan_to_exploit(PrbfNetwork& net) { return impl_->plan_to_exploit(net); }
+std::size_t SensedGraphPlanner::sense_and_plan(const std::vector<Vec2>& positions, long learning_steps,
+                                               PrbfNetwork& net, const std::vector<std::uint32_t>* moved) {
+  return impl_->sense_and_plan(positions, learning_steps, net, moved);
+}
+SensedGraphPlanner::Clock SensedGraphPlanner::clock() const { return impl_->clock(); }
+const std::vector<double>& SensedGraphPlanner::last_plan() const { return impl_->last_plan(); }
+const std::vector<Vec2>& SensedGraphPlanner::memory() const { return impl_->memory(); }
+void SensedGraphPlanner::restore(const std::vector<Vec2>& memory, const Clock& clock, std::vector<double> plan) {
+  impl_->restore(memory, clock, std::move(plan));
+}
+SensedGraphPlanner::Cell SensedGraphPlanner::cell(std::size_t s) const { return impl_->cell(s); }
+SensedGraphPlanner::Cell SensedGraphPlanner::cell_at(Vec2 p) const { return impl_->cell_at(p); }
+std::size_t SensedGraphPlanner::behind_walls() const { return impl_->behind_walls(); }
+std::size_t SensedGraphPlanner::nodes() const { return impl_->nodes(); }
+std::size_t SensedGraphPlanner::sensed() const { return impl_->sensed(); }
+std::size_t SensedGraphPlanner::walls() const { return impl_->walls(); }
+std::size_t SensedGraphPlanner::changes() const { return impl_->changes(); }
+std::size_t SensedGraphPlanner::rays() const { return impl_->rays(); }
 
 }  // namespace rbfnav

@@ -22,21 +22,14 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include "rbfnav/learning/options.hpp"
 #include "rbfnav/network/prbf_network.hpp"
 #include "rbfnav/world/range_sensor.hpp"
-#include "rbfnav/learning/scan_schedule.hpp"
 
 namespace rbfnav {
-
-namespace detail {
-class IndexedMaxHeap;
-}
 
 /// What the planner takes of an experiment's options.
 struct GraphPlannerOptions {
@@ -62,6 +55,8 @@ class SensedGraphPlanner {
   SensedGraphPlanner(const RangeSensor& sensor, Vec2 target, std::shared_ptr<const NetworkStructure> structure,
                      const GraphPlannerOptions& options);
   ~SensedGraphPlanner();
+  SensedGraphPlanner(SensedGraphPlanner&&) noexcept;
+  SensedGraphPlanner& operator=(SensedGraphPlanner&&) noexcept;
 
   /// Scans from the positions of an epoch (map units): from the first
   /// position in each square of the scan schedule not scanned from before.
@@ -97,15 +92,15 @@ class SensedGraphPlanner {
     std::size_t changes_at_plan = 0;  ///< changes() at the last plan
     std::size_t walls_at_plan = 0;    ///< walls() at the last plan
   };
-  Clock clock() const { return clock_; }
+  Clock clock() const;
 
   /// The last plan's value per node (nodes numbered in the order their cells
   /// became free; -inf: no value). Nodes mapped since are not in it.
-  const std::vector<double>& last_plan() const { return value_; }
+  const std::vector<double>& last_plan() const;
 
   /// The positions scanned from, in order: with the clock, the last plan and
   /// the options, the planner's whole state (checkpoints save them).
-  const std::vector<Vec2>& memory() const { return memory_; }
+  const std::vector<Vec2>& memory() const;
   /// Rebuilds the planner from a checkpoint's memory, clock and last plan,
   /// as sense() and sense_and_plan() built them. Throws
   /// std::invalid_argument if the plan or clock does not fit the memory's
@@ -116,116 +111,26 @@ class SensedGraphPlanner {
 
   /// What the robot knows of lattice slot s (row-major, the layout's lattice).
   enum class Cell : std::uint8_t { Unknown, Free, Wall };
-  Cell cell(std::size_t s) const { return state_[s] == kShadow ? Cell::Unknown : static_cast<Cell>(state_[s]); }
+  Cell cell(std::size_t s) const;
   /// The cell holding p (map units); Unknown outside the lattice.
-  Cell cell_at(Vec2 p) const {
-    const std::int64_t s = slot_of(p);
-    return s < 0 ? Cell::Unknown : cell(static_cast<std::size_t>(s));
-  }
+  Cell cell_at(Vec2 p) const;
   /// Unknown cells behind the walls at the last plan (above).
-  std::size_t behind_walls() const { return shadows_.size(); }
+  std::size_t behind_walls() const;
 
   /// Free cells (nodes).
-  std::size_t nodes() const { return free_; }
+  std::size_t nodes() const;
   /// Cells known: free cells plus walls.
-  std::size_t sensed() const { return free_ + walls_.size(); }
-  std::size_t walls() const { return walls_.size(); }
+  std::size_t sensed() const;
+  std::size_t walls() const;
   /// Changes of the map so far (a cell found free or a wall, a free cell
   /// found to be a wall): the plan is due only after one.
-  std::size_t changes() const { return changes_; }
+  std::size_t changes() const;
   /// Rays cast so far.
-  std::size_t rays() const { return rays_; }
+  std::size_t rays() const;
 
  private:
-  static constexpr std::int32_t kNone = -1;
-  static constexpr double kNoValue = -std::numeric_limits<double>::infinity();  // a node without a value
-  // kShadow: unknown, behind the walls (set by derive_graph(), until the next).
-  enum : std::uint8_t { kUnknown = 0, kFree = 1, kWall = 2, kShadow = 3 };
-
-  std::int64_t slot_of(Vec2 p) const;  // lattice cell of p, or -1 outside
-  Vec2 slot_centre(std::uint32_t slot) const;  // map units
-  std::int32_t neuron_of(std::uint32_t slot) const;  // kNone if pruned
-  // The slot in direction k from the slot in column i, row j; -1 off the lattice.
-  std::int64_t neighbour_of(int i, int j, int k) const;
-  bool is_free(int i, int j) const;  // (off the lattice: no)
-  void scan_from(Vec2 x);
-  void mark_free(std::uint32_t slot);
-  void mark_wall(std::uint32_t slot);
-  void mark_hit(Vec2 q);  // a ray stopped at q
-  // Calls f(i, j) for the lattice cells the segment [a, b] runs through, in
-  // order (cells off the lattice too).
-  template <class F>
-  void cells_on_segment(Vec2 a, Vec2 b, F&& f) const;
-  // The graph of the current map, per node: edges, frontier, reward,
-  // target in sight.
-  void derive_graph();
-  void seed_own_offers(const PrbfNetwork& net, double floor, double target_offer);  // plan: into value_ and the heap
-  void propagate_values(double floor);  // plan: the best-first search over the edges
-  void rebuild_shadows();  // the layers of unknown cells behind the walls; changed cells into dirty_
-  void rederive_nodes(std::int64_t target_slot);  // the nodes near a dirty cell, and the new ones
-  void derive_node(std::size_t a, std::int64_t target_slot);  // node a's entries, from the map
-  std::size_t write(PrbfNetwork& net);  // every valued node and wall
-  void write_pessimistic_fringe(PrbfNetwork& net);  // plan_to_exploit's layers around the valued cells
-  double wall_value(std::uint32_t slot) const;  // the lowest planned value beside it, else 0
-  double target_value() const { return reward_target_ / (1.0 - gamma_); }  // V_T, the target neuron's
-  double shadow_value(std::uint32_t slot) const;  // the lowest of the walls and earlier shadows beside it, else 0
-  void restore_slot(std::size_t s, std::int32_t p, double* y) const;  // known slot s, neuron p: its planned value
-  void write_near(const std::vector<Vec2>& positions, PrbfNetwork& net);
-  void write_moved(const std::vector<std::uint32_t>& moved, PrbfNetwork& net);
-  void write_new_walls(PrbfNetwork& net);  // the walls mapped since the last plan
-
-  const RangeSensor& sensor_;
-  Vec2 target_;
-  std::shared_ptr<const NetworkStructure> structure_;
-  double gamma_;
-  double step_;  // R
-  double reward_obstacle_;
-  double reward_target_;
-  double reward_radius_;
-  double target_radius_;
-  double target_reach_;  // R + target radius
-  double replan_steps_per_node_;
-  bool full_writes_;  // learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
-  bool exploit_ = false;  // inside plan_to_exploit: no frontier offers
-  Clock clock_;
-  double edge_factor_[16];      // gamma^(length / R) per direction
-  std::int64_t slot_step_[16];  // the slot across direction k: slot + slot_step_[k]
-
-  // The map: everything restore() rebuilds from the memory.
-  std::vector<std::uint8_t> state_;     // per lattice slot
-  ScanSchedule scans_;  // where it scanned from
-  std::vector<std::uint8_t> near_hit_;  // per lattice slot: a ray stopped within the reward radius of its centre
-  std::vector<std::int32_t> node_of_;   // per lattice slot: node id (kept when the cell became a wall), or kNone
-  std::vector<std::uint32_t> node_slot_;  // per node id (a node whose cell became a wall is dead)
-  std::vector<std::uint32_t> walls_;      // wall slots, in the order they were found
-  std::vector<std::uint32_t> shadows_;    // the cells behind the walls at the last plan, layer by layer
-  std::vector<std::int32_t> shadow_at_;   // per lattice slot: its index in shadows_, or kNone
-  std::vector<double> shadow_y_;          // per shadow: the value the last write gave it
-  int shadow_layers_ = 1;                 // layers behind a wall's face: the cutoff in cells
-  std::vector<Vec2> memory_;
-  std::size_t free_ = 0;
-  std::size_t changes_ = 0;
-  std::size_t rays_ = 0;
-  std::vector<double> scan_;  // one scan's ray lengths
-
-  // The graph (derive_graph()) and the last plan, per node id.
-  std::vector<std::uint16_t> edges_;    // bit k: an edge in direction k
-  std::vector<std::uint8_t> frontier_;  // bit k < 8: the neighbour in direction k is unknown (with a neuron)
-  std::vector<float> reward_;
-  std::vector<std::uint8_t> sees_target_;
-  std::vector<double> value_;  // the last plan
-  // What changed since the last derivation (slots: a cell found free or a
-  // wall, a reward radius hit, a shadow gained or lost); the nodes it covered.
-  std::vector<std::uint32_t> dirty_;
-  std::size_t derived_nodes_ = 0;  // 0: derive every node next time
-  std::vector<std::uint32_t> node_stamp_;  // per node: stamp_ when derived this time
-  std::uint32_t stamp_ = 0;
-  std::vector<std::uint32_t> old_shadows_;  // derive_graph() scratch
-  std::vector<std::uint8_t> was_shadow_;    // per slot, derive_graph() scratch
-  std::unique_ptr<detail::IndexedMaxHeap> heap_;  // kept: a fresh one's per-node positions cost every plan
-  // write_near() scratch: the epoch's cells, a row's window spans.
-  std::vector<std::uint32_t> cells_;
-  std::vector<std::pair<int, int>> spans_;
+  class Impl;  // sensed_graph_planner_impl.hpp
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace rbfnav
