@@ -44,7 +44,7 @@ TEST(DynaPlanner, SweepsLeadTheGreedyRobotOutOfAThickWalledCup) {
   auto rollout = [&] { return testing::greedy_rollout(net, map, o, inside); };
   EXPECT_FALSE(rollout().reached);
   const RangeSensor sensor(map.world, o.sensor);
-  DynaPlanner planner(sensor, map.target, o);
+  DynaPlanner planner(sensor, map.target, DynaOptions::from(o));
   planner.remember(free_points(map), net);
   EXPECT_GT(planner.memory().size(), 300u);
   EvalWorkspace ws;
@@ -73,11 +73,11 @@ TEST(DynaPlanner, RemembersOnePositionPerNeuronCellAndRestoresIt) {
   validate(o);
   const PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
   const RangeSensor sensor(map.world, o.sensor);
-  DynaPlanner a(sensor, map.target, o);
+  DynaPlanner a(sensor, map.target, DynaOptions::from(o));
   a.remember({{1.1, 1.1}, {1.2, 1.05}, {3.0, 3.0}, {1.15, 1.12}}, net);  // three in one cell
   ASSERT_EQ(a.memory().size(), 2u);
   EXPECT_EQ(a.memory()[0].x, 1.1);
-  DynaPlanner b(sensor, map.target, o);
+  DynaPlanner b(sensor, map.target, DynaOptions::from(o));
   b.restore(a.memory(), net);
   b.remember({{3.1, 2.9}, {5.0, 5.0}}, net);
   EXPECT_EQ(b.memory().size(), 3u);

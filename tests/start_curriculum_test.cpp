@@ -24,7 +24,7 @@ TEST(StartCurriculum, StartsWithinTheRadiusWhichGrowsAfterSuccessfulWindows) {
   o.curriculum.success_rate = 0.8;
   validate(o);
   auto field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(map));
-  StartCurriculum c(map, o, field);
+  StartCurriculum c(map, StartCurriculumOptions::from(o), field);
   EXPECT_DOUBLE_EQ(c.radius(), 4.0);
   EXPECT_GT(c.farthest(), 20.0);
   Rng rng(7);

@@ -6,22 +6,39 @@
 
 namespace rbfnav {
 
-DynaPlanner::DynaPlanner(const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options)
+DynaOptions DynaOptions::from(const ExperimentOptions& o) {
+  DynaOptions d;
+  d.sweeps = o.learner.planning_sweeps;
+  d.step = o.learner.planning_step;
+  d.gamma = o.learner.gamma;
+  d.reward_obstacle = o.learner.reward_obstacle;
+  d.reward_target = o.learner.reward_target;
+  d.reward_radius = o.robot.reward_radius;
+  d.target_radius = o.robot.target_radius;
+  d.search_radius = o.search_radius();
+  d.candidates = o.learner.candidates;
+  d.reachable_candidates = o.learner.reachable_candidates;
+  d.candidate_reach = o.candidate_reach();
+  d.search = o.search;
+  return d;
+}
+
+DynaPlanner::DynaPlanner(const RangeSensor& sensor, Vec2 target, const DynaOptions& options)
     : sensor_(sensor),
       target_(target),
       options_(options),
-      search_(options.learner.candidates, options.search_radius(), options.learner.reachable_candidates,
-              options.search, options.candidate_reach()) {}
+      search_(options.candidates, options.search_radius, options.reachable_candidates, options.search,
+              options.candidate_reach) {}
 
 void DynaPlanner::remember(const std::vector<Vec2>& positions, const PrbfNetwork& net) {
-  const RobotOptions& r = options_.robot;
-  const double sight = options_.search_radius() + r.target_radius;
+  const DynaOptions& o = options_;
+  const double sight = o.search_radius + o.target_radius;
   for (const Vec2& x : positions) {
     if (!cells_.insert(net.nearest(x)).second) continue;
     memory_.push_back(x);
     const double free_lb = sensor_.proximity_lower_bound(x);
-    reward_.push_back(free_lb < r.reward_radius && sensor_.proximity(x, r.reward_radius) < r.reward_radius
-                          ? static_cast<float>(options_.learner.reward_obstacle)
+    reward_.push_back(free_lb < o.reward_radius && sensor_.proximity(x, o.reward_radius) < o.reward_radius
+                          ? static_cast<float>(o.reward_obstacle)
                           : 0.0f);
     const double d = distance(x, target_);
     sees_target_.push_back(d <= sight && d <= sensor_.range() && sensor_.reaches(x, target_));
@@ -43,8 +60,8 @@ void DynaPlanner::restore(std::vector<Vec2> memory, const PrbfNetwork& net) {
 
 std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
   const Vec2 target = target_;
-  const LearnerOptions& l = options_.learner;
-  const double step = options_.search_radius();
+  const DynaOptions& l = options_;
+  const double step = l.search_radius;
   // Nearest the target first, so that one sweep carries values outward;
   // ties by memory order (deterministic).
   std::vector<std::uint32_t> order(memory_.size());
@@ -54,7 +71,7 @@ std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return d[a] < d[b]; });
   const double ceiling = l.reward_target / (1.0 - l.gamma);
   std::size_t backups = 0;
-  for (int s = 0; s < l.planning_sweeps; ++s)
+  for (int s = 0; s < l.sweeps; ++s)
     for (const std::uint32_t k : order) {
       const Vec2 x = memory_[k];
       double backup;
@@ -76,7 +93,7 @@ std::size_t DynaPlanner::sweep(PrbfNetwork& net) {
       // a delta (a = learner.planning_step), whatever the support's width.
       double phi2 = 0.0;
       for (const double p : ws_.phi) phi2 += p * p;
-      const double change = l.planning_step * (backup - v) / phi2;
+      const double change = l.step * (backup - v) / phi2;
       for (std::size_t i = 0; i < ws_.index.size(); ++i)
         net.set_y(ws_.index[i], net.y(ws_.index[i]) + change * ws_.phi[i]);
       ++backups;

@@ -255,9 +255,11 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
       rng_(options_.seed) {
   if (options_.curriculum.enabled) {
     if (!field) field = std::make_shared<const AnyAngleField>(AnyAngleField::for_map(drop_));
-    curriculum_ = std::make_unique<StartCurriculum>(drop_, options_, std::move(field));
+    curriculum_ =
+        std::make_unique<StartCurriculum>(drop_, StartCurriculumOptions::from(options_), std::move(field));
   }
-  if (options_.learner.planning_sweeps > 0) planner_ = std::make_unique<DynaPlanner>(sensor_, target_, options_);
+  if (options_.learner.planning_sweeps > 0)
+    planner_ = std::make_unique<DynaPlanner>(sensor_, target_, DynaOptions::from(options_));
   if (options_.learner.graph_planning) {
     graph_planner_ = std::make_unique<SensedGraphPlanner>(sensor_, target_, net_.shared_structure(),
                                                           GraphPlannerOptions::from(options_));

@@ -8,7 +8,12 @@
 
 namespace rbfnav {
 
-StartCurriculum::StartCurriculum(const MapSpec& map, const ExperimentOptions& options,
+StartCurriculumOptions StartCurriculumOptions::from(const ExperimentOptions& o) {
+  return {o.curriculum,         o.learner.start_clearance, o.learner.start_min_distance, o.eval.budget_factor,
+          o.eval.budget_extra_steps, o.search_radius()};
+}
+
+StartCurriculum::StartCurriculum(const MapSpec& map, const StartCurriculumOptions& options,
                                  std::shared_ptr<const AnyAngleField> field)
     : map_(map), options_(options), field_(std::move(field)) {
   const Raster& r = field_->raster();
@@ -21,7 +26,7 @@ StartCurriculum::StartCurriculum(const MapSpec& map, const ExperimentOptions& op
 }
 
 Vec2 StartCurriculum::draw(Rng& rng) const {
-  const LearnerOptions& l = options_.learner;
+  const StartCurriculumOptions& l = options_;
   const World& world = *map_.world;
   if (complete()) return world.sample_free(rng, l.start_clearance, map_.target, l.start_min_distance);
   // Within the radius of shortest path lies within that Euclidean distance:
@@ -42,10 +47,10 @@ Vec2 StartCurriculum::draw(Rng& rng) const {
 
 void StartCurriculum::record(const EpisodeStats& stats) {
   if (complete()) return;
-  const EvalOptions& e = options_.eval;
+  const StartCurriculumOptions& e = options_;
   double shortest = field_->distance(stats.start);
   if (!std::isfinite(shortest)) shortest = stats.straight_line;
-  const double budget = e.budget_factor * shortest + e.budget_extra_steps * options_.search_radius();
+  const double budget = e.budget_factor * shortest + e.budget_extra_steps * e.search_radius;
   ++epochs_;
   if (stats.reached && stats.path_length <= budget) ++successes_;
   const CurriculumOptions& c = options_.curriculum;

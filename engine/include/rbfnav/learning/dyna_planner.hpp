@@ -35,19 +35,36 @@
 
 namespace rbfnav {
 
+/// What the Dyna planner takes of an experiment's options.
+struct DynaOptions {
+  int sweeps = 0;                  ///< learner.planning_sweeps
+  double step = 0.2;               ///< learner.planning_step
+  double gamma = 0.9;              ///< learner.gamma
+  double reward_obstacle = -0.1;   ///< learner.reward_obstacle (r_n)
+  double reward_target = 2.5;      ///< learner.reward_target (r_p)
+  double reward_radius = 0.3;      ///< robot.reward_radius, map units
+  double target_radius = 0.3;      ///< robot.target_radius, map units
+  double search_radius = 1.0;      ///< R, map units
+  // The greedy search's (learner.candidates, reachable candidates, search.*).
+  int candidates = 32;
+  bool reachable_candidates = false;
+  double candidate_reach = 1.0;    ///< ExperimentOptions::candidate_reach()
+  SearchOptions search;
+
+  static DynaOptions from(const ExperimentOptions& options);
+};
+
 class DynaPlanner {
  public:
   /// Plans toward `target` with what `sensor` (kept by reference: it must
-  /// outlive the planner) reads at the remembered positions, with
-  /// options.learner's planning_sweeps, planning_step, candidates, gamma
-  /// and rewards.
-  DynaPlanner(const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options);
+  /// outlive the planner) reads at the remembered positions.
+  DynaPlanner(const RangeSensor& sensor, Vec2 target, const DynaOptions& options);
 
   /// Remembers the positions (map units) an epoch passed through: the first
   /// of each neuron cell (nearest neuron) of net is kept, with the sensor's
   /// readings there.
   void remember(const std::vector<Vec2>& positions, const PrbfNetwork& net);
-  /// Runs options.learner.planning_sweeps sweeps over the memory; returns
+  /// Runs options.sweeps sweeps over the memory; returns
   /// the backups made.
   std::size_t sweep(PrbfNetwork& net);
 
@@ -60,7 +77,7 @@ class DynaPlanner {
  private:
   const RangeSensor& sensor_;
   Vec2 target_;
-  ExperimentOptions options_;
+  DynaOptions options_;
   CandidateSearch search_;
   std::vector<Vec2> memory_;
   // Per remembered position, what the sensor read there: r(x), the target

@@ -32,12 +32,26 @@ namespace rbfnav {
 
 class Rng;
 
+/// What the curriculum takes of an experiment's options.
+struct StartCurriculumOptions {
+  CurriculumOptions curriculum;      ///< curriculum.*
+  double start_clearance = 0.5;      ///< learner.start_clearance, map units
+  double start_min_distance = 2.0;   ///< learner.start_min_distance, map units
+  // An epoch's success: a path within budget_factor * shortest +
+  // budget_extra_steps * R (eval.*).
+  double budget_factor = 4.0;
+  double budget_extra_steps = 10.0;
+  double search_radius = 1.0;        ///< R, map units
+
+  static StartCurriculumOptions from(const ExperimentOptions& options);
+};
+
 class StartCurriculum {
  public:
-  /// The curriculum of options.curriculum on `map` (copied; its world is
-  /// shared). field: the map's any-angle field (AnyAngleField::for_map),
-  /// shared.
-  StartCurriculum(const MapSpec& map, const ExperimentOptions& options, std::shared_ptr<const AnyAngleField> field);
+  /// The curriculum on `map` (copied; its world is shared). field: the
+  /// map's any-angle field (AnyAngleField::for_map), shared.
+  StartCurriculum(const MapSpec& map, const StartCurriculumOptions& options,
+                  std::shared_ptr<const AnyAngleField> field);
 
   /// The current radius (map units, shortest-path distance to the target).
   double radius() const { return radius_; }
@@ -58,7 +72,7 @@ class StartCurriculum {
 
  private:
   MapSpec map_;
-  ExperimentOptions options_;
+  StartCurriculumOptions options_;
   std::shared_ptr<const AnyAngleField> field_;
   double farthest_ = 0.0;
   double radius_ = 0.0;
