@@ -1,7 +1,8 @@
-// Every parameter of an experiment, grouped by the component that uses it,
-// with its default. Three presets, named for what they learn from (the
-// README's parameter table, printed from parameters.cpp, gives each key's
-// reason and effect):
+// Every parameter of an experiment, grouped by the component that uses it.
+// Each field's key, meaning, range, presets and the paper's value are its
+// row of the parameter table (parameters.cpp; `rbfnav params --markdown`),
+// written once; the initialisers here are the paper preset. Three presets,
+// named for what they learn from:
 //   paper       the paper's rules and values; what it leaves open, as the
 //               member initialisers below;
 //   model-free  the paper's robot with the departures that make TD learn
@@ -11,9 +12,8 @@
 //   mapping     model-free plus graph planning: the robot builds an
 //               occupancy map from its range sensor and plans V on it,
 //               TD where it has not sensed.
-// `default` names the preset the measurements favour. Each preset's values
-// are written in the parameter table (parameters.cpp), the paper preset's as
-// the member initialisers below; why each departs: docs/learning.md.
+// `default` names the preset the measurements favour; why each departs:
+// docs/learning.md.
 //
 // Units: lengths in map units, steps in simulation steps unless named
 // "learning steps". validate() checks everything, once, at the boundary:
@@ -60,12 +60,12 @@ struct NetworkOptions {
   double lattice_spacing = 1.0;
   /// sigma of neurons with y <= 0. Not given by the paper.
   double sigma_negative = 0.5;
-  /// sigma of neurons with y > 0, over sigma_negative. Paper: 2.
+  /// sigma of neurons with y > 0, over sigma_negative.
   double positive_width_ratio = 2.0;
   /// eps: |V_truncated - V_dense| <= eps * max |y| (truncation.hpp).
   double truncation_tolerance = 1e-6;
   InitRule init = InitRule::Bump;
-  /// B of eq. 6. Paper: 10.
+  /// B of eq. 6.
   double init_peak = 10.0;
   /// sigma_T of eq. 6 as a fraction of the map's larger side ("dependent on
   /// the environment size"; not given).
@@ -84,13 +84,13 @@ struct NetworkOptions {
 struct RobotOptions {
   /// Distance per simulation step (constant speed; not given).
   double speed = 0.1;
-  /// Simulation steps per learning step. Paper: 10.
+  /// Simulation steps per learning step.
   int steps_per_learning_step = 10;
   /// How far ahead the reflex's ray looks for an obstacle on the way (not
   /// given); must be >= speed so the robot never moves into an obstacle,
   /// and <= sensor.range.
   double sensor_range = 0.3;
-  /// The reflex turn, degrees, left or right at random. Paper: 135.
+  /// The reflex turn, degrees, left or right at random.
   double reflex_turn_degrees = 135.0;
   /// Straight simulation steps after a reflex turn ("a given number").
   int reflex_straight_steps = 10;
@@ -119,10 +119,10 @@ struct LearnerOptions {
   /// wall circles it: the candidates toward the wall are not reachable,
   /// the others overshoot.
   bool target_candidate = false;
-  double reward_obstacle = -0.1;  ///< r_n. Paper: -0.1.
-  double reward_target = 2.5;     ///< r_p. Paper: 2.5.
-  double eta = 0.1;               ///< step size, in (0, 1]. Paper: 0.1.
-  double gamma = 0.9;             ///< discount per learning step, in [0, 1). Paper: 0.9.
+  double reward_obstacle = -0.1;  ///< r_n
+  double reward_target = 2.5;     ///< r_p
+  double eta = 0.1;               ///< eta, the TD step size
+  double gamma = 0.9;             ///< discount per learning step
   /// If > 0, gamma comes from the map instead (options_for_map): 1 - R /
   /// (horizon * the map's diagonal), so the target's pull over one diagonal
   /// of path is about e^(-1 / horizon) of V_T, whatever the map's size
@@ -136,7 +136,7 @@ struct LearnerOptions {
   TraceRule traces = TraceRule::Accumulating;
   /// Traces below this are dropped, to keep them sparse.
   double trace_threshold = 1e-3;
-  /// Learning steps between stuck checks. Paper: 500.
+  /// Learning steps between stuck checks.
   int stuck_check_interval = 500;
   /// Stuck if the robot moved less than this since the last check.
   double stuck_threshold = 3.0;
