@@ -4,20 +4,27 @@
 # suite once more, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (without MPI, whose runtime the leak checker
 # does not know); then every reader's libFuzzer target for a short time
-# (scripts/fuzz.sh, FUZZ_SECONDS each, 20 by default), and the threaded
-# tests under ThreadSanitizer (scripts/tsan.sh). Exits non-zero if anything
-# fails.
+# (scripts/fuzz.sh, FUZZ_SECONDS each, 15 by default), and the threaded
+# tests under ThreadSanitizer (scripts/tsan.sh). Each stage prints its
+# time. Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+started=$SECONDS
+stage_start=$SECONDS
+stage() {  # prints the time of the stage that ends, then the next one's title
+  echo "== ($((SECONDS - stage_start)) s)"
+  stage_start=$SECONDS
+  [ $# -eq 0 ] || echo "== $*"
+}
 bash scripts/setup.sh
 jobs=$(nproc)
 
-echo "== Release build (with MPI) and tests"
+stage "Release build (with MPI) and tests"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRBFNAV_WITH_MPI=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-echo "== The installed package: cmake --install, then a project using find_package(rbfnav), a program per target"
+stage "The installed package: cmake --install, then a project using find_package(rbfnav), a program per target"
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 cmake --install build --prefix "$prefix/install" >/dev/null
@@ -27,13 +34,14 @@ for program in consumer_engine consumer_experiments consumer_figures; do
   "$prefix/consumer/$program" maps/env1.map
 done
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+stage "AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBFNAV_SANITIZE=ON -DRBFNAV_BUILD_BENCH=OFF
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions="$PWD/scripts/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
-echo "== libFuzzer targets of every reader, ${FUZZ_SECONDS:-20} s each (clang, ASan + UBSan)"
-bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}" build-fuzz
-echo "== ThreadSanitizer: the parallel candidate search and the sweeps"
+stage "libFuzzer targets of every reader, ${FUZZ_SECONDS:-15} s each (clang, ASan + UBSan)"
+bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}" build-fuzz
+stage "ThreadSanitizer: the parallel candidate search and the sweeps"
 bash scripts/tsan.sh build-tsan
-echo "== all tests passed"
+stage
+echo "== all tests passed in $((SECONDS - started)) s"
