@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ThreadSanitizer: builds BUILD_DIR with -DRBFNAV_TSAN=ON (the program and
 # the tests that run threads) and runs the parallel candidate search's tests
-# and the sweep's (which run `rbfnav sweep` with several threads, the
+# and the sweep tests that run `rbfnav sweep` with several threads (the
 # program itself built with TSan). Any report fails (TSan exits 66). TBB's
 # hand-offs are stated to TSan where rbfnav calls parallel_for
 # (engine/src/base/tsan_handoff.hpp); scripts/tsan.supp suppresses only reports
@@ -18,8 +18,11 @@ if ! { cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRBFNAV_TSAN=ON
   exit 1
 fi
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp"
-for t in candidate_search_test sweep_test; do
-  echo "tsan: $t"
-  "$build/tests/$t" --gtest_brief=1
-done
+echo "tsan: candidate_search_test"
+"$build/tests/candidate_search_test" --gtest_brief=1
+# The sweep tests that run threads (--threads 2); the others run one.
+echo "tsan: sweep_test (the threaded sweeps)"
+"$build/tests/sweep_test" --gtest_brief=1 \
+  --gtest_filter='Sweep.SameSummaryWhateverTheThreads*:Sweep.KilledThenResumed*:Sweep.InterruptKeepsOnlyFinishedRuns:Sweep.SetUpEndsAtOnceOnSigterm:Sweep.APresetAxis*'
+
 echo "tsan: no report"

@@ -30,6 +30,20 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Waits (up to 30 s) until process pid has a handler for signal sig (Linux:
+// /proc/PID/status, SigCgt): a test that signals a child in its set-up must
+// not race its start (under a sanitizer and ctest -j2, a fixed sleep can
+// end before the handler is in place, and the default action kills it).
+[[maybe_unused]] bool wait_until_catches(pid_t pid, int sig) {
+  for (int k = 0; k < 6000; ++k) {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("SigCgt:", 0) == 0 && (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1u) return true;
+    ::usleep(5000);
+  }
+  return false;
+}
+
 // The same, with what it printed on stderr in `err`.
 [[maybe_unused]] int run(const std::string& args, std::string& err) {
   const fs::path file = fs::temp_directory_path() / ("rbfnav_stderr_" + std::to_string(::getpid()));

@@ -114,7 +114,8 @@ TEST_F(Sweep, SetUpEndsAtOnceOnSigterm) {
   const pid_t pid = spawn({"sweep", "--map", "large1000", "--preset", "paper", "--epochs", "2", "--seeds", "1",
                            "--grid", "network.lattice_spacing=0.5,0.45", "--threads", "2", "--quiet", "--out",
                            (dir_ / "s").string()});
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(wait_until_catches(pid, SIGTERM));  // its handler in place: in set-up now,
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // and deeper in it (the network of large1000)
   kill(pid, SIGTERM);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);

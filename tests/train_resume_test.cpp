@@ -218,7 +218,8 @@ TEST(TrainSignals, SetUpEndsAtOnceOnSigterm) {
   fs::remove_all(out);
   const pid_t pid = spawn({"train", "--map", "large1000", "--preset", "paper", "--epochs", "5", "--set",
                            "network.lattice_spacing=0.5", "--quiet", "--out", out.string()});
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(wait_until_catches(pid, SIGTERM));  // its handler in place: in set-up now,
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // and deeper in it (the network of large1000)
   ::kill(pid, SIGTERM);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
