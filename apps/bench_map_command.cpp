@@ -119,14 +119,15 @@ struct LearnedRun {
   int epochs_reached = 0;
   bool mapped = false;  // graph planning: the unsensed counts below hold
   int unsensed_starts = 0, unsensed_successes = 0;
+  std::size_t neurons = 0, network_bytes = 0;  // the network's size
 };
 
 LearnedRun learn_and_evaluate(const MapSpec& map, const ExperimentOptions& o, const AnyAngleField& field,
-                              std::uint64_t eval_seed, std::size_t& neurons, std::size_t& network_bytes) {
+                              std::uint64_t eval_seed) {
   LearnedRun run;
   auto structure = make_network_structure(map, o);
-  neurons = structure->layout().size();
-  network_bytes = structure->memory_bytes() + neurons * sizeof(double);
+  run.neurons = structure->layout().size();
+  run.network_bytes = structure->memory_bytes() + run.neurons * sizeof(double);
   Learner learner(map, structure, o);
   const auto t_train = std::chrono::steady_clock::now();
   for (int e = 0; e < o.epochs; ++e) {
@@ -240,6 +241,8 @@ struct BenchTotals {
     mapped |= learned.mapped;
     unsensed_starts += learned.unsensed_starts;
     unsensed_successes += learned.unsensed_successes;
+    neurons = learned.neurons;  // the last target's (the same lattice on every target)
+    network_bytes = learned.network_bytes;
   }
 };
 
@@ -316,7 +319,7 @@ Command add_bench_map_command(CLI::App& app) {
       const AnyAngleField field = AnyAngleField::for_map(map);
       const double field_seconds = seconds_since(t_field);
       const std::uint64_t eval_seed = f->seed * 1000 + t;
-      const LearnedRun rl = learn_and_evaluate(map, o, field, eval_seed, totals.neurons, totals.network_bytes);
+      const LearnedRun rl = learn_and_evaluate(map, o, field, eval_seed);
       const EvalSummary pf = evaluate_potential_field(map, o, eval_seed, &field);
       const DStarRun d = dstar_lite_baseline(map, o, field, f->seed, t, eval_seed);
       totals.add(rl, pf, d);

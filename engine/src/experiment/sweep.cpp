@@ -47,17 +47,18 @@ std::string run_id(std::size_t combination, std::uint64_t seed) {
 // shape the network's structure (the table's structural ones: the map, the
 // lattice, widths, index, and R through the robot's speed, which sets the
 // pruning depth).
-std::string map_key(const ExperimentOptions& o) {
+template <class Keep>
+std::string values_of(const ExperimentOptions& o, Keep keep) {
   std::string key;
   for (const ParameterInfo& p : parameter_table())
-    if (p.key.rfind("map.", 0) == 0) key += p.key + "=" + get_parameter(o, p.key) + ";";
+    if (keep(p)) key += p.key + "=" + get_parameter(o, p.key) + ";";
   return key;
 }
+std::string map_key(const ExperimentOptions& o) {
+  return values_of(o, [](const ParameterInfo& p) { return p.key.rfind("map.", 0) == 0; });
+}
 std::string structure_key(const ExperimentOptions& o) {
-  std::string key;
-  for (const ParameterInfo& p : parameter_table())
-    if (p.structural) key += p.key + "=" + get_parameter(o, p.key) + ";";
-  return key;
+  return values_of(o, [](const ParameterInfo& p) { return p.structural; });
 }
 
 fs::path runs_dir(const std::string& dir) { return fs::path(dir) / "runs"; }

@@ -37,18 +37,20 @@ namespace rbfnav {
 
 /// What the Dyna planner takes of an experiment's options.
 struct DynaOptions {
-  int sweeps = 0;                  ///< learner.planning_sweeps
-  double step = 0.2;               ///< learner.planning_step
-  double gamma = 0.9;              ///< learner.gamma
-  double reward_obstacle = -0.1;   ///< learner.reward_obstacle (r_n)
-  double reward_target = 2.5;      ///< learner.reward_target (r_p)
-  double reward_radius = 0.3;      ///< robot.reward_radius, map units
-  double target_radius = 0.3;      ///< robot.target_radius, map units
-  double search_radius = 1.0;      ///< R, map units
+  // Every field is filled by from(): the values are the parameter table's,
+  // not repeated here.
+  int sweeps = 0;  ///< learner.planning_sweeps
+  double step = 0;  ///< learner.planning_step
+  double gamma = 0;  ///< learner.gamma
+  double reward_obstacle = 0;  ///< learner.reward_obstacle (r_n)
+  double reward_target = 0;  ///< learner.reward_target (r_p)
+  double reward_radius = 0;  ///< robot.reward_radius, map units
+  double target_radius = 0;  ///< robot.target_radius, map units
+  double search_radius = 0;  ///< R, map units
   // The greedy search's (learner.candidates, reachable candidates, search.*).
-  int candidates = 32;
+  int candidates = 0;
   bool reachable_candidates = false;
-  double candidate_reach = 1.0;    ///< ExperimentOptions::candidate_reach()
+  double candidate_reach = 0;  ///< ExperimentOptions::candidate_reach()
   SearchOptions search;
 
   static DynaOptions from(const ExperimentOptions& options);

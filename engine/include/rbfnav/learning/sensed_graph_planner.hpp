@@ -33,15 +33,17 @@ namespace rbfnav {
 
 /// What the planner takes of an experiment's options.
 struct GraphPlannerOptions {
-  double gamma = 0.9;                 ///< learner.gamma
-  double step = 1.0;                  ///< R, map units
-  double reward_obstacle = -0.1;      ///< learner.reward_obstacle (r_n)
-  double reward_target = 2.5;         ///< learner.reward_target (r_p)
-  double reward_radius = 0.3;         ///< robot.reward_radius, map units
-  double target_radius = 0.3;         ///< robot.target_radius, map units
-  double replan_steps_per_node = 0.1; ///< learner.replan_steps_per_node
-  double scan_spacing = 1.0;          ///< sensor.scan_spacing, map units
-  bool full_writes = false;           ///< learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
+  // Every field is filled by from(): the values are the parameter table's,
+  // not repeated here.
+  double gamma = 0;  ///< learner.gamma
+  double step = 0;  ///< R, map units
+  double reward_obstacle = 0;  ///< learner.reward_obstacle (r_n)
+  double reward_target = 0;  ///< learner.reward_target (r_p)
+  double reward_radius = 0;  ///< robot.reward_radius, map units
+  double target_radius = 0;  ///< robot.target_radius, map units
+  double replan_steps_per_node = 0;  ///< learner.replan_steps_per_node
+  double scan_spacing = 0;  ///< sensor.scan_spacing, map units
+  bool full_writes = false;  ///< learner.planning_sweeps > 0: Dyna sweeps move planned values anywhere
 
   /// The values of these keys in `options` (R: options.search_radius()).
   static GraphPlannerOptions from(const ExperimentOptions& options);

@@ -34,14 +34,16 @@ class Rng;
 
 /// What the curriculum takes of an experiment's options.
 struct StartCurriculumOptions {
+  // Every field is filled by from(): the values are the parameter table's,
+  // not repeated here.
   CurriculumOptions curriculum;      ///< curriculum.*
-  double start_clearance = 0.5;      ///< learner.start_clearance, map units
-  double start_min_distance = 2.0;   ///< learner.start_min_distance, map units
+  double start_clearance = 0;  ///< learner.start_clearance, map units
+  double start_min_distance = 0;  ///< learner.start_min_distance, map units
   // An epoch's success: a path within budget_factor * shortest +
   // budget_extra_steps * R (eval.*).
-  double budget_factor = 4.0;
-  double budget_extra_steps = 10.0;
-  double search_radius = 1.0;        ///< R, map units
+  double budget_factor = 0;
+  double budget_extra_steps = 0;
+  double search_radius = 0;  ///< R, map units
 
   static StartCurriculumOptions from(const ExperimentOptions& options);
 };

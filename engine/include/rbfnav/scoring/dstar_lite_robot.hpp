@@ -44,9 +44,11 @@ namespace rbfnav {
 
 /// What the D* Lite robot takes of an experiment's options.
 struct DStarLiteOptions {
+  // Every field is filled by from(): the values are the parameter table's,
+  // not repeated here.
   RobotOptions robot;         ///< the learner's robot
-  double grid_spacing = 1.0;  ///< network.lattice_spacing: its cells are the learner's lattice cells
-  double scan_spacing = 1.0;  ///< sensor.scan_spacing
+  double grid_spacing = 0;  ///< network.lattice_spacing: its cells are the learner's lattice cells
+  double scan_spacing = 0;  ///< sensor.scan_spacing
 
   static DStarLiteOptions from(const ExperimentOptions& options);
 };
