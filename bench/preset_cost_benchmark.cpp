@@ -5,7 +5,7 @@
 // median over rounds of each preset's rate over the paper preset's in the
 // same round (issue 19's cost target: mapping at least a third of paper).
 // One core. Prints one JSON object per map and preset.
-//   usage: preset_cost_benchmark MAPS_DIR [ROUNDS]
+//   usage: preset_cost_benchmark MAPS_DIR [ROUNDS [MAP [PRESET]]]
 //   MAPS_DIR: the shared maps (../shared/maps): movingai/lak303d (200 epochs)
 //   and movingai/Berlin_0_256 (300), the first goal of each scenario file as
 //   the target; the shipped env1 and env3 (50 epochs) come from the source
@@ -56,7 +56,7 @@ double steps_per_second(const MapSpec& map, const ExperimentOptions& o, int epoc
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: preset_cost_benchmark MAPS_DIR [ROUNDS]\n");
+    std::fprintf(stderr, "usage: preset_cost_benchmark MAPS_DIR [ROUNDS [MAP [PRESET]]]\n");
     return 2;
   }
   const std::string shared = argv[1];
@@ -71,8 +71,11 @@ int main(int argc, char** argv) {
       {"lak303d", shared + "/movingai/lak303d.map", 200, true},
       {"Berlin_0_256", shared + "/movingai/Berlin_0_256.map", 300, true},
   };
-  const std::vector<std::string> presets = {"paper", "model-free", "mapping"};
+  const std::string only_map = argc > 3 ? argv[3] : "";
+  std::vector<std::string> presets = {"paper", "model-free", "mapping"};
+  if (argc > 4) presets = {argv[4]};
   for (const Case& c : cases) {
+    if (!only_map.empty() && c.name != only_map) continue;
     if (!std::filesystem::is_regular_file(c.path)) {
       std::fprintf(stderr, "preset_cost_benchmark: skipping %s: no file %s\n", c.name.c_str(), c.path.c_str());
       continue;

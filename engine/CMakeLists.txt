@@ -13,6 +13,7 @@ add_library(rbfnav_engine STATIC
   src/learning/candidate_search.cpp
   src/learning/dyna_planner.cpp
   src/learning/learner.cpp
+  src/learning/navigation_environment.cpp
   src/learning/options.cpp
   src/learning/parameters.cpp
   src/learning/robot.cpp

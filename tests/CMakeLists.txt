@@ -67,3 +67,16 @@ rbfnav_add_test(dyna_planner)
 rbfnav_add_test(sensed_graph_planner)
 rbfnav_add_test(start_curriculum)
 rbfnav_add_test(figures rbfnav::figures PkgConfig::CAIRO)
+rbfnav_add_test(navigation_environment)
+
+# The Python package (python/): pytest on the module built in build/python,
+# against the rbfnav program where it is built.
+if(RBFNAV_PYTHON_BUILT)
+  set(_python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1")
+  if(RBFNAV_BUILD_APPS)
+    list(APPEND _python_env "RBFNAV_CLI=$<TARGET_FILE:rbfnav>")
+  endif()
+  add_test(NAME PythonPackage
+           COMMAND ${RBFNAV_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonPackage PROPERTIES ENVIRONMENT "${_python_env}")
+endif()

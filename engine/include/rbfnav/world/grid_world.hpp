@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "rbfnav/world/world.hpp"
@@ -84,6 +85,14 @@ class GridWorld final : public World {
   }
   /// Number of free cells.
   std::size_t free_cells() const { return free_cells_; }
+  /// The occupancy flags as given: width * height, cell (i, j) at
+  /// j * width + i, nonzero = blocked. Valid while the grid lives.
+  std::span<const std::uint8_t> blocked_cells() const { return blocked_; }
+  /// The distance transform: per cell of the grid padded by one blocked
+  /// ring ((width + 2) * (height + 2), cell (i, j) at (j + 1) * (width + 2)
+  /// + i + 1), the squared distance in cells from its centre to the nearest
+  /// blocked cell's centre (0 for blocked cells). Valid while the grid lives.
+  std::span<const std::uint32_t> free_distance_squared_padded() const { return free_edt_sq_; }
   /// Map units.
   Vec2 cell_centre(Cell c) const {
     return {origin_.x + (c.i + 0.5) * cell_, origin_.y + (c.j + 0.5) * cell_};

@@ -27,6 +27,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -101,6 +102,9 @@ class AnyAngleField {
   const Raster& raster() const { return raster_; }
   /// Distance (map units) of node (i, j), i < nx, j < ny; kUnreachable if not reached.
   double node_distance(int i, int j) const { return g_[static_cast<std::size_t>(j) * raster_.nx + i]; }
+  /// Every node's distance (map units; kUnreachable where not reached),
+  /// node (i, j) at j * nx + i. Valid while the field lives.
+  std::span<const double> node_distances() const { return g_; }
   /// Nodes reached from the target.
   std::size_t reached() const { return reached_; }
   /// Line-of-sight checks the search made.
