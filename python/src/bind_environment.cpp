@@ -3,6 +3,7 @@
 // array: x, y, heading (radians, in [0, 2 pi)), then the scan's sensor.beams ray lengths.
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -64,6 +65,23 @@ void bind_environment(py::module_& m) {
           [](NavigationEnvironment& env, int k) { return step_result(env, env.step(env.candidate_heading(k))); },
           py::arg("k"))
       .def("observation", &observation)
+      // For bench/python_binding_benchmark.py: n steps (candidate k mod K,
+      // a new episode where one ends) in C++ alone, with the observation's
+      // scan as step() makes it: seconds per step.
+      .def(
+          "_time_steps",
+          [](NavigationEnvironment& env, int n) {
+            std::vector<double> ranges(static_cast<std::size_t>(env.beams()));
+            py::gil_scoped_release free;
+            const auto t0 = std::chrono::steady_clock::now();
+            for (int k = 0; k < n; ++k) {
+              if (env.done()) env.reset();
+              env.step(env.candidate_heading(k % env.candidates()));
+              env.scan(ranges);
+            }
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
+          },
+          py::arg("n"))
       .def_property_readonly("candidates", &NavigationEnvironment::candidates)
       .def_property_readonly("beams", &NavigationEnvironment::beams)
       .def_property_readonly("range", [](const NavigationEnvironment& e) { return e.options().sensor.range; })

@@ -4,6 +4,10 @@
 // search for a batch of positions.
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
 #include "bindings.hpp"
 #include "network_handle.hpp"
 #include "rbfnav/experiment/model_io.hpp"
@@ -129,6 +133,25 @@ void bind_network(py::module_& m) {
         return "<rbfnav.Network of " + std::to_string(h.net.size()) + " neurons on '" + h.map->name + "'>";
       });
 
+  // For bench/python_binding_benchmark.py: the same values() call timed in
+  // C++ alone (median of `rounds`), so the binding's own cost is a ratio
+  // within one run.
+  m.def(
+      "_time_values",
+      [](NetworkHandle& h, const PointArray& points, int rounds) {
+        const auto p = as_points(points, "points");
+        std::vector<double> out(p.size());
+        std::vector<double> seconds;
+        py::gil_scoped_release free;
+        for (int r = 0; r < rounds; ++r) {
+          const auto t0 = std::chrono::steady_clock::now();
+          h.net.values(p, out, h.ws);
+          seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(seconds.begin(), seconds.end());
+        return seconds[seconds.size() / 2];
+      },
+      py::arg("network"), py::arg("points"), py::arg("rounds"));
   m.def("_network", &initial_network, py::arg("map"), py::arg("preset"), py::arg("assignments"));
   m.def(
       "load_model",
