@@ -61,4 +61,5 @@ setup(
     python_requires=">=3.9",
     install_requires=["numpy"],
     zip_safe=False,
+    options={"build": {"build_base": "build-pip"}},  # beside the CMake build/, not in it
 )

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what the build needs, builds rbfnav and runs every test, installs
-# the package and builds and runs a project that uses it; then the whole
+# the package and builds and runs a project that uses it, pip-installs the
+# Python package and runs its example; then the whole
 # suite once more, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (without MPI, whose runtime the leak checker
 # does not know); then every reader's libFuzzer target for a short time
@@ -33,6 +34,12 @@ cmake --build "$prefix/consumer" -j"$jobs"
 for program in consumer_engine consumer_experiments consumer_figures; do
   "$prefix/consumer/$program" maps/env1.map
 done
+
+stage "The Python package: pip install into a virtual environment (offline), then the example from it"
+python3_debian=/usr/bin/python3
+"$python3_debian" -m venv --system-site-packages "$prefix/venv"
+"$prefix/venv/bin/pip" install --no-build-isolation --quiet .
+"$prefix/venv/bin/python" examples/train_env1.py "$prefix/env1_value.png"
 
 stage "AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 # -O1, as the sanitizers' documentation advises: about 40% less compile
