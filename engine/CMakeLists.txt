@@ -15,6 +15,8 @@ add_library(rbfnav_engine STATIC
   src/learning/learner.cpp
   src/learning/navigation_environment.cpp
   src/learning/options.cpp
+  src/learning/prioritized_replay.cpp
+  src/learning/replay_memory.cpp
   src/learning/parameters.cpp
   src/learning/robot.cpp
   src/learning/scan_schedule.cpp

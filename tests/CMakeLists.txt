@@ -68,6 +68,7 @@ rbfnav_add_test(sensed_graph_planner)
 rbfnav_add_test(start_curriculum)
 rbfnav_add_test(figures rbfnav::figures PkgConfig::CAIRO)
 rbfnav_add_test(navigation_environment)
+rbfnav_add_test(replay)
 
 # The Python package (python/): pytest on the module built in build/python,
 # against the rbfnav program where it is built.

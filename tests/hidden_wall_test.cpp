@@ -73,6 +73,7 @@ TEST(HiddenWall, MapsThatDifferOnlyOutOfSightTrainTheSame) {
       {"default", "default", [](ExperimentOptions&) {}},
       {"mapping", "mapping-dyna", [](ExperimentOptions& o) { o.learner.planning_sweeps = 1; }},
       {"model-free", "model-free-curriculum", [](ExperimentOptions& o) { o.curriculum.enabled = true; }},
+      {"model-free", "model-free-replay", [](ExperimentOptions& o) { o.learner.replay_budget = 5.0; }},
   };
   for (const Variant& v : variants) {
     ExperimentOptions o = preset_options(v.preset);

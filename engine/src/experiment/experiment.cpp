@@ -153,6 +153,14 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
                     {"plan_fnv1a64", hex64(fnv1a64(plan))},
                     {"plan_nodes", n}};
   }
+  std::string replay_name;
+  if (const ReplayMemory* m = learner.replay_memory()) {
+    // The replay memory, binary (replay_memory.hpp's entries, with their priorities).
+    const std::string replay = m->bytes();
+    replay_name = "checkpoint-" + std::to_string(st.epochs_done) + "-replay.bin";
+    write_file_atomic((dir / replay_name).string(), replay);
+    j["replay"] = {{"file", replay_name}, {"fnv1a64", hex64(fnv1a64(replay))}, {"transitions", m->size()}};
+  }
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
@@ -160,7 +168,8 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
   write_file_atomic((dir / "checkpoint.json").string(), j.dump(1) + "\n");
   for (const auto& e : fs::directory_iterator(dir)) {  // older values files: no longer referenced
     const std::string name = e.path().filename().string();
-    if (name.rfind("checkpoint-", 0) == 0 && name != bin_name && name != plan_name) fs::remove(e.path());
+    if (name.rfind("checkpoint-", 0) == 0 && name != bin_name && name != plan_name && name != replay_name)
+      fs::remove(e.path());
   }
 }
 
@@ -278,6 +287,20 @@ void restore_planners(const nlohmann::json& j, const std::filesystem::path& dir,
     learner.restore_planning_memory(parse_points_text(j.at("planning_memory").get<std::string>()));
   if (j.contains("sensing") != options.learner.graph_planning)
     throw InputError(json_path, 0, "the checkpoint's sensing state does not fit the run's learner.graph_planning");
+  if (j.contains("replay") != (learner.replay_memory() != nullptr))
+    throw InputError(json_path, 0, "the checkpoint's replay memory does not fit the run's learner.replay_budget");
+  if (j.contains("replay")) {
+    const auto& r = j.at("replay");
+    const std::string replay_path = (dir / r.at("file").get<std::string>()).string();
+    const std::string replay = read_checked(replay_path, r, "fnv1a64", json_path);
+    try {
+      learner.replay_memory()->restore(replay);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(replay_path, 0, e.what());
+    }
+    if (learner.replay_memory()->size() != json_integer<std::size_t>(r, "transitions", 0, kMaxCells, json_path))
+      throw InputError(replay_path, 0, "holds another number of transitions than the checkpoint names");
+  }
   if (!j.contains("sensing")) return;
   const auto& s = j.at("sensing");
   SensingState state;

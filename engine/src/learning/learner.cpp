@@ -92,7 +92,7 @@ namespace {
 class Episode {
  public:
   Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
-          Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved)
+          Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
         sensor_(sensor),
@@ -104,6 +104,7 @@ class Episode {
         search_(o.learner.candidates, o.search_radius(), o.learner.reachable_candidates, o.search,
                 o.candidate_reach()),
         update_(o.learner, moved),
+        replay_(replay),
         anchor_(start) {
     ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
   }
@@ -123,7 +124,7 @@ class Episode {
         continue;
       }
       if (step == Robot::Step::Reached) {
-        if (previous_) td_update(o_.learner.reward_target, net_.value(robot_.position(), ws_));
+        if (previous_) td_update(o_.learner.reward_target, net_.value(robot_.position(), ws_), nullptr, true);
         break;
       }
       if (escape_left_ > 0) {  // random escape: no learning until it ends
@@ -206,9 +207,11 @@ class Episode {
   }
 
   // TD update of V at the previous learning-step position toward
-  // reward + gamma * v_next.
-  void td_update(double reward, double v_next, const Neighbourhood* covering = nullptr) {
-    if (learn_) update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
+  // reward + gamma * v_next; the transition into the replay memory, if any.
+  void td_update(double reward, double v_next, const Neighbourhood* covering = nullptr, bool at_target = false) {
+    if (!learn_) return;
+    update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
+    if (replay_) replay_->add({previous_->pos, robot_.position(), reward, at_target});
   }
 
   EvalWorkspace own_ws_;  // unless given one (declared first: ws_ may refer to it)
@@ -222,6 +225,7 @@ class Episode {
   Robot robot_;
   CandidateSearch search_;
   TdUpdate update_;
+  ReplayMemory* replay_;
   Vec2 anchor_;
   std::optional<Previous> previous_;
   int steps_since_learning_ = 0;
@@ -233,15 +237,15 @@ class Episode {
 
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
-                         EvalWorkspace* scratch, MovedNeurons* moved) {
-  return Episode(net, sensor, target, options, learn, rng, start, trajectory, scratch, moved).run(limits);
+                         EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay) {
+  return Episode(net, sensor, target, options, learn, rng, start, trajectory, scratch, moved, replay).run(limits);
 }
 
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
-                         Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved) {
+                         Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay) {
   const RangeSensor sensor(map.world, options.sensor);
-  return run_episode(net, sensor, map.target, options, start, learn, limits, rng, trajectory, scratch, moved);
+  return run_episode(net, sensor, map.target, options, start, learn, limits, rng, trajectory, scratch, moved, replay);
 }
 
 Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure, ExperimentOptions options,
@@ -260,6 +264,10 @@ Learner::Learner(MapSpec map, std::shared_ptr<const NetworkStructure> structure,
   }
   if (options_.learner.planning_sweeps > 0)
     planner_ = std::make_unique<DynaPlanner>(sensor_, target_, DynaOptions::from(options_));
+  if (options_.learner.replay_budget > 0.0) {
+    replay_memory_ = std::make_unique<ReplayMemory>(net_.structure().layout().lattice(), options_.learner.replay_directions);
+    replay_ = std::make_unique<PrioritizedReplay>(ReplayOptions::from(options_, target_));
+  }
   if (options_.learner.graph_planning) {
     graph_planner_ = std::make_unique<SensedGraphPlanner>(sensor_, target_, net_.shared_structure(),
                                                           GraphPlannerOptions::from(options_));
@@ -302,8 +310,13 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const std::size_t first = path ? path->size() : 0;
   MovedNeurons* const moved = moved_.tracking() ? &moved_ : nullptr;
   const EpisodeStats s =
-      run_episode(net_, sensor_, target_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved);
+      run_episode(net_, sensor_, target_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved,
+                  replay_memory_.get());
   if (curriculum_) curriculum_->record(s);
+  if (replay_) {
+    const auto budget = static_cast<std::size_t>(std::llround(options_.learner.replay_budget * s.learning_steps));
+    last_replay_ = replay_->run(net_, *replay_memory_, budget);
+  }
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
     planner_->sweep(net_);

@@ -313,6 +313,20 @@ const std::vector<Entry>& entries() {
             "unknown cells), and the cells around them pessimistically",
             "none", RBFNAV_FIELD(learner.exploit_final_plan))
           .mapping("true"),
+      entry("learner.replay_budget",
+            "prioritized replay of the robot's own transitions after each epoch: transitions evaluated per learning "
+            "step of the epoch (0: none)",
+            "none", RBFNAV_FIELD(learner.replay_budget))
+          .in(at_least(0)),
+      entry("learner.replay_step", "share of its TD error by which a replayed backup moves V(x)", "",
+            RBFNAV_FIELD(learner.replay_step))
+          .in(open_closed(0, 1)),
+      entry("learner.replay_threshold", "replay backs up only transitions whose TD error is larger than this in magnitude", "",
+            RBFNAV_FIELD(learner.replay_threshold))
+          .in(above(0)),
+      entry("learner.replay_directions", "the replay memory keeps one transition per lattice cell and this many directions",
+            "", RBFNAV_FIELD(learner.replay_directions))
+          .in(at_least(1)),
       entry("eval.starts", "seeded random starts of an evaluation", "", RBFNAV_FIELD(eval.starts))
           .in(at_least(1)),
       entry("eval.budget_factor", "success needs path <= factor * shortest path + extra * R", "",

@@ -32,6 +32,8 @@
 #include "rbfnav/network/prbf_network.hpp"
 #include "rbfnav/world/range_sensor.hpp"
 #include "rbfnav/base/rng.hpp"
+#include "rbfnav/learning/prioritized_replay.hpp"
+#include "rbfnav/learning/replay_memory.hpp"
 #include "rbfnav/learning/td_update.hpp"
 #include "rbfnav/world/text_map.hpp"
 
@@ -62,15 +64,17 @@ PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structu
 /// path. Nothing is kept after the call. scratch: a workspace to evaluate
 /// in (reused across calls, it saves their allocations; the outcome is the
 /// same), else the call's own. moved: if not null, the neurons the TD
-/// updates move are added to it.
+/// updates move are added to it. replay: if not null, every learning transition
+/// (x_{t-1}, r, x_t, at the target) is recorded in it.
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
-                         EvalWorkspace* scratch = nullptr, MovedNeurons* moved = nullptr);
+                         EvalWorkspace* scratch = nullptr, MovedNeurons* moved = nullptr,
+                         ReplayMemory* replay = nullptr);
 /// The same with a RangeSensor on map.world (options.sensor) and map.target.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
                          Trajectory* trajectory, EvalWorkspace* scratch = nullptr,
-                         MovedNeurons* moved = nullptr);
+                         MovedNeurons* moved = nullptr, ReplayMemory* replay = nullptr);
 
 /// A start curriculum's state between epochs (start_curriculum.hpp).
 struct CurriculumState {
@@ -150,6 +154,11 @@ class Learner {
   /// The graph planner (learner.graph_planning; else null), to read: what
   /// it has mapped (nodes(), walls(), cell()), valid while the Learner lives.
   const SensedGraphPlanner* graph_planner() const { return graph_planner_.get(); }
+  /// The robot's transitions kept for replay (learner.replay_budget > 0;
+  /// else null), which a checkpoint saves, and the last epoch's replay.
+  const ReplayMemory* replay_memory() const { return replay_memory_.get(); }
+  ReplayMemory* replay_memory() { return replay_memory_.get(); }
+  ReplayStats last_replay() const { return last_replay_; }
 
  private:
   // The experimenter's hand: each epoch's start is drawn from the map (the
@@ -164,6 +173,9 @@ class Learner {
   std::unique_ptr<StartCurriculum> curriculum_;  // null unless curriculum.enabled
   std::unique_ptr<DynaPlanner> planner_;         // null unless learner.planning_sweeps > 0
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
+  std::unique_ptr<ReplayMemory> replay_memory_;   // null unless learner.replay_budget > 0
+  std::unique_ptr<PrioritizedReplay> replay_;     // (with it)
+  ReplayStats last_replay_;
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;

@@ -171,6 +171,17 @@ struct LearnerOptions {
   /// (SensedGraphPlanner::plan_to_exploit): the trained V leads where the
   /// robot knows a way, not to the unknown cells it would explore next.
   bool exploit_final_plan = false;
+  /// Prioritized replay of the robot's own transitions after each epoch
+  /// (prioritized_replay.hpp): transitions evaluated per learning step of
+  /// the epoch; 0: no replay. >= 0.
+  double replay_budget = 0.0;
+  /// Share of its TD error by which a replayed backup moves V(x), (0, 1].
+  double replay_step = 0.5;
+  /// Transitions with |TD error| at most this are not backed up. > 0.
+  double replay_threshold = 1e-3;
+  /// The replay memory keeps one transition per lattice cell and this many
+  /// directions of the move (replay_memory.hpp). >= 1.
+  int replay_directions = 16;
 };
 
 struct EvalOptions {

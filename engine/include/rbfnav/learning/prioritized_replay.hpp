@@ -1,0 +1,69 @@
+// Prioritized sweeping over the robot's own transitions (Moore and Atkeson
+// 1993; prioritized experience replay, Schaul et al. 2016): between epochs
+// the learner backs up remembered transitions (replay_memory.hpp), the
+// largest TD error first, so that values spread along the ways the robot
+// has driven without its driving them again.
+//
+// A backup of transition (x, r, x'): delta = r + gamma V(x') - V(x), then
+// the online rule's gradient step over x's truncated support,
+//   y_p <- y_p + step * delta * phi_p(x)   (step: learner.replay_step).
+// After it, every transition arriving within the network's cutoff
+// of x (whose V(x') just moved) has its priority raised to at least
+// gamma * step * |delta|. The target r + gamma V(x') is clamped to the
+// value of a straight path from x, r_p / (1 - gamma) gamma^(|x - target| /
+// R), which no path beats (the fixed target is known to the robot): backups
+// over interpolated values would otherwise drift upward. Each popped
+// transition's delta is computed afresh
+// before it is backed up, and one with |delta| <= threshold is set aside.
+//
+// No wall is assumed and no max is taken: every backup is along a move the
+// robot made, with the reward it got.
+//
+// Thread safety: one per run.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "rbfnav/learning/options.hpp"
+#include "rbfnav/learning/replay_memory.hpp"
+#include "rbfnav/network/prbf_network.hpp"
+
+namespace rbfnav {
+
+/// What replay takes of an experiment's options (every field from from()).
+struct ReplayOptions {
+  double budget_per_step = 0;  ///< learner.replay_budget: transitions evaluated per learning step
+  double step = 0;             ///< learner.replay_step
+  double threshold = 0;        ///< learner.replay_threshold
+  double gamma = 0;            ///< learner.gamma
+  double reward_target = 0;    ///< learner.reward_target (r_p)
+  double search_radius = 0;    ///< R, map units
+  Vec2 target;                 ///< the fixed target (map units; the robot knows it)
+  static ReplayOptions from(const ExperimentOptions& options, Vec2 target);
+};
+
+/// What one replay phase did.
+struct ReplayStats {
+  std::size_t evaluated = 0;  ///< transitions whose delta was computed (the budget's unit)
+  std::size_t backups = 0;    ///< of those, backed up (|delta| > threshold)
+};
+
+class PrioritizedReplay {
+ public:
+  explicit PrioritizedReplay(const ReplayOptions& options) : o_(options) {}
+  /// Backs up transitions of `memory` on `net`, most urgent first, until
+  /// `budget` transitions were evaluated or none is above the threshold.
+  /// Updates the memory's priorities.
+  ReplayStats run(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget);
+
+ private:
+  ReplayOptions o_;
+  EvalWorkspace support_ws_, value_ws_;
+  std::vector<std::pair<float, std::uint32_t>> heap_;
+  std::vector<std::uint32_t> cell_;  // scratch: a cell's entries  // (priority, entry); stale where the memory's differs
+};
+
+}  // namespace rbfnav

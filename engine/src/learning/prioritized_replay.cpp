@@ -1,0 +1,80 @@
+#include "rbfnav/learning/prioritized_replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rbfnav {
+
+ReplayOptions ReplayOptions::from(const ExperimentOptions& o, Vec2 target) {
+  ReplayOptions r;
+  r.reward_target = o.learner.reward_target;
+  r.search_radius = o.search_radius();
+  r.target = target;
+  r.budget_per_step = o.learner.replay_budget;
+  r.step = o.learner.replay_step;
+  r.threshold = o.learner.replay_threshold;
+  r.gamma = o.learner.gamma;
+  return r;
+}
+
+namespace {
+
+// Larger priority first; among equals the lower entry (a fixed order).
+bool below(const std::pair<float, std::uint32_t>& a, const std::pair<float, std::uint32_t>& b) {
+  return a.first < b.first || (a.first == b.first && a.second > b.second);
+}
+
+}  // namespace
+
+ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget) {
+  ReplayStats stats;
+  std::vector<float>& priority = memory.priorities();
+  const std::vector<Transition>& ts = memory.transitions();
+  const auto threshold = static_cast<float>(o_.threshold);
+  heap_.clear();
+  for (std::size_t i = 0; i < ts.size(); ++i)
+    if (priority[i] > threshold) heap_.emplace_back(priority[i], static_cast<std::uint32_t>(i));
+  std::make_heap(heap_.begin(), heap_.end(), below);
+  memory.index_arrivals();
+  const double cutoff = net.structure().cutoff();
+  const auto push = [&](std::uint32_t j, float p) {
+    priority[j] = p;
+    heap_.emplace_back(p, j);
+    std::push_heap(heap_.begin(), heap_.end(), below);
+  };
+  while (stats.evaluated < budget && !heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), below);
+    const auto [p, i] = heap_.back();
+    heap_.pop_back();
+    if (p != priority[i]) continue;  // stale: raised or lowered since
+    const Transition& t = ts[i];
+    const double v_from = net.support(t.from, support_ws_);
+    const double target = t.reward + o_.gamma * net.value(t.to, value_ws_);
+    const double ceiling = o_.reward_target / (1.0 - o_.gamma) *
+                           std::pow(o_.gamma, distance(t.from, o_.target) / o_.search_radius);
+    const double delta = std::min(target, ceiling) - v_from;
+    ++stats.evaluated;
+    if (!(std::abs(delta) > o_.threshold)) {
+      priority[i] = static_cast<float>(std::abs(delta));
+      continue;
+    }
+    {
+      const double move = o_.step * delta;  // the online gradient rule, eta = learner.replay_step
+      double* const y = net.ys_for_writing().data();
+      for (std::size_t k = 0; k < support_ws_.index.size(); ++k) y[support_ws_.index[k]] += move * support_ws_.phi[k];
+    }
+    ++stats.backups;
+    const auto rest = static_cast<float>(std::abs(1.0 - o_.step) * std::abs(delta));
+    priority[i] = rest;
+    if (rest > threshold) push(i, rest);
+    // The transitions into the support's reach: their V(x') moved.
+    const auto raised = static_cast<float>(o_.gamma * o_.step * std::abs(delta));
+    if (raised > threshold)
+      memory.arrivals_within(t.from, cutoff, [&](std::uint32_t j) {
+        if (j != i && priority[j] < raised) push(j, raised);
+      });
+  }
+  return stats;
+}
+
+}  // namespace rbfnav
