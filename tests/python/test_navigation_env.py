@@ -73,3 +73,35 @@ def test_bad_actions_and_starts_raise():
         env.reset(options={"start": (-5.0, 1.0)})
     with pytest.raises(ValueError, match="action"):
         rbfnav.NavigationEnv("env1", action="teleport")
+
+
+def test_with_gymnasium_installed_it_is_a_gymnasium_env(tmp_path):
+    # gymnasium is not a Debian package: a stand-in with its names (Env, spaces.Box,
+    # spaces.Discrete) shows the subclassing path; the real one has the same.
+    import os
+    import subprocess
+    import sys
+    stub = tmp_path / "gymnasium"
+    stub.mkdir()
+    (stub / "__init__.py").write_text(
+        "class Env:\n"
+        "    def reset(self, *, seed=None, options=None):\n"
+        "        self.seen_seed = seed\n")
+    (stub / "spaces.py").write_text(
+        "import numpy as np\n"
+        "class Box:\n"
+        "    def __init__(self, low, high, shape=None, dtype=np.float64):\n"
+        "        self.low, self.high, self.shape = np.asarray(low), np.asarray(high), np.shape(low)\n"
+        "class Discrete:\n"
+        "    def __init__(self, n):\n"
+        "        self.n = n\n")
+    code = ("import gymnasium, rbfnav\n"
+            "env = rbfnav.NavigationEnv('env1')\n"
+            "assert isinstance(env, gymnasium.Env) and type(env.action_space).__module__ == 'gymnasium.spaces'\n"
+            "obs, info = env.reset(seed=4)\n"
+            "assert env.seen_seed == 4 and obs.shape == env.observation_space.shape\n"
+            "print(env.step(0)[1])\n")
+    path = os.pathsep.join([str(tmp_path)] + sys.path)
+    out = subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": path},
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
