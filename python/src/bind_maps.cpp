@@ -120,6 +120,21 @@ void bind_maps(py::module_& m) {
           "grid maps: (height, width) uint32, the squared distance in cells from each cell's centre to the "
           "nearest blocked cell's centre (0 where blocked; the bounds count as blocked). A read-only view "
           "(no copy); distance_transform() gives map units (a copy).")
+      .def(
+          "distance_transform",
+          [](const MapSpec& s) {
+            const GridWorld& g = grid_of(s);
+            const std::span<const std::uint32_t> d2 = g.free_distance_squared_padded();
+            const auto w = static_cast<std::size_t>(g.width()), h = static_cast<std::size_t>(g.height());
+            py::array_t<double> out({static_cast<py::ssize_t>(h), static_cast<py::ssize_t>(w)});
+            double* o = out.mutable_data();
+            for (std::size_t j = 0; j < h; ++j)
+              for (std::size_t i = 0; i < w; ++i)
+                o[j * w + i] = std::sqrt(static_cast<double>(d2[(j + 1) * (w + 2) + i + 1])) * g.cell_size();
+            return out;
+          },
+          "grid maps: (height, width) float64, the distance in map units from each cell's centre to the nearest "
+          "blocked cell's centre (a copy: distance_transform_squared is the view)")
       .def_property_readonly("cell_size", [](const MapSpec& s) { return grid_of(s).cell_size(); })
       .def_property_readonly("origin", [](const MapSpec& s) {
         const Vec2 o = grid_of(s).origin();

@@ -94,3 +94,16 @@ def test_any_angle_field_is_at_most_octile_and_at_least_straight():
     straight = np.hypot(free[:, 0] - m.target[0], free[:, 1] - m.target[1])
     assert (d >= straight - 1e-9).all() and np.isfinite(d).all()
     assert f.nodes.ndim == 2 and not f.nodes.flags.owndata
+
+
+def test_ros_maps_load_and_their_distance_transform_is_the_views(shared_maps):
+    import glob
+    yamls = sorted(glob.glob(os.path.join(shared_maps, "ros", "*.yaml")))
+    if not yamls:
+        pytest.skip("no ROS maps in the shared maps")
+    m = rbfnav.load_map(yamls[0])
+    assert m.is_grid and m.occupancy.any() and (m.occupancy == 0).any()
+    d = m.distance_transform()
+    assert d.flags.owndata and d.shape == m.occupancy.shape
+    assert np.allclose(d, np.sqrt(m.distance_transform_squared) * m.cell_size)
+    assert not m.blocked(np.array([m.target])).any()
