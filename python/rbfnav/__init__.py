@@ -55,10 +55,15 @@ def assignments(params):
     return [f"{key.replace('__', '.')}={_text(value)}" for key, value in params.items()]
 
 
-def _map_name(map):
+def _map_name(map, sets):
+    """The map as the engine takes it (a file or a short name); a Map keeps its own target (appended
+    to sets as map.target unless the caller set one)."""
     if isinstance(map, Map):
         if not map.path:
             raise ValueError(f"map '{map.name}' was not read from a file: pass its file name")
+        if not any(s.startswith("map.target=") for s in sets):
+            x, y = map.target
+            sets.append(f"map.target={x!r},{y!r}")
         return map.path
     return _os.fspath(map)
 
@@ -79,7 +84,8 @@ def train(map, preset="default", epochs=None, seed=None, out=None, **params):
     if keep and _os.path.isdir(folder) and _os.listdir(folder):
         raise InputError(f"{folder}: the output folder is not empty")
     try:
-        r = _core._train(_map_name(map), preset, assignments(params), epochs, seed, folder)
+        sets = assignments(params)
+        r = _core._train(_map_name(map, sets), preset, sets, epochs, seed, folder)
     finally:
         if not keep:
             _shutil.rmtree(folder, ignore_errors=True)
@@ -104,6 +110,7 @@ def sweep(map, out, preset="default", epochs=50, seeds=(1, 1), grid=None, eval_s
     Writes out/summary.csv and out/final.json; returns out."""
     first, last = seeds
     axes = [(key.replace("__", "."), [_text(v) for v in values]) for key, values in (grid or {}).items()]
-    _core._sweep(_map_name(map), preset, assignments(params), int(epochs), int(first), int(last), axes,
+    sets = assignments(params)
+    _core._sweep(_map_name(map, sets), preset, sets, int(epochs), int(first), int(last), axes,
                  int(eval_seed), _os.fspath(out), int(threads))
     return _os.fspath(out)

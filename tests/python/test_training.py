@@ -95,3 +95,10 @@ def test_metrics_as_a_dataframe():
     df = run.dataframe()
     assert isinstance(df, pd.DataFrame) and len(df) == 5
     assert df["learning_steps"].tolist() == run.metrics["learning_steps"].tolist()
+
+
+def test_a_map_object_keeps_its_target():
+    m = rbfnav.load_map("env1", target="3,3")
+    run = rbfnav.train(m, preset="mapping", epochs=3, seed=1)
+    assert run.model.map.target == (3.0, 3.0)
+    assert rbfnav.train("env1", epochs=1).model.map.target == (17.0, 10.0)
