@@ -1,7 +1,7 @@
 """pip install of the rbfnav Python package: setuptools driving the project's CMake build (only
 the module's target: the engine, the experiments library and rbfnav._core), offline:
 
-    python3 -m venv --system-site-packages .venv       # Debian's numpy and setuptools, seen from it
+    /usr/bin/python3 -m venv --system-site-packages .venv   # Debian's numpy and setuptools, seen from it
     .venv/bin/pip install --no-build-isolation .
 
 (--no-build-isolation: pip would otherwise fetch setuptools from PyPI; Debian's python3 refuses
