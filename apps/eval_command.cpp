@@ -49,7 +49,7 @@ ExperimentOptions eval_options(const EvalFlags& f, std::optional<LoadedModel>& m
     const auto eq = s.find('=');
     const std::string key = eq == std::string::npos ? s : s.substr(0, eq);
     if (eq == std::string::npos) throw OptionError(key, "--set takes KEY=VALUE");
-    if (m && key.rfind("eval.", 0) != 0 && key.rfind("potential.", 0) != 0)
+    if (m && !evaluation_key(key))
       throw OptionError(key, "with --model, --set takes eval.* or potential.* (the rest is the model's)");
     set_parameter(options, key, s.substr(eq + 1));
   }

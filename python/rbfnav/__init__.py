@@ -55,23 +55,33 @@ def assignments(params):
     return [f"{key.replace('__', '.')}={_text(value)}" for key, value in params.items()]
 
 
+def _target_in(sets):
+    """The map.target the assignments set (the last), or None."""
+    return next((s.split("=", 1)[1] for s in reversed(sets) if s.startswith("map.target=")), None)
+
+
 def _map_name(map, sets):
     """The map as the engine takes it (a file or a short name); a Map keeps its own target (appended
     to sets as map.target unless the caller set one)."""
     if isinstance(map, Map):
         if not map.path:
             raise ValueError(f"map '{map.name}' was not read from a file: pass its file name")
-        if not any(s.startswith("map.target=") for s in sets):
+        if _target_in(sets) is None:
             x, y = map.target
             sets.append(f"map.target={x!r},{y!r}")
         return map.path
     return _os.fspath(map)
 
 
+def _loaded(map, sets):
+    """A Map as given, or the map a name or file names, with the assignments' map.target."""
+    return map if isinstance(map, Map) else load_map(_os.fspath(map), _target_in(sets))
+
+
 def network(map, preset="default", **params):
     """The network before learning on `map` (a Map, or a name or file as load_map takes)."""
-    m = map if isinstance(map, Map) else load_map(_os.fspath(map), params.get("map__target") or params.get("map.target"))
-    return _core._network(m, preset, assignments(params))
+    sets = assignments(params)
+    return _core._network(_loaded(map, sets), preset, sets)
 
 
 def train(map, preset="default", epochs=None, seed=None, out=None, **params):

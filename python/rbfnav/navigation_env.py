@@ -87,12 +87,11 @@ class NavigationEnv(_Base):
     metadata = {"render_modes": []}
 
     def __init__(self, map="env1", preset="default", action="discrete", **params):
-        from . import assignments, load_map  # (the package imports this module first)
+        from . import _loaded, assignments  # (the package imports this module first)
         if action not in ("discrete", "continuous"):
             raise ValueError(f"action must be 'discrete' or 'continuous', got {action!r}")
         sets = assignments(params)
-        target = next((s.split("=", 1)[1] for s in sets if s.startswith("map.target=")), None)
-        self.map = map if isinstance(map, _core.Map) else load_map(str(map), target)
+        self.map = _loaded(map, sets)
         self._env = _core._Environment(self.map, preset, sets)
         self.action = action
         x_lo, y_lo, x_hi, y_hi = self.map.bounds

@@ -58,27 +58,13 @@ void bind_maps(py::module_& m) {
       .def(
           "blocked",
           [](const MapSpec& s, const PointArray& points) {
-            const auto p = as_points(points, "blocked");
-            py::array_t<bool> out = new_bools(p.size());
-            bool* o = out.mutable_data();
-            {
-              py::gil_scoped_release free;
-              for (std::size_t i = 0; i < p.size(); ++i) o[i] = s.world->blocked(p[i]);
-            }
-            return out;
+            return per_point<bool>(points, "blocked", [&](Vec2 p) { return s.world->blocked(p); });
           },
           py::arg("points"), "per point of an (N, 2) array: outside the bounds or inside an obstacle")
       .def(
           "clearance",
           [](const MapSpec& s, const PointArray& points) {
-            const auto p = as_points(points, "clearance");
-            py::array_t<double> out = new_doubles(p.size());
-            double* o = out.mutable_data();
-            {
-              py::gil_scoped_release free;
-              for (std::size_t i = 0; i < p.size(); ++i) o[i] = s.world->clearance(p[i]);
-            }
-            return out;
+            return per_point<double>(points, "clearance", [&](Vec2 p) { return s.world->clearance(p); });
           },
           py::arg("points"), "per point: the exact distance to the nearest obstacle or bound (0 if blocked)")
       .def(
@@ -89,7 +75,7 @@ void bind_maps(py::module_& m) {
             if (pa.size() != pb.size())
               throw py::value_error("segment_free: a has " + std::to_string(pa.size()) + " points, b " +
                                     std::to_string(pb.size()));
-            py::array_t<bool> out = new_bools(pa.size());
+            py::array_t<bool> out(static_cast<py::ssize_t>(pa.size()));
             bool* o = out.mutable_data();
             {
               py::gil_scoped_release free;
@@ -188,14 +174,7 @@ void bind_maps(py::module_& m) {
       .def(
           "distance",
           [](const FieldHolder& f, const PointArray& points) {
-            const auto p = as_points(points, "distance");
-            py::array_t<double> out = new_doubles(p.size());
-            double* o = out.mutable_data();
-            {
-              py::gil_scoped_release free;
-              for (std::size_t i = 0; i < p.size(); ++i) o[i] = f.field.distance(p[i]);
-            }
-            return out;
+            return per_point<double>(points, "distance", [&](Vec2 p) { return f.field.distance(p); });
           },
           py::arg("points"), "per point: the any-angle shortest distance to the target (map units; inf if none)")
       .def_property_readonly(

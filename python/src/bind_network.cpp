@@ -46,7 +46,7 @@ void bind_network(py::module_& m) {
           "value",
           [](NetworkHandle& h, const PointArray& points) {
             const auto p = as_points(points, "value");
-            py::array_t<double> out = new_doubles(p.size());
+            py::array_t<double> out(static_cast<py::ssize_t>(p.size()));
             h.net.ys_for_writing();  // y may have been written through the view: no gather of before is reused
             {
               py::gil_scoped_release free;
@@ -58,12 +58,7 @@ void bind_network(py::module_& m) {
       .def(
           "value_dense",
           [](const NetworkHandle& h, const PointArray& points) {
-            const auto p = as_points(points, "value_dense");
-            py::array_t<double> out = new_doubles(p.size());
-            double* o = out.mutable_data();
-            py::gil_scoped_release free;
-            for (std::size_t i = 0; i < p.size(); ++i) o[i] = h.net.value_dense(p[i]);
-            return out;
+            return per_point<double>(points, "value_dense", [&](Vec2 p) { return h.net.value_dense(p); });
           },
           py::arg("points"), "V summed over every neuron in double: the reference (slow)")
       .def_property_readonly(
@@ -87,11 +82,7 @@ void bind_network(py::module_& m) {
       .def(
           "nearest",
           [](const NetworkHandle& h, const PointArray& points) {
-            const auto p = as_points(points, "nearest");
-            py::array_t<std::uint32_t> out(static_cast<py::ssize_t>(p.size()));
-            std::uint32_t* o = out.mutable_data();
-            for (std::size_t i = 0; i < p.size(); ++i) o[i] = h.net.nearest(p[i]);
-            return out;
+            return per_point<std::uint32_t>(points, "nearest", [&](Vec2 p) { return h.net.nearest(p); });
           },
           py::arg("points"), "the index of the neuron nearest to each point")
       .def(

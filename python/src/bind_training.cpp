@@ -121,7 +121,7 @@ py::dict evaluate_model(const std::shared_ptr<NetworkHandle>& model, const std::
   ExperimentOptions o = model->options;
   for (const std::string& a : assignments) {
     const std::string key = a.substr(0, a.find('='));
-    if (key.rfind("eval.", 0) != 0 && key.rfind("potential.", 0) != 0)
+    if (!evaluation_key(key))
       throw OptionError(key, "a model's evaluation takes eval.* or potential.* (the rest is the model's)");
     set_parameter_assignment(o, a);
   }
@@ -131,8 +131,7 @@ py::dict evaluate_model(const std::shared_ptr<NetworkHandle>& model, const std::
     throw OptionError("policy", "'" + policy + "' is not learned, potential_field or dstar_lite");
   EvalSummary s;
   {
-    py::gil_scoped_release free;
-    model->net.ys_for_writing();
+    py::gil_scoped_release free;  // (evaluate copies the network: a copy reuses no gather of it)
     if (policy == "learned")
       s = evaluate(model->net, *model->map, o, seed);
     else if (policy == "potential_field")

@@ -24,9 +24,18 @@ using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast
 /// non-finite coordinate. Valid while `points` lives.
 std::span<const Vec2> as_points(const PointArray& points, const char* what);
 
-/// A 1-D float64 array of n values, and a 1-D bool array.
-py::array_t<double> new_doubles(std::size_t n);
-py::array_t<bool> new_bools(std::size_t n);
+/// f(p) for every point p of an (N, 2) array (as_points), into a new 1-D
+/// array of N values; f runs without the GIL, so it may only read engine
+/// state.
+template <class T, class F>
+py::array_t<T> per_point(const PointArray& points, const char* what, F&& f) {
+  const std::span<const Vec2> p = as_points(points, what);
+  py::array_t<T> out(static_cast<py::ssize_t>(p.size()));
+  T* const o = out.mutable_data();
+  py::gil_scoped_release free;
+  for (std::size_t i = 0; i < p.size(); ++i) o[i] = f(p[i]);
+  return out;
+}
 
 void bind_errors(py::module_& m);
 void bind_maps(py::module_& m);

@@ -24,8 +24,6 @@ std::span<const Vec2> as_points(const PointArray& points, const char* what) {
   return {reinterpret_cast<const Vec2*>(p), n};
 }
 
-py::array_t<double> new_doubles(std::size_t n) { return py::array_t<double>(static_cast<py::ssize_t>(n)); }
-py::array_t<bool> new_bools(std::size_t n) { return py::array_t<bool>(static_cast<py::ssize_t>(n)); }
 
 }  // namespace rbfnav::python
 

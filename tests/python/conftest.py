@@ -8,10 +8,16 @@ import pytest
 
 
 @pytest.fixture(scope="session")
-def cli():
+def cli_path():
     path = os.environ.get("RBFNAV_CLI") or shutil.which("rbfnav")
     if not path or not os.path.exists(path):
         pytest.skip("the rbfnav program is not at hand (ctest sets RBFNAV_CLI)")
+    return path
+
+
+@pytest.fixture(scope="session")
+def cli(cli_path):
+    path = cli_path
 
     def run(*args):
         return subprocess.run([path, *args], check=True, capture_output=True, text=True).stdout

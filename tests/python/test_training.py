@@ -71,19 +71,15 @@ def test_bad_parameters_raise_before_anything_runs(tmp_path):
         rbfnav.evaluate(rbfnav.network("env1"), policy="teleport")
 
 
-def test_errors_carry_the_programs_one_line_message(tmp_path):
-    import os
+def test_errors_carry_the_programs_one_line_message(cli_path, tmp_path):
     import subprocess
-    cli = os.environ.get("RBFNAV_CLI")
-    if not cli:
-        pytest.skip("the rbfnav program is not at hand (ctest sets RBFNAV_CLI)")
     cases = [(lambda: rbfnav.train("no-such-map", epochs=1), ["--map", "no-such-map"]),
              (lambda: rbfnav.train("env1", epochs=1, learner__eta=-1), ["--set", "learner.eta=-1"]),
              (lambda: rbfnav.train("env1", epochs=1, **{"learner.etta": 1}), ["--set", "learner.etta=1"])]
     for k, (call, flags) in enumerate(cases):
         with pytest.raises(ValueError) as e:
             call()
-        p = subprocess.run([cli, "train", "--epochs", "1", "--out", str(tmp_path / f"r{k}"), *flags],
+        p = subprocess.run([cli_path, "train", "--epochs", "1", "--out", str(tmp_path / f"r{k}"), *flags],
                            capture_output=True, text=True)
         assert p.returncode == 1
         assert p.stderr.strip() == f"rbfnav: error: {e.value}"

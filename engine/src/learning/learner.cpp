@@ -158,8 +158,7 @@ class Episode {
     if (!first) {
       ++stats.learning_steps;
       if (previous_) {
-        const bool near_obstacle =
-            reflex_since_learning_ || robot_.clearance_at_least(o_.robot.reward_radius) < o_.robot.reward_radius;
+        const bool near_obstacle = reflex_since_learning_ || robot_.near_obstacle();
         const double r = near_obstacle ? o_.learner.reward_obstacle : 0.0;
         // The search's gather holds pos's and (unless reflexes took the
         // robot farther than R) prev's cutoff balls: one gather per step.
@@ -315,7 +314,7 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   if (curriculum_) curriculum_->record(s);
   if (replay_) {
     const auto budget = static_cast<std::size_t>(std::llround(options_.learner.replay_budget * s.learning_steps));
-    last_replay_ = replay_->run(net_, *replay_memory_, budget);
+    replay_->run(net_, *replay_memory_, budget);
   }
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);

@@ -72,10 +72,9 @@ EnvironmentStep NavigationEnvironment::step(double heading) {
     if (++moves >= options_.robot.steps_per_learning_step) break;
   }
   ++stats.learning_steps;
-  const double rr = options_.robot.reward_radius;
   if (out.terminated)
     out.reward = options_.learner.reward_target;
-  else if (reflexed || robot.clearance_at_least(rr) < rr)
+  else if (reflexed || robot.near_obstacle())
     out.reward = options_.learner.reward_obstacle;
   out.reflexes = stats.reflexes - reflexes_before;
   out.simulation_steps = stats.simulation_steps - steps_before;

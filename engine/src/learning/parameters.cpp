@@ -477,6 +477,8 @@ void set_parameter_assignment(ExperimentOptions& options, const std::string& ass
   set_parameter(options, assignment.substr(0, eq), assignment.substr(eq + 1));
 }
 
+bool evaluation_key(const std::string& key) { return key.rfind("eval.", 0) == 0 || key.rfind("potential.", 0) == 0; }
+
 std::string get_parameter(const ExperimentOptions& options, const std::string& key) {
   return find_entry(key).get(options);
 }

@@ -10,7 +10,6 @@ ReplayOptions ReplayOptions::from(const ExperimentOptions& o, Vec2 target) {
   r.reward_target = o.learner.reward_target;
   r.search_radius = o.search_radius();
   r.target = target;
-  r.budget_per_step = o.learner.replay_budget;
   r.step = o.learner.replay_step;
   r.threshold = o.learner.replay_threshold;
   r.gamma = o.learner.gamma;

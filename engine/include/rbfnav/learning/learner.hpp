@@ -155,10 +155,9 @@ class Learner {
   /// it has mapped (nodes(), walls(), cell()), valid while the Learner lives.
   const SensedGraphPlanner* graph_planner() const { return graph_planner_.get(); }
   /// The robot's transitions kept for replay (learner.replay_budget > 0;
-  /// else null), which a checkpoint saves, and the last epoch's replay.
+  /// else null), which a checkpoint saves.
   const ReplayMemory* replay_memory() const { return replay_memory_.get(); }
   ReplayMemory* replay_memory() { return replay_memory_.get(); }
-  ReplayStats last_replay() const { return last_replay_; }
 
  private:
   // The experimenter's hand: each epoch's start is drawn from the map (the
@@ -175,7 +174,6 @@ class Learner {
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
   std::unique_ptr<ReplayMemory> replay_memory_;   // null unless learner.replay_budget > 0
   std::unique_ptr<PrioritizedReplay> replay_;     // (with it)
-  ReplayStats last_replay_;
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;

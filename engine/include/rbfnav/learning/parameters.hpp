@@ -59,6 +59,9 @@ void set_parameter_assignment(ExperimentOptions& options, const std::string& ass
 /// what every caller composing a preset and overrides uses. Not validated.
 ExperimentOptions options_from(const std::string& preset, const std::vector<std::string>& assignments);
 
+/// True for the keys an evaluation of a saved model may set, eval.* and
+/// potential.* (the rest is the model's).
+bool evaluation_key(const std::string& key);
 /// The value of one parameter as text (round-trips through set_parameter).
 /// Throws OptionError for an unknown key.
 std::string get_parameter(const ExperimentOptions& options, const std::string& key);

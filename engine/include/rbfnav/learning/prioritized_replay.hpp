@@ -35,7 +35,6 @@ namespace rbfnav {
 
 /// What replay takes of an experiment's options (every field from from()).
 struct ReplayOptions {
-  double budget_per_step = 0;  ///< learner.replay_budget: transitions evaluated per learning step
   double step = 0;             ///< learner.replay_step
   double threshold = 0;        ///< learner.replay_threshold
   double gamma = 0;            ///< learner.gamma

@@ -61,6 +61,9 @@ class Robot {
   /// the path, read again (exactly, unless the sensor's cheap bound already
   /// reaches `need`) only where it falls below `need`.
   double clearance_at_least(double need);
+  /// The proximity reading is below robot.reward_radius: what, with a
+  /// reflex, earns r_n.
+  bool near_obstacle() { return clearance_at_least(o_.reward_radius) < o_.reward_radius; }
 
   /// The direction the last reflex's ray looked along (before its turn).
   Vec2 reflex_direction() const { return reflex_direction_; }
