@@ -148,8 +148,10 @@ Entry entry(std::string key, std::string meaning, std::string paper, Access acce
   e.number = [access](const ExperimentOptions& o) -> std::optional<double> {
     if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>)
       return static_cast<double>(access(o));
-    else
+    else {
+      (void)access;  // captured for the arithmetic types only
       return std::nullopt;
+    }
   };
   e.integer = std::is_integral_v<T>;
   return e;

@@ -43,7 +43,8 @@ ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::
   };
   while (stats.evaluated < budget && !heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), below);
-    const auto [p, i] = heap_.back();
+    const float p = heap_.back().first;
+    const std::uint32_t i = heap_.back().second;  // not a structured binding: lambdas below capture it
     heap_.pop_back();
     if (p != priority[i]) continue;  // stale: raised or lowered since
     const Transition& t = ts[i];
