@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 shift || true
-for revert in "" network.init=bump "learner.reachable_candidates=false learner.reflex_free_candidates=false" \
+for revert in "" network.init=bump network.init_detour=1 "learner.reachable_candidates=false learner.reflex_free_candidates=false" \
   learner.reflex_free_candidates=false learner.update=nearest learner.eta=0.1 learner.gamma=0.9 learner.lambda=0 \
   learner.traces=accumulating learner.bootstrap=chosen; do
   echo "## model-free${revert:+ with $revert}"

@@ -90,7 +90,8 @@ namespace {
 // target within the budget from >= 99% of 100 seeded random starts, with
 // fewer reflexes than the initial policy (which runs into the wall), and
 // paths at most 1.15 times the straight line (issue 19's target; measured
-// 1.10-1.12, success 1.00). The control: the same runs with eta 1e-6 (TD all
+// 1.113-1.134 with network.init_detour 2, the preset's since stop 30;
+// 1.10-1.12 with 1; success 1.00). The control: the same runs with eta 1e-6 (TD all
 // but off) stay where the initial policy was (measured: 0.50 success for
 // each seed, path / straight line 1.58).
 TEST(Learner, ModelFreeTdLearnsEnv1In50Epochs) {
@@ -262,6 +263,55 @@ TEST(Learner, ModelFreeStaysBoundedOnEnv3) {
     EXPECT_LE(largest, 1.5 * v_t) << "seed " << seed;
     EXPECT_GE(evaluate(learner.network(), map, o, 1000).success_rate, 0.9) << "seed " << seed;
   }
+}
+
+}  // namespace
+}  // namespace rbfnav
+
+namespace rbfnav {
+namespace {
+
+// learner.reflex_backup: a wall across the way to the target, with a gap at
+// the top, and a robot that heads into it (reachable candidates off). Its
+// reflexes at the wall's face lower V there (the optimistic start values
+// rise toward the target, through the wall), and a run without a reflex is
+// untouched by the key.
+TEST(Learner, ReflexBackupLowersVWhereTheRobotBumped) {
+  const MapSpec walled =
+      parse_text_map("name walled\nbounds 0 0 20 10\ntarget 17 5\nrect 9 0 10 8\n", "walled");
+  const auto wall_face = [](const PrbfNetwork& net) {
+    EvalWorkspace ws;
+    double sum = 0.0;
+    for (double y = 1.0; y <= 7.0; y += 0.5) sum += net.value({9.3, y}, ws);
+    return sum / 13.0;
+  };
+  const auto one_episode = [](const MapSpec& map, double reflex_backup, EpisodeStats* stats) {
+    ExperimentOptions o = preset_options("model-free");
+    o.learner.reflex_backup = reflex_backup;
+    o.learner.reachable_candidates = false;  // so that it runs into the wall
+    o.learner.reflex_free_candidates = false;
+    validate(o);
+    PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+    Rng rng(3);
+    *stats = run_episode(net, map, o, {3.0, 5.0}, true, {20000, 2000.0}, rng, nullptr);
+    return net;
+  };
+  EpisodeStats off, on;
+  const PrbfNetwork without = one_episode(walled, 0.0, &off);
+  const PrbfNetwork with = one_episode(walled, 1.0, &on);
+  ASSERT_GT(off.reflexes, 0);
+  ASSERT_GT(on.reflexes, 0);
+  // Measured: 228.90 against 230.06 (13 and 15 reflexes). Small by design:
+  // the backup's target, r_n + gamma V(where it bounced), is only a step's
+  // discount below V there.
+  EXPECT_LT(wall_face(with), wall_face(without) - 0.5);
+  // No wall in the way: no reflex, and the key changes nothing.
+  const MapSpec open = parse_text_map("name open\nbounds 0 0 20 10\ntarget 17 5\n", "open");
+  EpisodeStats a, b;
+  const PrbfNetwork plain = one_episode(open, 0.0, &a);
+  const PrbfNetwork keyed = one_episode(open, 1.0, &b);
+  ASSERT_EQ(a.reflexes, 0);
+  EXPECT_TRUE(std::equal(plain.ys().begin(), plain.ys().end(), keyed.ys().begin()));
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structu
     case InitRule::Optimistic: {
       const double g = options.learner.gamma;
       y = optimistic_initial_values(layout, map.target, options.learner.reward_target / (1.0 - g), g,
-                                    options.search_radius());
+                                    options.search_radius() / n.init_detour);
       break;
     }
   }
@@ -92,7 +92,8 @@ namespace {
 class Episode {
  public:
   Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
-          Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay)
+          Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay,
+          std::vector<Transition>* steps)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
         sensor_(sensor),
@@ -105,6 +106,8 @@ class Episode {
                 o.candidate_reach()),
         update_(o.learner, moved),
         replay_(replay),
+        steps_(steps),
+        moved_(moved),
         anchor_(start) {
     ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
   }
@@ -121,6 +124,7 @@ class Episode {
       const Robot::Step step = robot_.step(rng_);
       if (step == Robot::Step::Reflex) {
         reflex_since_learning_ = true;
+        if (learn_ && o_.learner.reflex_backup > 0.0) reflex_backup();
         continue;
       }
       if (step == Robot::Step::Reached) {
@@ -183,6 +187,7 @@ class Episode {
         stats.escaped_at.push_back(pos);
         previous_.reset();
         update_.reset();
+        if (steps_) steps_->push_back({pos, pos, 0.0, false});  // the chain breaks
       }
       anchor_ = pos;
     }
@@ -211,6 +216,25 @@ class Episode {
     if (!learn_) return;
     update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
     if (replay_) replay_->add({previous_->pos, robot_.position(), reward, at_target});
+    if (steps_) steps_->push_back({previous_->pos, robot_.position(), reward, at_target});
+  }
+
+  // learner.reflex_backup: V where the reflex's ray hit (the robot's
+  // position + robot.sensor_range along the blocked heading) moves toward
+  // r_n + gamma V(here) where it is above that: the wall is worth no more
+  // than the place the robot bounced back from.
+  void reflex_backup() {
+    const Vec2 here = robot_.position();
+    const Vec2 hit = here + o_.robot.sensor_range * robot_.reflex_direction();
+    const double target = o_.learner.reward_obstacle + o_.learner.gamma * net_.value(here, hit_ws_);
+    const double delta = target - net_.support(hit, hit_ws_);
+    if (!(delta < 0.0)) return;
+    const double move = o_.learner.reflex_backup * delta;
+    double* const y = net_.ys_for_writing().data();
+    for (std::size_t k = 0; k < hit_ws_.index.size(); ++k) {
+      y[hit_ws_.index[k]] += move * hit_ws_.phi[k];
+      if (moved_) moved_->add(hit_ws_.index[k]);
+    }
   }
 
   EvalWorkspace own_ws_;  // unless given one (declared first: ws_ may refer to it)
@@ -225,6 +249,9 @@ class Episode {
   CandidateSearch search_;
   TdUpdate update_;
   ReplayMemory* replay_;
+  std::vector<Transition>* steps_;
+  MovedNeurons* moved_;
+  EvalWorkspace hit_ws_;  // reflex_backup()'s
   Vec2 anchor_;
   std::optional<Previous> previous_;
   int steps_since_learning_ = 0;
@@ -236,8 +263,10 @@ class Episode {
 
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
-                         EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay) {
-  return Episode(net, sensor, target, options, learn, rng, start, trajectory, scratch, moved, replay).run(limits);
+                         EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay,
+                         std::vector<Transition>* steps) {
+  return Episode(net, sensor, target, options, learn, rng, start, trajectory, scratch, moved, replay, steps)
+      .run(limits);
 }
 
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
@@ -299,8 +328,36 @@ std::optional<CurriculumState> Learner::curriculum_state() const {
   return curriculum_->state();
 }
 
+void Learner::replay_path() {
+  // Backward over the epoch's transitions: G, the lambda-return of the
+  // transition after, restarts from V(x_t) at the path's end and at every
+  // break of the chain.
+  const LearnerOptions& l = options_.learner;
+  EvalWorkspace& ws = scratch_;
+  for (int pass = 0; pass < l.path_replay; ++pass) {
+    bool fresh = true;
+    double g = 0.0;
+    for (auto it = steps_.rbegin(); it != steps_.rend(); ++it) {
+      const Transition& t = *it;
+      if (t.from.x == t.to.x && t.from.y == t.to.y) {  // a break
+        fresh = true;
+        continue;
+      }
+      const double v_to = net_.value(t.to, ws);
+      g = t.reward + l.gamma * (fresh ? v_to : (1.0 - l.lambda) * v_to + l.lambda * g);
+      fresh = false;
+      const double delta = g - net_.support(t.from, ws);
+      const double move = l.replay_step * delta;
+      double* const y = net_.ys_for_writing().data();
+      for (std::size_t k = 0; k < ws.index.size(); ++k) y[ws.index[k]] += move * ws.phi[k];
+    }
+  }
+  steps_.clear();
+}
+
 EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   const LearnerOptions& l = options_.learner;
+  steps_.clear();
   const Vec2 start = curriculum_ ? curriculum_->draw(rng_)
                                  : drop_.world->sample_free(rng_, l.start_clearance, target_, l.start_min_distance);
   const EpisodeLimits limits{options_.max_epoch_simulation_steps(diagonal_), std::numeric_limits<double>::infinity()};
@@ -310,8 +367,9 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   MovedNeurons* const moved = moved_.tracking() ? &moved_ : nullptr;
   const EpisodeStats s =
       run_episode(net_, sensor_, target_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved,
-                  replay_memory_.get());
+                  replay_memory_.get(), options_.learner.path_replay > 0 ? &steps_ : nullptr);
   if (curriculum_) curriculum_->record(s);
+  if (options_.learner.path_replay > 0) replay_path();
   if (replay_) {
     const auto budget = static_cast<std::size_t>(std::llround(options_.learner.replay_budget * s.learning_steps));
     replay_->run(net_, *replay_memory_, budget);

@@ -195,6 +195,12 @@ const std::vector<Entry>& entries() {
       entry("network.init_sigma_scale", "sigma_T of eq. 6 over the map's larger side", "",
             RBFNAV_FIELD(network.init_sigma_scale))
           .in(above(0)),
+      entry("network.init_detour",
+            "optimistic initial V is the value of a path this many times the straight line to the target", "",
+            RBFNAV_FIELD(network.init_detour))
+          .in(at_least(1))
+          .model_free("2")
+          .mapping("1"),
       entry("network.index", "spatial index: lattice (index arithmetic) or kdtree (nanoflann)", "",
             RBFNAV_FIELD(network.index)),
       entry("sensor.range", "how far a ray of the robot's range sensor reaches (map units): every sense reads it", "",
@@ -329,6 +335,15 @@ const std::vector<Entry>& entries() {
       entry("learner.replay_directions", "the replay memory keeps one transition per lattice cell and this many directions",
             "", RBFNAV_FIELD(learner.replay_directions))
           .in(at_least(1)),
+      entry("learner.reflex_backup",
+            "at a reflex, V at the point its ray hit moves this share of the way down to r_n + gamma V(where the robot "
+            "is) (0: off)",
+            "none", RBFNAV_FIELD(learner.reflex_backup))
+          .in(from_to(0, 1)),
+      entry("learner.path_replay",
+            "after each epoch, this many backward passes over its own path toward lambda-returns (0: off)", "none",
+            RBFNAV_FIELD(learner.path_replay))
+          .in(at_least(0)),
       entry("eval.starts", "seeded random starts of an evaluation", "", RBFNAV_FIELD(eval.starts))
           .in(at_least(1)),
       entry("eval.budget_factor", "success needs path <= factor * shortest path + extra * R", "",

@@ -65,11 +65,13 @@ PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structu
 /// in (reused across calls, it saves their allocations; the outcome is the
 /// same), else the call's own. moved: if not null, the neurons the TD
 /// updates move are added to it. replay: if not null, every learning transition
-/// (x_{t-1}, r, x_t, at the target) is recorded in it.
+/// (x_{t-1}, r, x_t, at the target) is recorded in it. steps: if not null,
+/// appended with every learning transition in order; a chain's break (an
+/// escape) is a transition with from = to.
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
                          EvalWorkspace* scratch = nullptr, MovedNeurons* moved = nullptr,
-                         ReplayMemory* replay = nullptr);
+                         ReplayMemory* replay = nullptr, std::vector<Transition>* steps = nullptr);
 /// The same with a RangeSensor on map.world (options.sensor) and map.target.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
@@ -174,6 +176,8 @@ class Learner {
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
   std::unique_ptr<ReplayMemory> replay_memory_;   // null unless learner.replay_budget > 0
   std::unique_ptr<PrioritizedReplay> replay_;     // (with it)
+  std::vector<Transition> steps_;                 // learner.path_replay: the epoch's learning transitions
+  void replay_path();                             // learner.path_replay's passes over steps_
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;

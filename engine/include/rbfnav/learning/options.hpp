@@ -70,6 +70,11 @@ struct NetworkOptions {
   /// sigma_T of eq. 6 as a fraction of the map's larger side ("dependent on
   /// the environment size"; not given).
   double init_sigma_scale = 0.5;
+  /// network.init optimistic: V_T gamma^(detour d / R), the value of a path
+  /// this many times the straight line d to the target (1: the straight
+  /// line, which no path beats; more: less optimism where the robot has not
+  /// been). >= 1.
+  double init_detour = 1.0;
   /// The spatial index: lattice (index arithmetic) or kdtree (nanoflann).
   IndexKind index = IndexKind::Lattice;
   /// Leave out the lattice neurons deeper inside obstacles than R + the
@@ -182,6 +187,19 @@ struct LearnerOptions {
   /// The replay memory keeps one transition per lattice cell and this many
   /// directions of the move (replay_memory.hpp). >= 1.
   int replay_directions = 16;
+  /// Backups at reflexes (pessimism at walls from the paper's own senses):
+  /// at a reflex, V at the point the reflex's ray hit (the robot's position
+  /// + robot.sensor_range along the blocked heading) moves this share of
+  /// the way down toward r_n + gamma V(the robot's position), where it is
+  /// above that (the wall is worth no more than the place the robot
+  /// bounced back from). 0: off. [0, 1].
+  double reflex_backup = 0.0;
+  /// Backward replay of each epoch's own path (Lin 1992): after the epoch,
+  /// this many passes from its last learning step back to its first, each
+  /// moving V(x_{t-1}) learner.replay_step of the way toward the
+  /// lambda-return r_t + gamma ((1 - lambda) V(x_t) + lambda G_t)
+  /// (learner.lambda). 0: off. >= 0.
+  int path_replay = 0;
 };
 
 struct EvalOptions {
