@@ -10,6 +10,7 @@ endfunction()
 
 rbfnav_add_benchmark(kernel_benchmark)
 rbfnav_add_benchmark(network_benchmark TBB::tbb)
+rbfnav_add_benchmark(replay_benchmark)
 add_executable(scaling_benchmark scaling_benchmark.cpp)
 target_link_libraries(scaling_benchmark PRIVATE rbfnav::experiments nlohmann_json::nlohmann_json rbfnav_warnings)
 add_executable(preset_cost_benchmark preset_cost_benchmark.cpp)

@@ -171,6 +171,20 @@ p()
 p("`search.parallel_threshold` (default 32768 = K x n) follows from this table: on this 2-vCPU VM the second "
   "thread only pays for wide neurons (about 1,000 neighbours per candidate), and then little.")
 p()
+if os.path.isfile(os.path.join(out, "replay.json")):
+    r = medians(load("replay.json")).get("BM_PrioritizedReplayPass")
+    if r:
+        p("## Replay of the robot's transitions at 10^6 neurons (`replay_benchmark`)")
+        p()
+        p("The room of 10^6 neurons with the `model-free` preset (spacing 1, sigma 0.5 / 1): a prioritized replay "
+          f"pass (PrioritizedReplay::run) over {r['transitions']:,.0f} transitions of a robot walk, every entry due. "
+          "A transition evaluated: one truncated V(x') and the support of x; a backup adds the sparse update and "
+          "the raising of the transitions arriving near x. Median over 5 repetitions, one core.")
+        p()
+        p("| pass | transitions evaluated / s | backups / s | target |")
+        p("|---|---|---|---|")
+        p(f"| {ns(r) / 1e6:.1f} ms | {r['evaluated_per_s']:,.0f} | {r['backups_per_s']:,.0f} | 1,000,000 / s |")
+        p()
 p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
 p()
 p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core.")

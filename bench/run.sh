@@ -7,12 +7,13 @@ cd "$(dirname "$0")/.."
 build=${1:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$(nproc)" --target kernel_benchmark network_benchmark scaling_benchmark \
-  preset_cost_benchmark rbfnav
+  preset_cost_benchmark replay_benchmark rbfnav
 out="$build/bench-results"
 mkdir -p "$out"
 gb=(--benchmark_format=json --benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
 "$build/bench/kernel_benchmark" "${gb[@]}" >"$out/kernel.json"
 "$build/bench/network_benchmark" "${gb[@]}" >"$out/network.json"
+"$build/bench/replay_benchmark" "${gb[@]}" >"$out/replay.json"
 : >"$out/scaling.jsonl"
 for n in 1000 10000 100000 1000000 10000000; do
   "$build/bench/scaling_benchmark" "$n" 1 >>"$out/scaling.jsonl"
