@@ -110,6 +110,39 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
     EXPECT_LE(v(x), 2.5 / (1 - o.learner.gamma) * std::pow(o.learner.gamma, (18.0 - x) / 1.0) + 1e-6) << x;
 }
 
+// learner.path_replay: in the corridor, with the preset's initial values
+// (a path twice the straight line: below the true value of the straight
+// corridor), an epoch that reached the target and one backward pass over
+// its path raise V on the way it drove, toward V_T gamma^(d / R), more than
+// the online updates alone did (measured: seed 2 starts at x = 9.41, 8
+// learning steps; V at x = 10 213.21 -> 214.27; with the pass a no-op the
+// test fails).
+TEST(PathReplay, RaisesVAlongAnEpochThatReachedTheTarget) {
+  const MapSpec map = corridor();
+  const auto one_epoch = [&](int passes, EpisodeStats* s) {
+    ExperimentOptions o = preset_options("model-free");
+    o.seed = 2;
+    o.learner.path_replay = passes;
+    validate(o);
+    Learner learner(map, make_network_structure(map, o), o);
+    *s = learner.run_epoch();
+    return learner.network();
+  };
+  EpisodeStats plain_stats, replayed_stats;
+  const PrbfNetwork plain = one_epoch(0, &plain_stats);
+  const PrbfNetwork replayed = one_epoch(1, &replayed_stats);
+  ASSERT_TRUE(plain_stats.reached);
+  // The same epoch (replay comes after it): the same path.
+  EXPECT_EQ(plain_stats.learning_steps, replayed_stats.learning_steps);
+  EXPECT_EQ(plain_stats.start.x, replayed_stats.start.x);
+  EvalWorkspace ws;
+  const double x0 = std::ceil(plain_stats.start.x);
+  int higher = 0, points = 0;
+  for (double x = x0; x <= 16.0; x += 1.0, ++points) higher += replayed.value({x, 5.0}, ws) > plain.value({x, 5.0}, ws) + 1e-9;
+  ASSERT_GT(points, 2);
+  EXPECT_EQ(higher, points) << "V raised at " << higher << " of " << points << " points from x = " << x0;
+}
+
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
