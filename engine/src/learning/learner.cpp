@@ -229,12 +229,7 @@ class Episode {
     const double target = o_.learner.reward_obstacle + o_.learner.gamma * net_.value(here, hit_ws_);
     const double delta = target - net_.support(hit, hit_ws_);
     if (!(delta < 0.0)) return;
-    const double move = o_.learner.reflex_backup * delta;
-    double* const y = net_.ys_for_writing().data();
-    for (std::size_t k = 0; k < hit_ws_.index.size(); ++k) {
-      y[hit_ws_.index[k]] += move * hit_ws_.phi[k];
-      if (moved_) moved_->add(hit_ws_.index[k]);
-    }
+    gradient_step(net_, hit_ws_, o_.learner.reflex_backup * delta, moved_);
   }
 
   EvalWorkspace own_ws_;  // unless given one (declared first: ws_ may refer to it)
@@ -347,9 +342,7 @@ void Learner::replay_path() {
       g = t.reward + l.gamma * (fresh ? v_to : (1.0 - l.lambda) * v_to + l.lambda * g);
       fresh = false;
       const double delta = g - net_.support(t.from, ws);
-      const double move = l.replay_step * delta;
-      double* const y = net_.ys_for_writing().data();
-      for (std::size_t k = 0; k < ws.index.size(); ++k) y[ws.index[k]] += move * ws.phi[k];
+      gradient_step(net_, ws, l.replay_step * delta);
     }
   }
   steps_.clear();

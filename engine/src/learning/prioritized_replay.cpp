@@ -1,5 +1,7 @@
 #include "rbfnav/learning/prioritized_replay.hpp"
 
+#include "rbfnav/learning/td_update.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,19 +52,15 @@ ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::
     const Transition& t = ts[i];
     const double v_from = net.support(t.from, support_ws_);
     const double target = t.reward + o_.gamma * net.value(t.to, value_ws_);
-    const double ceiling = o_.reward_target / (1.0 - o_.gamma) *
-                           std::pow(o_.gamma, distance(t.from, o_.target) / o_.search_radius);
+    const double ceiling =
+        straight_path_value(t.from, o_.target, o_.reward_target / (1.0 - o_.gamma), o_.gamma, o_.search_radius);
     const double delta = std::min(target, ceiling) - v_from;
     ++stats.evaluated;
     if (!(std::abs(delta) > o_.threshold)) {
       priority[i] = static_cast<float>(std::abs(delta));
       continue;
     }
-    {
-      const double move = o_.step * delta;  // the online gradient rule, eta = learner.replay_step
-      double* const y = net.ys_for_writing().data();
-      for (std::size_t k = 0; k < support_ws_.index.size(); ++k) y[support_ws_.index[k]] += move * support_ws_.phi[k];
-    }
+    gradient_step(net, support_ws_, o_.step * delta);  // the online rule, eta = learner.replay_step
     ++stats.backups;
     const auto rest = static_cast<float>(std::abs(1.0 - o_.step) * std::abs(delta));
     priority[i] = rest;

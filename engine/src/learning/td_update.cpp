@@ -7,6 +7,14 @@
 
 namespace rbfnav {
 
+void gradient_step(PrbfNetwork& net, const EvalWorkspace& ws, double step, MovedNeurons* moved) {
+  double* const y = net.ys_for_writing().data();
+  for (std::size_t k = 0; k < ws.index.size(); ++k) {
+    y[ws.index[k]] += step * ws.phi[k];
+    if (moved) moved->add(ws.index[k]);
+  }
+}
+
 double TdUpdate::features(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, EvalWorkspace& ws,
                           const Neighbourhood* covering) const {
   if (o_.update == UpdateRule::Nearest) {
@@ -26,10 +34,7 @@ double TdUpdate::apply(PrbfNetwork& net, Vec2 prev, std::uint32_t prev_nearest, 
   const double target = reward + o_.gamma * v_next;
   const double delta = target - features(net, prev, prev_nearest, ws, covering);
   if (o_.lambda == 0.0) {
-    for (std::size_t k = 0; k < ws.index.size(); ++k) {
-      net.set_y(ws.index[k], net.y(ws.index[k]) + o_.eta * delta * ws.phi[k]);
-      if (moved_) moved_->add(ws.index[k]);
-    }
+    gradient_step(net, ws, o_.eta * delta, moved_);
     return delta;
   }
   const std::size_t nf = traced_features(ws);

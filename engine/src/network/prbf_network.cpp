@@ -396,7 +396,7 @@ std::vector<double> optimistic_initial_values(const NeuronLayout& layout, Vec2 t
                                               double v_target, double gamma, double step) {
   std::vector<double> y(layout.size());
   for (std::size_t i = 0; i < y.size(); ++i)
-    y[i] = v_target * std::pow(gamma, distance(layout.centre(i), target) / step);
+    y[i] = straight_path_value(layout.centre(i), target, v_target, gamma, step);
   return y;
 }
 

@@ -162,6 +162,8 @@ class Learner {
   ReplayMemory* replay_memory() { return replay_memory_.get(); }
 
  private:
+  void replay_path();  // learner.path_replay's passes over steps_
+
   // The experimenter's hand: each epoch's start is drawn from the map (the
   // one ground-truth read besides the curriculum's; nothing learned from).
   MapSpec drop_;
@@ -177,7 +179,6 @@ class Learner {
   std::unique_ptr<ReplayMemory> replay_memory_;   // null unless learner.replay_budget > 0
   std::unique_ptr<PrioritizedReplay> replay_;     // (with it)
   std::vector<Transition> steps_;                 // learner.path_replay: the epoch's learning transitions
-  void replay_path();                             // learner.path_replay's passes over steps_
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;

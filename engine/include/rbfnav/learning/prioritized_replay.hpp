@@ -61,8 +61,7 @@ class PrioritizedReplay {
  private:
   ReplayOptions o_;
   EvalWorkspace support_ws_, value_ws_;
-  std::vector<std::pair<float, std::uint32_t>> heap_;
-  std::vector<std::uint32_t> cell_;  // scratch: a cell's entries  // (priority, entry); stale where the memory's differs
+  std::vector<std::pair<float, std::uint32_t>> heap_;  // (priority, entry); stale where the memory's differs
 };
 
 }  // namespace rbfnav

@@ -58,6 +58,12 @@ class MovedNeurons {
   std::vector<std::uint32_t> list_;
 };
 
+/// The gradient rule's step over the support support() (or support_in())
+/// last left in ws: y_p <- y_p + step phi_p(x) for each of its neurons, so
+/// V(x) moves by step sum phi_p^2 (step: eta delta, or a replay's share of
+/// its delta). moved: if not null, each neuron is added to it.
+void gradient_step(PrbfNetwork& net, const EvalWorkspace& ws, double step, MovedNeurons* moved = nullptr);
+
 class TdUpdate {
  public:
   /// Keeps a reference to options: they must outlive the TdUpdate. moved:

@@ -21,11 +21,13 @@
 // default widths; value_truncated_f64() has the truncation error alone.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "rbfnav/base/geometry.hpp"
 #include "rbfnav/network/neuron_layout.hpp"
 #include "rbfnav/network/spatial_index.hpp"
 
@@ -224,7 +226,14 @@ class PrbfNetwork {
 std::vector<double> bump_initial_values(const NeuronLayout& layout, Vec2 target, double peak,
                                         double sigma_target);
 
-/// Optimistic values: y_p = v_target * gamma^(|x_p - target| / step), the
+/// v_target * gamma^(|x - target| / step): the discounted value of a
+/// straight, unobstructed path from x to the target in steps of `step`
+/// (map units), which no path beats.
+inline double straight_path_value(Vec2 x, Vec2 target, double v_target, double gamma, double step) {
+  return v_target * std::pow(gamma, distance(x, target) / step);
+}
+
+/// Optimistic values: y_p = straight_path_value(x_p, ...), the
 /// discounted value of a straight, unobstructed path to the target.
 /// layout.size() values, in neuron order; step (R) in map units.
 std::vector<double> optimistic_initial_values(const NeuronLayout& layout, Vec2 target,
