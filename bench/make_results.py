@@ -185,6 +185,12 @@ if os.path.isfile(os.path.join(out, "replay.json")):
         p("|---|---|---|---|")
         p(f"| {ns(r) / 1e6:.1f} ms | {r['evaluated_per_s']:,.0f} | {r['backups_per_s']:,.0f} | 1,000,000 / s |")
         p()
+        a = medians(load("replay.json")).get("BM_RaiseArrivalsWithinCutoff")
+        if a:
+            p(f"The raising alone (`BM_RaiseArrivalsWithinCutoff`: the transitions arriving within the cutoff of "
+              f"each x of the memory, {a['arrivals_per_lookup']:.0f} a lookup on average): "
+              f"{1e9 / a['lookups_per_s']:.2f} us a lookup.")
+            p()
 p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
 p()
 p("Rooms of each size (`bench_maps.hpp`), the default parameters, one core.")

@@ -61,6 +61,25 @@ void BM_PrioritizedReplayPass(benchmark::State& state) {
 }
 BENCHMARK(BM_PrioritizedReplayPass)->Unit(benchmark::kMillisecond);
 
+// The lookup a backup makes to raise its predecessors: the transitions
+// arriving within the network's cutoff of x, for every x of the memory
+// (none raised: every priority above the value).
+void BM_RaiseArrivalsWithinCutoff(benchmark::State& state) {
+  Fixture& f = fixture();
+  f.memory->index_arrivals();
+  for (float& p : f.memory->priorities()) p = ReplayMemory::kNew;
+  const double cutoff = f.structure->cutoff();
+  std::size_t lookups = 0, found = 0;
+  for (auto _ : state) {
+    for (const Transition& t : f.memory->transitions())
+      found += f.memory->raise_arrivals(t.from, cutoff, 1.0f, 0, [](std::uint32_t) {});
+    lookups += f.memory->size();
+  }
+  state.counters["arrivals_per_lookup"] = static_cast<double>(found) / static_cast<double>(lookups);
+  state.counters["lookups_per_s"] = benchmark::Counter(static_cast<double>(lookups), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RaiseArrivalsWithinCutoff)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

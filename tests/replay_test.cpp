@@ -3,6 +3,7 @@
 // and what a replay phase does to V.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -40,19 +41,50 @@ TEST(ReplayMemory, KeepsOneTransitionPerCellAndDirectionTheNewest) {
   EXPECT_EQ(m.size(), 3u + 16u);
 }
 
-TEST(ReplayMemory, FindsTheTransitionsArrivingNearAPoint) {
+TEST(ReplayMemory, RaisesTheTransitionsArrivingNearAPoint) {
   ReplayMemory m(kLattice, 8);
+  m.add({{12.0, 5.0}, {11.0, 5.0}, 0.0, false});  // arrives at (11, 5)
   m.add({{1.0, 1.0}, {2.0, 1.0}, 0.0, false});    // arrives at (2, 1)
   m.add({{9.0, 5.0}, {10.0, 5.0}, 0.0, false});   // arrives at (10, 5)
-  m.add({{12.0, 5.0}, {11.0, 5.0}, 0.0, false});  // arrives at (11, 5)
+  m.add({{10.0, 7.0}, {10.0, 8.0}, 0.0, false});  // arrives at (10, 8): outside the disc's cells
+  m.add({{9.0, 4.0}, {10.0, 4.0}, -0.1, false});  // arrives at (10, 4)
   m.index_arrivals();
-  std::vector<std::uint32_t> found;
-  m.arrivals_within({10.4, 5.2}, 1.0, [&](std::uint32_t i) { found.push_back(i); });
-  std::sort(found.begin(), found.end());
-  EXPECT_EQ(found, (std::vector<std::uint32_t>{1, 2}));
-  found.clear();
-  m.arrivals_within({2.0, 1.0}, 0.4, [&](std::uint32_t i) { found.push_back(i); });
-  EXPECT_EQ(found, (std::vector<std::uint32_t>{0}));
+  ASSERT_EQ(m.size(), 5u);
+  // The entries are now ordered by the cell of x_t, tiles of 8 x 8 cells
+  // row by row and row-major within one: (2, 1) in tile 0; (10, 4),
+  // (10, 5), (11, 5) in tile 1; (10, 8) in tile 4. Contents kept.
+  std::vector<Vec2> to;
+  for (const Transition& t : m.transitions()) to.push_back(t.to);
+  EXPECT_EQ(to, (std::vector<Vec2>{{2.0, 1.0}, {10.0, 4.0}, {10.0, 5.0}, {11.0, 5.0}, {10.0, 8.0}}));
+  // Raising: every arrival within the radius below the value, but the one
+  // skipped; in entry order.
+  std::vector<Vec2> found;
+  const auto raise = [&](Vec2 p, double radius, float value, std::uint32_t skip) {
+    found.clear();
+    return m.raise_arrivals(p, radius, value, skip, [&](std::uint32_t i) {
+      EXPECT_EQ(m.priorities()[i], value);
+      found.push_back(m.transitions()[i].to);
+    });
+  };
+  for (float& p : m.priorities()) p = 0.0f;
+  EXPECT_EQ(raise({10.4, 5.2}, 1.0, 0.5f, 99), 2u);  // (10, 4) is 1.27 away
+  EXPECT_EQ(found, (std::vector<Vec2>{{10.0, 5.0}, {11.0, 5.0}}));
+  EXPECT_EQ(raise({10.4, 5.2}, 1.3, 0.5f, 99), 3u);  // the two at 0.5 already
+  EXPECT_EQ(found, (std::vector<Vec2>{{10.0, 4.0}}));
+  EXPECT_EQ(raise({10.4, 5.2}, 1.3, 0.75f, 2), 3u);  // entry 2, (10, 5), skipped
+  EXPECT_EQ(found, (std::vector<Vec2>{{10.0, 4.0}, {11.0, 5.0}}));
+  EXPECT_EQ(m.priorities()[2], 0.5f);
+  EXPECT_EQ(raise({2.0, 1.0}, 0.4, 1.0f, 99), 1u);
+  EXPECT_EQ(found, (std::vector<Vec2>{{2.0, 1.0}}));
+  EXPECT_EQ(raise({6.0, 6.0}, 1.5, 1.0f, 99), 0u);  // none so near
+  EXPECT_EQ(raise({20.0, 10.0}, 50.0, 2.0f, 99), 5u);  // all, from a corner
+  EXPECT_EQ(found.size(), 5u);
+  // The cell-and-direction slots follow the new order: a move that repeats
+  // one replaces that entry.
+  m.add({{9.1, 4.1}, {10.1, 4.1}, -0.2, false});
+  ASSERT_EQ(m.size(), 5u);
+  EXPECT_EQ(m.transitions()[1].reward, -0.2);
+  EXPECT_EQ(m.priorities()[1], ReplayMemory::kNew);
 }
 
 TEST(ReplayMemory, RoundTripsThroughItsBytesAndRefusesDamagedOnes) {
@@ -110,6 +142,49 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
     EXPECT_LE(v(x), 2.5 / (1 - o.learner.gamma) * std::pow(o.learner.gamma, (18.0 - x) / 1.0) + 1e-6) << x;
 }
 
+// learner.replay_order uniform: the same corridor, transitions drawn at
+// random instead of by priority, also carry the value back (the baseline of
+// the comparison); the draws come from the given stream, so the same seed
+// gives the same values, and the priorities stay as they were.
+TEST(UniformReplay, CarriesTheTargetsValueBackFromRandomDraws) {
+  const MapSpec map = corridor();
+  ExperimentOptions o = preset_options("model-free");
+  o.learner.replay_budget = 1.0;
+  o.learner.replay_order = ReplayOrder::Uniform;
+  validate(o);
+  auto structure = make_network_structure(map, o);
+  ReplayMemory memory(structure->layout().lattice(), o.learner.replay_directions);
+  for (int k = 2; k < 17; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
+  memory.add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
+  const auto replayed = [&](std::uint64_t seed, std::size_t budget, ReplayStats* stats) {
+    PrbfNetwork net(structure, std::vector<double>(structure->layout().size(), 0.0));
+    PrioritizedReplay replay(ReplayOptions::from(o, map.target));
+    Rng rng(seed);
+    *stats = replay.run_uniform(net, memory, budget, rng);
+    return net;
+  };
+  ReplayStats s;
+  const PrbfNetwork none = replayed(3, 0, &s);
+  EXPECT_EQ(s.evaluated, 0u);
+  EvalWorkspace ws;
+  EXPECT_EQ(none.value({3.0, 5.0}, ws), 0.0);
+  const PrbfNetwork net = replayed(3, 20000, &s);
+  EXPECT_EQ(s.evaluated, 20000u);
+  EXPECT_GT(s.backups, 1000u);
+  double before = 0.0;
+  for (double x = 3.0; x <= 16.0; x += 1.0) {
+    EXPECT_GT(net.value({x, 5.0}, ws), before) << "x = " << x;
+    before = net.value({x, 5.0}, ws);
+  }
+  EXPECT_GT(net.value({3.0, 5.0}, ws), 0.5);
+  for (const float p : memory.priorities()) EXPECT_EQ(p, ReplayMemory::kNew);
+  ReplayStats again;
+  const PrbfNetwork same = replayed(3, 20000, &again);
+  EXPECT_TRUE(std::equal(net.ys().begin(), net.ys().end(), same.ys().begin()));
+  const PrbfNetwork other = replayed(4, 20000, &again);
+  EXPECT_FALSE(std::equal(net.ys().begin(), net.ys().end(), other.ys().begin()));
+}
+
 // learner.path_replay: in the corridor, with the preset's initial values
 // (a path twice the straight line: below the true value of the straight
 // corridor), an epoch that reached the target and one backward pass over
@@ -150,29 +225,61 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// A run with replay stopped after epoch 8 and resumed writes what the
+// whole run writes, with either order (uniform draws from the run's random
+// stream, which the checkpoint keeps); replay.csv has one row per epoch,
+// each phase within its budget (5 x the epoch's learning steps).
 TEST(PrioritizedReplay, AStoppedRunResumesToTheSameOutputs) {
   namespace fs = std::filesystem;
   const MapSpec map = load_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/env1.map");
-  ExperimentOptions o = preset_options("model-free");
-  o.epochs = 16;
-  o.seed = 5;
-  o.learner.replay_budget = 5.0;
-  validate(o);
-  const fs::path base = fs::temp_directory_path() / "rbfnav_replay_resume";
-  fs::remove_all(base);
-  run_training(map, o, (base / "whole").string());
-  std::atomic<bool> stop{false};
-  TrainControl control;
-  control.stop = &stop;
-  EXPECT_THROW(run_training(map, make_network_structure(map, o), o, (base / "stopped").string(),
-                            [&](int epoch, const EpisodeStats&, double) { stop = epoch == 7; }, control),
-               TrainingInterrupted);
-  ASSERT_TRUE(fs::exists(base / "stopped" / "checkpoint.json"));
-  EXPECT_NE(slurp(base / "stopped" / "checkpoint.json").find("\"replay\""), std::string::npos);
-  resume_training((base / "stopped").string());
-  for (const char* f : {"metrics.csv", "trajectories.csv", "value_after.csv", "model.bin"})
-    EXPECT_EQ(slurp(base / "whole" / f), slurp(base / "stopped" / f)) << f;
-  fs::remove_all(base);
+  for (const ReplayOrder order : {ReplayOrder::Prioritized, ReplayOrder::Uniform}) {
+    SCOPED_TRACE(order == ReplayOrder::Uniform ? "uniform" : "prioritized");
+    ExperimentOptions o = preset_options("model-free");
+    o.epochs = 16;
+    o.seed = 5;
+    o.learner.replay_budget = 5.0;
+    o.learner.replay_order = order;
+    validate(o);
+    const fs::path base = fs::temp_directory_path() / "rbfnav_replay_resume";
+    fs::remove_all(base);
+    run_training(map, o, (base / "whole").string());
+    std::atomic<bool> stop{false};
+    TrainControl control;
+    control.stop = &stop;
+    EXPECT_THROW(run_training(map, make_network_structure(map, o), o, (base / "stopped").string(),
+                              [&](int epoch, const EpisodeStats&, double) { stop = epoch == 7; }, control),
+                 TrainingInterrupted);
+    ASSERT_TRUE(fs::exists(base / "stopped" / "checkpoint.json"));
+    EXPECT_NE(slurp(base / "stopped" / "checkpoint.json").find("\"replay\""), std::string::npos);
+    resume_training((base / "stopped").string());
+    for (const char* f : {"metrics.csv", "trajectories.csv", "value_after.csv", "model.bin", "replay.csv"})
+      EXPECT_EQ(slurp(base / "whole" / f), slurp(base / "stopped" / f)) << f;
+    std::istringstream replay(slurp(base / "whole" / "replay.csv")), metrics(slurp(base / "whole" / "metrics.csv"));
+    std::string line, mline;
+    std::getline(replay, line);
+    EXPECT_EQ(line, kReplayCsvHeader);
+    std::getline(metrics, mline);
+    int rows = 0;
+    std::size_t backups = 0;
+    while (std::getline(replay, line) && std::getline(metrics, mline)) {
+      std::size_t epoch, transitions, evaluated, backed;
+      char c;
+      std::istringstream(line) >> epoch >> c >> transitions >> c >> evaluated >> c >> backed;
+      EXPECT_EQ(epoch, static_cast<std::size_t>(rows));
+      const std::size_t steps = std::stoul(mline.substr(mline.find(',') + 1));
+      EXPECT_LE(evaluated, 5 * steps);
+      if (order == ReplayOrder::Uniform) {
+        EXPECT_EQ(evaluated, 5 * steps);  // no early stop
+      }
+      EXPECT_LE(backed, evaluated);
+      EXPECT_GT(transitions, 0u);
+      backups += backed;
+      ++rows;
+    }
+    EXPECT_EQ(rows, 16);
+    EXPECT_GT(backups, 0u);
+    fs::remove_all(base);
+  }
 }
 
 }  // namespace

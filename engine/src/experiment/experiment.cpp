@@ -96,12 +96,17 @@ std::vector<Vec2> parse_points_text(const std::string& text) {
 struct RunState {
   int epochs_done = 0;
   std::string metrics_rows, timing_rows, trajectory_rows;
+  std::string replay_rows;  // replay.csv's, with learner.replay_budget > 0 (else empty)
 };
 
 // The rows a resumed run writes out as they are: a damaged character in
-// one would be a wrong figure in a file that looks finished.
+// one would be a wrong figure in a file that looks finished. (The replay
+// rows only where there are any: a run without replay sums what it did
+// before replay.csv existed.)
 std::uint64_t rows_checksum(const RunState& st) {
-  return fnv1a64(st.metrics_rows + '\0' + st.timing_rows + '\0' + st.trajectory_rows);
+  std::string rows = st.metrics_rows + '\0' + st.timing_rows + '\0' + st.trajectory_rows;
+  if (!st.replay_rows.empty()) rows += '\0' + st.replay_rows;
+  return fnv1a64(rows);
 }
 
 // A binary file a checkpoint names, with the checksum it gives for it.
@@ -164,6 +169,7 @@ void save_checkpoint(const std::filesystem::path& dir, const RunState& st, const
   j["metrics_rows"] = st.metrics_rows;
   j["timing_rows"] = st.timing_rows;
   j["trajectory_rows"] = st.trajectory_rows;
+  if (!st.replay_rows.empty()) j["replay_rows"] = st.replay_rows;
   j["rows_fnv1a64"] = hex64(rows_checksum(st));
   write_file_atomic((dir / "checkpoint.json").string(), j.dump(1) + "\n");
   for (const auto& e : fs::directory_iterator(dir)) {  // older values files: no longer referenced
@@ -201,6 +207,11 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
       traj << epoch << ',' << k << ',' << format_double(path[k].x) << ',' << format_double(path[k].y) << '\n';
     st.trajectory_rows += traj.str();
     st.timing_rows += std::to_string(epoch) + ',' + format_double(seconds) + '\n';
+    if (learner.replay_memory()) {
+      const ReplayStats& r = learner.last_replay();
+      st.replay_rows += std::to_string(epoch) + ',' + std::to_string(learner.replay_memory()->size()) + ',' +
+                        std::to_string(r.evaluated) + ',' + std::to_string(r.backups) + '\n';
+    }
     st.metrics_rows += metrics_row(static_cast<std::size_t>(epoch), result.epochs.back());
     st.epochs_done = epoch + 1;
     if (on_epoch) on_epoch(epoch, result.epochs.back(), seconds);
@@ -215,6 +226,8 @@ TrainResult continue_training(const MapSpec& map, const ExperimentOptions& optio
   write_file_atomic(file("value_after.csv"), value_grid_csv(learner.network(), map, options));
   write_file_atomic(file("trajectories.csv"), std::string(kTrajectoriesCsvHeader) + '\n' + st.trajectory_rows);
   write_file_atomic(file("timing.csv"), "epoch,seconds\n" + st.timing_rows);
+  if (learner.replay_memory())
+    write_file_atomic(file("replay.csv"), std::string(kReplayCsvHeader) + '\n' + st.replay_rows);
   save_model(out_dir, map, options, learner.network());
   // metrics.csv last: its presence means the run finished.
   write_file_atomic(file("metrics.csv"), std::string(kMetricsCsvHeader) + '\n' + st.metrics_rows);
@@ -338,6 +351,7 @@ RunState restore_checkpoint(const std::filesystem::path& dir, const ExperimentOp
     st.metrics_rows = j.at("metrics_rows").get<std::string>();
     st.timing_rows = j.at("timing_rows").get<std::string>();
     st.trajectory_rows = j.at("trajectory_rows").get<std::string>();
+    if (j.contains("replay_rows")) st.replay_rows = j.at("replay_rows").get<std::string>();
     if (hex64(rows_checksum(st)) != j.at("rows_fnv1a64").get<std::string>())
       throw InputError(json_path, 0, "damaged: its rows do not match their checksum rows_fnv1a64");
     restore_values(j, dir, json_path, options, learner);

@@ -365,7 +365,9 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   if (options_.learner.path_replay > 0) replay_path();
   if (replay_) {
     const auto budget = static_cast<std::size_t>(std::llround(options_.learner.replay_budget * s.learning_steps));
-    replay_->run(net_, *replay_memory_, budget);
+    last_replay_ = options_.learner.replay_order == ReplayOrder::Uniform
+                       ? replay_->run_uniform(net_, *replay_memory_, budget, rng_)
+                       : replay_->run(net_, *replay_memory_, budget);
   }
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);

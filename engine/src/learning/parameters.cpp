@@ -40,6 +40,11 @@ struct EnumNames<TraceRule> {
       {TraceRule::Accumulating, "accumulating"}, {TraceRule::Replacing, "replacing"}};
 };
 template <>
+struct EnumNames<ReplayOrder> {
+  static constexpr std::pair<ReplayOrder, const char*> v[] = {
+      {ReplayOrder::Prioritized, "prioritized"}, {ReplayOrder::Uniform, "uniform"}};
+};
+template <>
 struct EnumNames<BootstrapRule> {
   static constexpr std::pair<BootstrapRule, const char*> v[] = {
       {BootstrapRule::Position, "position"}, {BootstrapRule::Chosen, "chosen"}};
@@ -322,10 +327,14 @@ const std::vector<Entry>& entries() {
             "none", RBFNAV_FIELD(learner.exploit_final_plan))
           .mapping("true"),
       entry("learner.replay_budget",
-            "prioritized replay of the robot's own transitions after each epoch: transitions evaluated per learning "
-            "step of the epoch (0: none)",
+            "replay of the robot's own transitions after each epoch (order: learner.replay_order): transitions "
+            "evaluated per learning step of the epoch (0: none)",
             "none", RBFNAV_FIELD(learner.replay_budget))
           .in(at_least(0)),
+      entry("learner.replay_order",
+            "which remembered transitions replay backs up: prioritized (largest TD error first, predecessors "
+            "re-queued) or uniform (drawn at random)",
+            "none", RBFNAV_FIELD(learner.replay_order)),
       entry("learner.replay_step", "share of its TD error by which a replayed backup moves V(x)", "",
             RBFNAV_FIELD(learner.replay_step))
           .in(open_closed(0, 1)),
@@ -334,7 +343,7 @@ const std::vector<Entry>& entries() {
           .in(above(0)),
       entry("learner.replay_directions", "the replay memory keeps one transition per lattice cell and this many directions",
             "", RBFNAV_FIELD(learner.replay_directions))
-          .in(at_least(1)),
+          .in(from_to(1, 256)),
       entry("learner.reflex_backup",
             "at a reflex, V at the point its ray hit moves this share of the way down to r_n + gamma V(where the robot "
             "is) (0: off)",

@@ -27,6 +27,29 @@ bool below(const std::pair<float, std::uint32_t>& a, const std::pair<float, std:
 
 }  // namespace
 
+double PrioritizedReplay::delta_of(const PrbfNetwork& net, const Transition& t) {
+  const double v_from = net.support(t.from, support_ws_);
+  const double target = t.reward + o_.gamma * net.value(t.to, value_ws_);
+  const double ceiling =
+      straight_path_value(t.from, o_.target, o_.reward_target / (1.0 - o_.gamma), o_.gamma, o_.search_radius);
+  return std::min(target, ceiling) - v_from;
+}
+
+ReplayStats PrioritizedReplay::run_uniform(PrbfNetwork& net, const ReplayMemory& memory, std::size_t budget, Rng& rng) {
+  ReplayStats stats;
+  const std::vector<Transition>& ts = memory.transitions();
+  if (ts.empty()) return stats;
+  for (; stats.evaluated < budget; ++stats.evaluated) {
+    // (next() % size: a bias below 2^-32 for a memory of 32-bit entry numbers)
+    const Transition& t = ts[static_cast<std::size_t>(rng.next() % ts.size())];
+    const double delta = delta_of(net, t);
+    if (!(std::abs(delta) > o_.threshold)) continue;
+    gradient_step(net, support_ws_, o_.step * delta);
+    ++stats.backups;
+  }
+  return stats;
+}
+
 ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget) {
   ReplayStats stats;
   std::vector<float>& priority = memory.priorities();
@@ -39,7 +62,6 @@ ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::
   memory.index_arrivals();
   const double cutoff = net.structure().cutoff();
   const auto push = [&](std::uint32_t j, float p) {
-    priority[j] = p;
     heap_.emplace_back(p, j);
     std::push_heap(heap_.begin(), heap_.end(), below);
   };
@@ -50,11 +72,7 @@ ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::
     heap_.pop_back();
     if (p != priority[i]) continue;  // stale: raised or lowered since
     const Transition& t = ts[i];
-    const double v_from = net.support(t.from, support_ws_);
-    const double target = t.reward + o_.gamma * net.value(t.to, value_ws_);
-    const double ceiling =
-        straight_path_value(t.from, o_.target, o_.reward_target / (1.0 - o_.gamma), o_.gamma, o_.search_radius);
-    const double delta = std::min(target, ceiling) - v_from;
+    const double delta = delta_of(net, t);
     ++stats.evaluated;
     if (!(std::abs(delta) > o_.threshold)) {
       priority[i] = static_cast<float>(std::abs(delta));
@@ -67,10 +85,7 @@ ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::
     if (rest > threshold) push(i, rest);
     // The transitions into the support's reach: their V(x') moved.
     const auto raised = static_cast<float>(o_.gamma * o_.step * std::abs(delta));
-    if (raised > threshold)
-      memory.arrivals_within(t.from, cutoff, [&](std::uint32_t j) {
-        if (j != i && priority[j] < raised) push(j, raised);
-      });
+    if (raised > threshold) memory.raise_arrivals(t.from, cutoff, raised, i, [&](std::uint32_t j) { push(j, raised); });
   }
   return stats;
 }

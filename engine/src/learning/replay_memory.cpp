@@ -1,8 +1,11 @@
 #include "rbfnav/learning/replay_memory.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace rbfnav {
 
@@ -41,12 +44,37 @@ void ReplayMemory::add(const Transition& t) {
 }
 
 void ReplayMemory::index_arrivals() {
-  arrivals_.clear();
-  arrivals_.reserve(transitions_.size());
-  for (std::size_t i = 0; i < transitions_.size(); ++i)
-    if (const std::int64_t c = cell_of(transitions_[i].to); c >= 0)
-      arrivals_.emplace_back(static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(i));
-  std::sort(arrivals_.begin(), arrivals_.end());
+  tiles_x_ = (std::uint64_t{lattice_.nx} + kTile - 1) / kTile;
+  numbers_ = tiles_x_ * ((std::uint64_t{lattice_.ny} + kTile - 1) / kTile) * kTileCells;  // (number numbers_: off the lattice)
+  const std::size_t n = transitions_.size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);  // (cell number of x_t, entry)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t c = cell_of(transitions_[i].to);
+    const auto cu = static_cast<std::uint64_t>(c);
+    order[i] = {c < 0 ? numbers_ : cell_number(cu % lattice_.nx, cu / lattice_.nx), static_cast<std::uint32_t>(i)};
+  }
+  std::sort(order.begin(), order.end());  // (by entry within a cell: stable)
+  std::vector<Transition> ts(n);
+  std::vector<float> pr(n);
+  to_x_.resize(n);
+  to_y_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    ts[k] = transitions_[order[k].second];
+    pr[k] = priority_[order[k].second];
+    to_x_[k] = static_cast<float>(ts[k].to.x - lattice_.origin.x);
+    to_y_[k] = static_cast<float>(ts[k].to.y - lattice_.origin.y);
+    slot_[key_of(ts[k])] = static_cast<std::uint32_t>(k);
+  }
+  transitions_ = std::move(ts);
+  priority_ = std::move(pr);
+  tile_start_.resize(numbers_ / kTileCells + 1);
+  cell_offset_.resize(numbers_ + 1);
+  std::uint32_t k = 0;
+  for (std::uint64_t c = 0; c <= numbers_; ++c) {
+    while (k < n && order[k].first < c) ++k;
+    if (c % kTileCells == 0) tile_start_[c / kTileCells] = k;
+    cell_offset_[c] = static_cast<std::uint16_t>(k - tile_start_[c / kTileCells]);
+  }
   indexed_ = true;
 }
 

@@ -106,6 +106,10 @@ inline constexpr const char* kMetricsCsvHeader =
     "epoch,learning_steps,simulation_steps,path_length,reflexes,escapes,reached,start_x,start_y,straight_line";
 inline constexpr const char* kTrajectoriesCsvHeader = "epoch,point,x,y";
 inline constexpr const char* kValueGridCsvHeader = "x,y,v";
+/// replay.csv (runs with learner.replay_budget > 0): per epoch, the
+/// transitions in the replay memory after it, and of its replay phase the
+/// transitions evaluated and backed up.
+inline constexpr const char* kReplayCsvHeader = "epoch,transitions,evaluated,backups";
 
 /// metrics.csv's text for these epochs: a header line, then one row per
 /// element, its index as the epoch.

@@ -158,6 +158,8 @@ class Learner {
   const SensedGraphPlanner* graph_planner() const { return graph_planner_.get(); }
   /// The robot's transitions kept for replay (learner.replay_budget > 0;
   /// else null), which a checkpoint saves.
+  /// What the last epoch's replay phase did (zeros without replay).
+  const ReplayStats& last_replay() const { return last_replay_; }
   const ReplayMemory* replay_memory() const { return replay_memory_.get(); }
   ReplayMemory* replay_memory() { return replay_memory_.get(); }
 
@@ -173,6 +175,7 @@ class Learner {
   double diagonal_;  // of the map's bounds: the epoch cap's scale
   PrbfNetwork net_;
   Rng rng_;
+  ReplayStats last_replay_;
   std::unique_ptr<StartCurriculum> curriculum_;  // null unless curriculum.enabled
   std::unique_ptr<DynaPlanner> planner_;         // null unless learner.planning_sweeps > 0
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning

@@ -48,6 +48,12 @@ enum class UpdateRule {
 /// How eligibility traces accumulate (when lambda > 0).
 enum class TraceRule { Accumulating, Replacing };
 
+/// Which remembered transitions a replay phase backs up (prioritized_replay.hpp).
+enum class ReplayOrder {
+  Prioritized,  ///< the largest TD error first, predecessors re-queued (prioritized sweeping)
+  Uniform,      ///< drawn uniformly at random, with replacement (experience replay: Lin 1992)
+};
+
 /// The V(x_t) of the TD target.
 enum class BootstrapRule {
   Position,  ///< V at the robot's actual position at the learning step
@@ -176,16 +182,19 @@ struct LearnerOptions {
   /// (SensedGraphPlanner::plan_to_exploit): the trained V leads where the
   /// robot knows a way, not to the unknown cells it would explore next.
   bool exploit_final_plan = false;
-  /// Prioritized replay of the robot's own transitions after each epoch
-  /// (prioritized_replay.hpp): transitions evaluated per learning step of
-  /// the epoch; 0: no replay. >= 0.
+  /// Replay of the robot's own transitions after each epoch
+  /// (prioritized_replay.hpp; which ones: replay_order): transitions
+  /// evaluated per learning step of the epoch; 0: no replay. >= 0.
   double replay_budget = 0.0;
+  /// Which transitions replay backs up: prioritized, or uniform (the
+  /// baseline: drawn from the run's random stream).
+  ReplayOrder replay_order = ReplayOrder::Prioritized;
   /// Share of its TD error by which a replayed backup moves V(x), (0, 1].
   double replay_step = 0.5;
   /// Transitions with |TD error| at most this are not backed up. > 0.
   double replay_threshold = 1e-3;
   /// The replay memory keeps one transition per lattice cell and this many
-  /// directions of the move (replay_memory.hpp). >= 1.
+  /// directions of the move (replay_memory.hpp). [1, 256].
   int replay_directions = 16;
   /// Backups at reflexes (pessimism at walls from the paper's own senses):
   /// at a reflex, V at the point the reflex's ray hit (the robot's position

@@ -19,6 +19,11 @@
 // No wall is assumed and no max is taken: every backup is along a move the
 // robot made, with the reward it got.
 //
+// run_uniform() is the baseline without priorities (experience replay as
+// in Lin 1992 and DQN): `budget` transitions drawn uniformly at random,
+// with replacement, from the run's random stream, each backed up the same
+// way (the same delta, step and threshold); priorities are left alone.
+//
 // Thread safety: one per run.
 #pragma once
 
@@ -27,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "rbfnav/base/rng.hpp"
 #include "rbfnav/learning/options.hpp"
 #include "rbfnav/learning/replay_memory.hpp"
 #include "rbfnav/network/prbf_network.hpp"
@@ -57,8 +63,14 @@ class PrioritizedReplay {
   /// `budget` transitions were evaluated or none is above the threshold.
   /// Updates the memory's priorities.
   ReplayStats run(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget);
+  /// Backs up `budget` transitions of `memory` drawn uniformly by rng.
+  ReplayStats run_uniform(PrbfNetwork& net, const ReplayMemory& memory, std::size_t budget, Rng& rng);
 
  private:
+  // r + gamma V(x') (clamped to the straight path's value) - V(x), with the
+  // support of x left in support_ws_ for the step.
+  double delta_of(const PrbfNetwork& net, const Transition& t);
+
   ReplayOptions o_;
   EvalWorkspace support_ws_, value_ws_;
   std::vector<std::pair<float, std::uint32_t>> heap_;  // (priority, entry); stale where the memory's differs
