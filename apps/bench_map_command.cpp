@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct BenchMapFlags {
   std::uint64_t seed = 1;
   std::string out;
   bool quiet = false;
+  bool no_baselines = false;
   ExperimentFlags experiment;
 };
 
@@ -194,7 +196,8 @@ DStarRun dstar_lite_baseline(const MapSpec& map, const ExperimentOptions& o, con
 }
 
 // One target's entry of the JSON.
-nlohmann::ordered_json target_json(Vec2 target, const LearnedRun& rl, const EvalSummary& pf, const DStarRun& d,
+// pf, d: null without the baselines (their entries left out).
+nlohmann::ordered_json target_json(Vec2 target, const LearnedRun& rl, const EvalSummary* pf, const DStarRun* d,
                                    double field_seconds) {
   nlohmann::ordered_json j;
   j["target"] = {target.x, target.y};
@@ -208,15 +211,16 @@ nlohmann::ordered_json target_json(Vec2 target, const LearnedRun& rl, const Eval
     j["unsensed_starts"] = rl.unsensed_starts;
     j["unsensed_successes"] = rl.unsensed_successes;
   }
-  j["potential_field"] = summary_json(pf);
+  if (pf) j["potential_field"] = summary_json(*pf);
+  if (!d) return j;
   nlohmann::ordered_json dj;
-  dj["train_epochs_reached"] = d.epochs_reached;
-  dj["train_distance"] = d.train_distance;
-  dj["train_seconds"] = d.train_seconds;
-  dj["blocked_cells"] = d.blocked_cells;
-  dj["expansions"] = d.expansions;
-  dj["first_traversal"] = timed_json(d.first, d.first_seconds);
-  dj["after_training"] = timed_json(d.mapped, d.mapped_seconds);
+  dj["train_epochs_reached"] = d->epochs_reached;
+  dj["train_distance"] = d->train_distance;
+  dj["train_seconds"] = d->train_seconds;
+  dj["blocked_cells"] = d->blocked_cells;
+  dj["expansions"] = d->expansions;
+  dj["first_traversal"] = timed_json(d->first, d->first_seconds);
+  dj["after_training"] = timed_json(d->mapped, d->mapped_seconds);
   j["dstar_lite"] = dj;
   return j;
 }
@@ -225,19 +229,24 @@ nlohmann::ordered_json target_json(Vec2 target, const LearnedRun& rl, const Eval
 struct BenchTotals {
   Pool rl, pf, dstar_first, dstar_mapped;
   bool mapped = false;
+  bool baselines = true;
   int unsensed_starts = 0, unsensed_successes = 0;
   std::size_t neurons = 0, network_bytes = 0;
 
-  void add(const LearnedRun& learned, const EvalSummary& potential, const DStarRun& d) {
+  // potential, d: null without the baselines.
+  void add(const LearnedRun& learned, const EvalSummary* potential, const DStarRun* d) {
     rl.add(learned.eval, learned.eval_seconds);
     rl.train_seconds += learned.train_seconds;
     rl.learning_steps += static_cast<double>(learned.learning_steps);
     rl.train_distance += learned.train_distance;
-    pf.add(potential, 0.0);
-    dstar_first.add(d.first, d.first_seconds);
-    dstar_mapped.add(d.mapped, d.mapped_seconds);
-    dstar_mapped.train_seconds += d.train_seconds;
-    dstar_mapped.train_distance += d.train_distance;
+    baselines = potential && d;
+    if (potential) pf.add(*potential, 0.0);
+    if (d) {
+      dstar_first.add(d->first, d->first_seconds);
+      dstar_mapped.add(d->mapped, d->mapped_seconds);
+      dstar_mapped.train_seconds += d->train_seconds;
+      dstar_mapped.train_distance += d->train_distance;
+    }
     mapped |= learned.mapped;
     unsensed_starts += learned.unsensed_starts;
     unsensed_successes += learned.unsensed_successes;
@@ -272,6 +281,7 @@ nlohmann::ordered_json bench_json(const BenchMapFlags& f, const MapSpec& base, c
     j["unsensed_successes"] = totals.unsensed_successes;
   }
   j["targets"] = per_target;
+  if (!totals.baselines) return j;
   j["potential_field"] = totals.pf.json(false);
   nlohmann::ordered_json d;
   d["first_traversal"] = totals.dstar_first.json(false);
@@ -298,6 +308,8 @@ Command add_bench_map_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", f->out, "also write the JSON to this file")->check(non_empty_path());
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
+  cmd->add_flag("--no-baselines", f->no_baselines,
+                "score the learned policy only (no potential field, no D* Lite: their entries are left out)");
   f->experiment.add_to(*cmd);
   return [f] {
     ExperimentOptions o = f->experiment.options();
@@ -320,18 +332,26 @@ Command add_bench_map_command(CLI::App& app) {
       const double field_seconds = seconds_since(t_field);
       const std::uint64_t eval_seed = f->seed * 1000 + t;
       const LearnedRun rl = learn_and_evaluate(map, o, field, eval_seed);
-      const EvalSummary pf = evaluate_potential_field(map, o, eval_seed, &field);
-      const DStarRun d = dstar_lite_baseline(map, o, field, f->seed, t, eval_seed);
-      totals.add(rl, pf, d);
-      per_target.push_back(target_json(map.target, rl, pf, d, field_seconds));
-      if (!f->quiet)
+      std::optional<EvalSummary> pf;
+      std::optional<DStarRun> d;
+      if (!f->no_baselines) {
+        pf = evaluate_potential_field(map, o, eval_seed, &field);
+        d = dstar_lite_baseline(map, o, field, f->seed, t, eval_seed);
+      }
+      totals.add(rl, pf ? &*pf : nullptr, d ? &*d : nullptr);
+      per_target.push_back(target_json(map.target, rl, pf ? &*pf : nullptr, d ? &*d : nullptr, field_seconds));
+      if (!f->quiet && d)
         std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, "
                      "potential field success %.2f path ratio %.3f, D* Lite first %.2f / %.3f, mapped %.2f / %.3f, "
                      "%.1f s\n",
                      t + 1, targets.size(), map.target.x, map.target.y, rl.epochs_reached, o.epochs,
-                     rl.eval.success_rate, rl.eval.mean_path_ratio, pf.success_rate, pf.mean_path_ratio,
-                     d.first.success_rate, d.first.mean_path_ratio, d.mapped.success_rate, d.mapped.mean_path_ratio,
+                     rl.eval.success_rate, rl.eval.mean_path_ratio, pf->success_rate, pf->mean_path_ratio,
+                     d->first.success_rate, d->first.mean_path_ratio, d->mapped.success_rate, d->mapped.mean_path_ratio,
                      rl.train_seconds);
+      else if (!f->quiet)
+        std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, %.1f s\n",
+                     t + 1, targets.size(), map.target.x, map.target.y, rl.epochs_reached, o.epochs,
+                     rl.eval.success_rate, rl.eval.mean_path_ratio, rl.train_seconds);
     }
     const std::string text = bench_json(*f, base, grid, o, load_seconds, totals, per_target).dump(2) + "\n";
     if (!f->out.empty()) write_file_atomic(f->out, text);

@@ -13,6 +13,7 @@
 #          MAPS="lak303d Berlin_0_256 maze512-32-9"
 #          UNTUNED="den312d maze512-4-6 random512-40-5 32room_000"
 #          SET="KEY=VALUE ..." (each passed as --set KEY=VALUE)
+#          FLAGS="..." (more bench-map flags, e.g. --no-baselines)
 #          DOC=docs/learning_results.md (DOC= : no table written)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,7 +34,7 @@ run() {  # folder map epochs
     [ -s "$f" ] && continue
     echo "baseline_comparison: $preset $map seed $s" >&2
     "$build/apps/rbfnav" bench-map --map "$maps_dir/$folder/$map.map" --scen "$maps_dir/$folder/$map.map.scen" \
-      --goals 3 --epochs "$epochs" --starts 20 --seed "$s" --preset "$preset" "${sets[@]}" --quiet --out "$f" >/dev/null
+      --goals 3 --epochs "$epochs" --starts 20 --seed "$s" --preset "$preset" "${sets[@]}" ${FLAGS-} --quiet --out "$f" >/dev/null
   done
 }
 for m in ${MAPS-lak303d Berlin_0_256 maze512-32-9}; do

@@ -124,19 +124,23 @@ def tables(root, emit):
             emit("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
             for n in sorted(names):
                 rs = runs[n]
-                d1 = [r["dstar_lite"]["first_traversal"] for r in rs]
-                d2 = [r["dstar_lite"]["after_training"] for r in rs]
-                dist = mean([r["train_distance"] for r in rs]) / mean([r["dstar_lite"]["train_distance"] for r in rs])
-                dps = mean([r["eval_decisions_per_second"] for r in rs]) / mean(
-                    [x["eval_decisions_per_second"] for x in d2])
+                # Runs with --no-baselines have no D* Lite or potential field: their columns
+                # are over the runs that have them ("-" where none has).
+                bl = [r for r in rs if "dstar_lite" in r]
+                d1 = [r["dstar_lite"]["first_traversal"] for r in bl]
+                d2 = [r["dstar_lite"]["after_training"] for r in bl]
+                if bl:
+                    dist = f"{mean([r['train_distance'] for r in bl]) / mean([r['dstar_lite']['train_distance'] for r in bl]):.1f}x"
+                    dps = f"{mean([r['eval_decisions_per_second'] for r in bl]) / mean([x['eval_decisions_per_second'] for x in d2]):.1f}x"
+                    pf = fmt(mean([r['potential_field']['success_rate'] for r in bl]), 2)
+                else:
+                    dist = dps = pf = "-"
                 emit(f"| {n} | {rs[0]['epochs']} | {len(rs)} | {span([r['success_rate'] for r in rs])} "
                       f"| {fmt(mean([r['mean_path_ratio'] for r in rs]))} | {fmt(mean([r['mean_reflexes'] for r in rs]), 1)} "
                       f"| {unsensed(rs)} "
                       f"| {span([x['success_rate'] for x in d1])} | {fmt(mean([x['mean_path_ratio'] for x in d1]))} "
                       f"| {span([x['success_rate'] for x in d2])} | {fmt(mean([x['mean_path_ratio'] for x in d2]))} "
-                      f"| {fmt(mean([r['potential_field']['success_rate'] for r in rs]), 2)} "
-                      f"| {dist:.1f}x | {dps:.1f}x | {mean([r['learning_steps_per_second'] for r in rs]):,.0f} |")
-
+                      f"| {pf} | {dist} | {dps} | {mean([r['learning_steps_per_second'] for r in rs]):,.0f} |")
 
 if __name__ == "__main__":
     args = [a for a in sys.argv[1:] if not a.startswith("--doc=")]

@@ -306,6 +306,23 @@ TEST_F(Cli, BenchMapOnArenaScoresEveryTargetAgainstTheShortestPath) {
   EXPECT_EQ(j["unsensed_starts"].get<int>(), unsensed);
   // 20 epochs do not sense all of arena (measured: 8 of 40 starts unsensed, all 8 reached).
   EXPECT_GT(unsensed, 0);
+  // --no-baselines: the same learned figures (the baselines draw from
+  // streams of their own), without the baselines' entries.
+  const Result rl = run_stdout("bench-map --map " + arena.string() + " --scen " + arena.string() +
+                               ".scen --goals 2 --epochs 20 --starts 20 --quiet --no-baselines");
+  ASSERT_EQ(rl.status, 0) << rl.out;
+  const auto k = nlohmann::json::parse(rl.out);
+  EXPECT_FALSE(k.contains("potential_field"));
+  EXPECT_FALSE(k.contains("dstar_lite"));
+  for (const char* key : {"success_rate", "mean_path_ratio", "worst_path_ratio", "mean_reflexes", "min_clearance",
+                          "train_distance", "unsensed_starts"})
+    EXPECT_EQ(k[key], j[key]) << key;
+  ASSERT_EQ(k["targets"].size(), 2u);
+  for (std::size_t t = 0; t < 2; ++t) {
+    EXPECT_FALSE(k["targets"][t].contains("dstar_lite"));
+    EXPECT_EQ(k["targets"][t]["epochs_reached"], j["targets"][t]["epochs_reached"]);
+    EXPECT_EQ(k["targets"][t]["mean_path_length"], j["targets"][t]["mean_path_length"]);
+  }
 }
 
 // model-free on lak303d (a map the settings were chosen on): initial values
