@@ -10,7 +10,10 @@ report sets it), and per finished run: the combination's parameters, the
 seed, the evaluation's figures the tables use, the training epochs reached
 as a string of 0 and 1, the learning steps, the training seconds, and the
 hash of the learned values (model.json's values_fnv1a64: a later run of the
-same sweep can be checked bit for bit against it without the runs).
+same sweep can be checked bit for bit against it without the runs); and,
+for the learning curves, each epoch's learning steps and seconds (4
+significant digits), and with replay (replay.csv) the transitions its
+phases evaluated and backed up.
 usage: learning_data.py OUT DEST [SWEEP ...]   (default: every sweep in OUT
        with a final.json); writes DEST/<sweep>.json through a temporary name
 """
@@ -63,7 +66,13 @@ def condense(sweep):
         model = read_json(os.path.join(d, "model.json"))
         metrics = read_csv(os.path.join(d, "metrics.csv"))
         timing = read_csv(os.path.join(d, "timing.csv"))
+        replay = read_csv(os.path.join(d, "replay.csv")) if os.path.isfile(os.path.join(d, "replay.csv")) else None
         try:
+            extra = {"epoch_seconds": [float("%.4g" % float(x["seconds"])) for x in timing],
+                     "epoch_learning_steps": [int(m["learning_steps"]) for m in metrics]}
+            if replay is not None:
+                extra["replay_evaluated"] = sum(int(x["evaluated"]) for x in replay)
+                extra["replay_backups"] = sum(int(x["backups"]) for x in replay)
             runs.append({
                 "run": r,
                 "parameters": params[int(r[1:4])],
@@ -73,6 +82,7 @@ def condense(sweep):
                 "learning_steps": sum(int(m["learning_steps"]) for m in metrics),
                 "seconds": sum(float(x["seconds"]) for x in timing),
                 "values_fnv1a64": model["values_fnv1a64"],
+                **extra,
             })
         except (KeyError, ValueError, IndexError) as e:
             fail(d, "not a finished run of this sweep (%s: %s)" % (type(e).__name__, e))

@@ -9,7 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   pkg-config libcairo2-dev fonts-dejavu-core
   libopenmpi-dev openmpi-bin python3
-  python3-dev python3-venv pybind11-dev python3-numpy python3-pytest
+  python3-dev python3-venv pybind11-dev python3-numpy python3-pytest python3-matplotlib
   clang libclang-rt-14-dev
 )
 missing=()
