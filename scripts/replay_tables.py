@@ -21,7 +21,8 @@ The curves: learning steps per training epoch (the time the robot takes to
 get to the target from a random start, or to the epoch's cap: the paper's
 own learning curve), trailing mean over 10 epochs, median over runs,
 against the epoch and against the run's own cumulative training seconds
-(on a common grid of seconds; a run holds its last value after it ended).
+(on a common grid of seconds, from when every run has finished its first
+epoch; a run holds its last value after it ended).
 usage: replay_tables.py DATA FIGURES
 """
 import json
@@ -111,7 +112,7 @@ def figure(m, variants, path):
                 acc += s
                 t.append(acc)
             times.append(t)
-        lo = max(min(t[0] for t in times), 1e-4)
+        lo = max(max(t[0] for t in times), 1e-4)  # from when every run has a first epoch (no survivor bias)
         hi = max(t[-1] for t in times)
         grid = [lo * (hi / lo) ** (k / 199) for k in range(200)] if hi > lo else [lo]
         ys = []
@@ -121,9 +122,8 @@ def figure(m, variants, path):
                 i = 0
                 while i + 1 < len(t) and t[i + 1] <= g:
                     i += 1
-                if t[0] <= g:
-                    vals.append(c[i])
-            ys.append(statistics.median(vals) if vals else float("nan"))
+                vals.append(c[i])
+            ys.append(statistics.median(vals))
         b.plot(grid, ys)
     a.set_xlabel("epoch")
     a.set_ylabel("learning steps per epoch (trailing 10, median of runs)")
