@@ -22,8 +22,7 @@
 // scanned in order with one test per entry that is rarely true, and the
 // lookups of a backup and of the next (nearby) one fall in the same few
 // tiles' cache lines (at 10^6 neurons a backup's cutoff disc holds some
-// 280 arrivals; binary searches, scattered reads and a branch per test made
-// this most of a backup's cost).
+// 280 arrivals, found in about 1.2 us: bench/replay_benchmark.cpp).
 //
 // Thread safety: one per run.
 #pragma once
