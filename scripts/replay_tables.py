@@ -32,7 +32,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import learning_tables  # noqa: E402  (t95, epochs_to_95)
+import learning_tables  # noqa: E402  (summarize)
 
 UNTUNED = {"den312d", "maze512-4-6", "random512-40-5", "32room_000"}
 MAPS = ["env1", "env2", "env3", "arena", "lak303d", "Berlin_0_256", "maze512-32-9",
@@ -62,25 +62,15 @@ def order(v):
 
 
 def summarize(runs):
-    by_seed = {}
-    for r in runs:
-        by_seed.setdefault(r["seed"], []).append(r["eval"]["success_rate"])
-    per_seed = [statistics.mean(v) for v in by_seed.values()]
-    n = len(per_seed)
-    half = learning_tables.t95(n - 1) * statistics.stdev(per_seed) / math.sqrt(n) if n > 1 else float("nan")
-    ok = [r["eval"] for r in runs if r["eval"]["success_rate"] > 0]
-    e95 = [learning_tables.epochs_to_95([c == "1" for c in r["reached"]]) for r in runs]
-    got = sorted(e for e in e95 if e is not None)
-    e95_text = "never" if len(got) * 2 < len(e95) else "%d" % got[min(len(e95) // 2, len(got) - 1)]
-    return {
-        "seeds": n, "runs": len(runs), "success": statistics.mean(per_seed), "half": half,
-        "path": statistics.mean(e["mean_path_ratio"] for e in ok) if ok else float("nan"),
-        "reflexes": statistics.mean(r["eval"]["mean_reflexes"] for r in runs),
-        "e95": e95_text,
-        "steps": statistics.median(r["learning_steps"] / r["seconds"] for r in runs if r["seconds"] > 0),
-        "backups": statistics.median(r.get("replay_backups", 0) / r["seconds"] for r in runs if r["seconds"] > 0),
-        "seconds": statistics.median(r["seconds"] for r in runs),
-    }
+    """learning_tables.summarize's figures (success and its band, path ratio,
+    reflexes, epochs to 95%, learning steps/s) of these condensed runs, with
+    replay's backups per second and the median training seconds."""
+    s = learning_tables.summarize([(r["parameters"], r["seed"], r["eval"], [c == "1" for c in r["reached"]],
+                                    r["learning_steps"], r["seconds"]) for r in runs])
+    timed = [r for r in runs if r["seconds"] > 0]
+    s["backups"] = statistics.median(r.get("replay_backups", 0) / r["seconds"] for r in timed) if timed else float("nan")
+    s["seconds"] = statistics.median(r["seconds"] for r in runs)
+    return s
 
 
 def trailing(values, window=10):
@@ -168,8 +158,8 @@ def main():
             s = summarize(runs)
             half = "" if math.isnan(s["half"]) else " ± %.3f" % s["half"]
             print("| %s | %d x %d | %.3f%s | %s | %.2f | %s | %s | %s | %.3g |" % (
-                label(v), s["seeds"], s["runs"] // max(s["seeds"], 1), s["success"], half, fmt(s["path"]),
-                s["reflexes"], s["e95"], format(round(s["steps"]), ","), format(round(s["backups"]), ","),
+                label(v), s["seeds"], s["runs"] // max(s["seeds"], 1), s["success"], half, fmt(s["path_ratio"]),
+                s["reflexes"], s["e95"], format(round(s["rate"]), ","), format(round(s["backups"]), ","),
                 s["seconds"]))
         png = os.path.join(figures, "replay_%s.png" % m)
         figure(m, variants, png)
