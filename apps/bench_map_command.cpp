@@ -229,7 +229,6 @@ nlohmann::ordered_json target_json(Vec2 target, const LearnedRun& rl, const Eval
 struct BenchTotals {
   Pool rl, pf, dstar_first, dstar_mapped;
   bool mapped = false;
-  bool baselines = true;
   int unsensed_starts = 0, unsensed_successes = 0;
   std::size_t neurons = 0, network_bytes = 0;
 
@@ -239,7 +238,6 @@ struct BenchTotals {
     rl.train_seconds += learned.train_seconds;
     rl.learning_steps += static_cast<double>(learned.learning_steps);
     rl.train_distance += learned.train_distance;
-    baselines = potential && d;
     if (potential) pf.add(*potential, 0.0);
     if (d) {
       dstar_first.add(d->first, d->first_seconds);
@@ -281,7 +279,7 @@ nlohmann::ordered_json bench_json(const BenchMapFlags& f, const MapSpec& base, c
     j["unsensed_successes"] = totals.unsensed_successes;
   }
   j["targets"] = per_target;
-  if (!totals.baselines) return j;
+  if (f.no_baselines) return j;
   j["potential_field"] = totals.pf.json(false);
   nlohmann::ordered_json d;
   d["first_traversal"] = totals.dstar_first.json(false);
@@ -340,18 +338,16 @@ Command add_bench_map_command(CLI::App& app) {
       }
       totals.add(rl, pf ? &*pf : nullptr, d ? &*d : nullptr);
       per_target.push_back(target_json(map.target, rl, pf ? &*pf : nullptr, d ? &*d : nullptr, field_seconds));
-      if (!f->quiet && d)
-        std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, "
-                     "potential field success %.2f path ratio %.3f, D* Lite first %.2f / %.3f, mapped %.2f / %.3f, "
-                     "%.1f s\n",
+      if (!f->quiet) {
+        std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, ",
                      t + 1, targets.size(), map.target.x, map.target.y, rl.epochs_reached, o.epochs,
-                     rl.eval.success_rate, rl.eval.mean_path_ratio, pf->success_rate, pf->mean_path_ratio,
-                     d->first.success_rate, d->first.mean_path_ratio, d->mapped.success_rate, d->mapped.mean_path_ratio,
-                     rl.train_seconds);
-      else if (!f->quiet)
-        std::fprintf(stderr, "target %zu/%zu (%.1f, %.1f): %d/%d epochs reached, RL success %.2f path ratio %.3f, %.1f s\n",
-                     t + 1, targets.size(), map.target.x, map.target.y, rl.epochs_reached, o.epochs,
-                     rl.eval.success_rate, rl.eval.mean_path_ratio, rl.train_seconds);
+                     rl.eval.success_rate, rl.eval.mean_path_ratio);
+        if (d)
+          std::fprintf(stderr, "potential field success %.2f path ratio %.3f, D* Lite first %.2f / %.3f, mapped %.2f / %.3f, ",
+                       pf->success_rate, pf->mean_path_ratio, d->first.success_rate, d->first.mean_path_ratio,
+                       d->mapped.success_rate, d->mapped.mean_path_ratio);
+        std::fprintf(stderr, "%.1f s\n", rl.train_seconds);
+      }
     }
     const std::string text = bench_json(*f, base, grid, o, load_seconds, totals, per_target).dump(2) + "\n";
     if (!f->out.empty()) write_file_atomic(f->out, text);

@@ -156,10 +156,10 @@ class Learner {
   /// The graph planner (learner.graph_planning; else null), to read: what
   /// it has mapped (nodes(), walls(), cell()), valid while the Learner lives.
   const SensedGraphPlanner* graph_planner() const { return graph_planner_.get(); }
-  /// The robot's transitions kept for replay (learner.replay_budget > 0;
-  /// else null), which a checkpoint saves.
   /// What the last epoch's replay phase did (zeros without replay).
   const ReplayStats& last_replay() const { return last_replay_; }
+  /// The robot's transitions kept for replay (learner.replay_budget > 0;
+  /// else null), which a checkpoint saves.
   const ReplayMemory* replay_memory() const { return replay_memory_.get(); }
   ReplayMemory* replay_memory() { return replay_memory_.get(); }
 

@@ -63,8 +63,8 @@ class ReplayMemory {
   std::vector<float>& priorities() { return priority_; }
   const std::vector<float>& priorities() const { return priority_; }
 
-  /// Orders the entries by the block of x_t and indexes them (after adds,
-  /// before raise_arrivals): entry numbers change.
+  /// Orders the entries by the lattice cell of x_t (tile by tile) and
+  /// indexes them (after adds, before raise_arrivals): entry numbers change.
   void index_arrivals();
   /// For every transition j != skip whose x_t is within `radius` of p
   /// (tested in float) and whose priority is below `value`: sets its
