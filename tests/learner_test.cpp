@@ -165,7 +165,9 @@ TEST(Learner, MappingPlansEnv1ToNearShortestPaths) {
 // epoch after epoch: den312d gave 169 against 250, V's peak 1.2 units off the
 // target); the robot takes that step (learner.target_candidate). Without the
 // step the robot circles a target it cannot aim at: the candidates toward
-// the walls are not reachable, the others overshoot.
+// the walls are not reachable, the others overshoot. (Measured: success
+// 1.00 on each seed with the step, path ratio 1.078-1.079; without it 0.78,
+// 0.68, 0.64, path ratio 1.26-1.38.)
 TEST(Learner, MappingReachesATargetInACorner) {
   const MapSpec map = parse_text_map(
       "name corner\nbounds 0 0 12 12\ntarget 2.5 6.5\nrect 0 0 2 12\nrect 2 7 3 8\nrect 6 3 7 9\n", "corner");
@@ -244,8 +246,10 @@ TEST(Learner, FinishTrainingPlansWhatWasSensedSinceTheLastPlan) {
 // would set the values back every epoch and hide a divergence) on env3's
 // lattice of 0.5 keeps V within 1.5 V_T, V_T = r_p / (1 - gamma) the value
 // of a straight path into the target, over 500 epochs, and the policy keeps
-// working. (Accumulating traces stayed bounded too in these runs, at most
-// 252: the bound is not evidence for replacing traces.)
+// working: success >= 0.9 (measured 1.00 on each seed, path ratio
+// 1.06-1.09), which fails without TD (learner.eta 1e-6: 0.72 on each seed,
+// path ratio 1.28). (Accumulating traces stayed bounded too in these runs, at
+// most 252: the bound is not evidence for replacing traces.)
 TEST(Learner, ModelFreeStaysBoundedOnEnv3) {
   const MapSpec map = shipped("env3");
   for (std::uint64_t seed : {1, 2, 3}) {

@@ -392,6 +392,17 @@ TEST(SensedGraphPlanner, NeverMapsWhatNoRayReached) {
     }
   }
   EXPECT_GT(a.walls(), 40u);
+  // The control: with the sensor's line of sight off (rays report the map
+  // behind the first wall too), the same walk maps the two apart.
+  ExperimentOptions see = o;
+  see.sensor.line_of_sight = false;
+  const RangeSensor pst(pocket.world, see.sensor), rst(rock.world, see.sensor);
+  SensedGraphPlanner at(pst, pocket.target, structure, g), bt(rst, rock.target, structure, g);
+  at.sense(walk);
+  bt.sense(walk);
+  std::size_t cells_differ = 0;
+  for (std::size_t s = 0; s < layout.lattice_size(); ++s) cells_differ += at.cell(s) != bt.cell(s);
+  EXPECT_GT(cells_differ, 0u) << "seeing through walls mapped the pocket as the rock";
 }
 
 }  // namespace
