@@ -1,9 +1,11 @@
 // Replay of the robot's own transitions (issue 22) on a room of 10^6
 // neurons (bench_maps.hpp) with the model-free preset: the prioritized
 // phase (PrioritizedReplay::run) over a memory of a robot walk's
-// transitions, every entry due (priority reset before each pass). A
-// transition evaluated is one truncated V(x') and one support of x; a
-// backup adds the sparse update and the lookup of the arrivals near x.
+// transitions, every entry due (priority reset before each pass), one
+// backup at a time and in batches (learner.replay_batch). A transition
+// evaluated is one truncated V(x') and one support of x; a backup adds the
+// sparse update and the lookup of the arrivals near x (near its group, in
+// batches).
 // Counters: transitions evaluated and backups per second, one core.
 #include <benchmark/benchmark.h>
 
@@ -43,9 +45,12 @@ Fixture& fixture() {
   return f;
 }
 
+// Argument: learner.replay_batch (1: one backup at a time).
 void BM_PrioritizedReplayPass(benchmark::State& state) {
   Fixture& f = fixture();
-  PrioritizedReplay replay(ReplayOptions::from(f.options, f.map.target));
+  ExperimentOptions o = f.options;
+  o.learner.replay_batch = static_cast<int>(state.range(0));
+  PrioritizedReplay replay(ReplayOptions::from(o, f.map.target));
   std::size_t evaluated = 0, backups = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -59,7 +64,7 @@ void BM_PrioritizedReplayPass(benchmark::State& state) {
   state.counters["evaluated_per_s"] = benchmark::Counter(static_cast<double>(evaluated), benchmark::Counter::kIsRate);
   state.counters["backups_per_s"] = benchmark::Counter(static_cast<double>(backups), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PrioritizedReplayPass)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrioritizedReplayPass)->Arg(1)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 // The lookup a backup makes to raise its predecessors: the transitions
 // arriving within the network's cutoff of x, for every x of the memory

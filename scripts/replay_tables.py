@@ -50,12 +50,14 @@ def label(v):
         return "model-free + uniform replay, budget " + v[len("uniform"):]
     if v.startswith("prioritized"):
         return "model-free + prioritized replay, budget " + v[len("prioritized"):]
+    if v.startswith("batched"):
+        return "model-free + prioritized replay in batches of 256, budget " + v[len("batched"):]
     return v
 
 
 def order(v):
-    for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized"]):
-        if v == p or (p in ("uniform", "prioritized") and v.startswith(p)):
+    for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized", "batched"]):
+        if v == p or (p in ("uniform", "prioritized", "batched") and v.startswith(p)):
             digits = v[len(p):]
             return (i, int(digits) if digits.isdigit() else 0)
     return (9, 0)

@@ -22,7 +22,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHARED = os.environ.get("RBFNAV_SHARED_MAPS_DIR", os.path.join(os.path.dirname(ROOT), "shared", "maps"))
 
 # (name, arguments); OUT is the case's folder. Every preset, and the
-# switches none of them turns on (Dyna sweeps, the curriculum).
+# switches none of them turns on (Dyna sweeps, the curriculum, replay in both orders).
 CASES = [
     ("train-env1-mapping", "train --map env1 --preset mapping --epochs 30 --seed 3 --quiet --out OUT/run"),
     ("train-env3-paper", "train --map env3 --preset paper --epochs 60 --seed 2 --quiet --out OUT/run"),
@@ -33,6 +33,10 @@ CASES = [
      "--quiet --no-figures --out OUT/run"),
     ("train-env2-curriculum", "train --map env2 --preset model-free --epochs 40 --seed 6 --set curriculum.enabled=true "
      "--quiet --no-figures --out OUT/run"),
+    ("train-env3-replay", "train --map env3 --preset model-free --epochs 30 --seed 4 --set learner.replay_budget=2 "
+     "--quiet --no-figures --out OUT/run"),
+    ("train-env2-uniform-replay", "train --map env2 --preset model-free --epochs 30 --seed 8 --set learner.replay_budget=2 "
+     "--set learner.replay_order=uniform --quiet --no-figures --out OUT/run"),
     ("eval-model", "eval --model CASE(train-env1-mapping)/run --seed 11 --details --paths OUT/paths.csv"),
     ("eval-potential", "eval --policy potential_field --map env3 --seed 4 --paths OUT/paths.csv"),
     ("eval-dstar", "eval --policy dstar_lite --map env2 --seed 4 --paths OUT/paths.csv"),

@@ -74,6 +74,11 @@ TEST(HiddenWall, MapsThatDifferOnlyOutOfSightTrainTheSame) {
       {"mapping", "mapping-dyna", [](ExperimentOptions& o) { o.learner.planning_sweeps = 1; }},
       {"model-free", "model-free-curriculum", [](ExperimentOptions& o) { o.curriculum.enabled = true; }},
       {"model-free", "model-free-replay", [](ExperimentOptions& o) { o.learner.replay_budget = 5.0; }},
+      {"model-free", "model-free-batched-replay",
+       [](ExperimentOptions& o) {
+         o.learner.replay_budget = 5.0;
+         o.learner.replay_batch = 64;
+       }},
       {"model-free", "model-free-uniform-replay",
        [](ExperimentOptions& o) {
          o.learner.replay_budget = 5.0;

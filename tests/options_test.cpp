@@ -14,15 +14,24 @@
 namespace rbfnav {
 namespace {
 
+// validate(o)'s message, or "valid".
+std::string validate_error(const ExperimentOptions& o) {
+  try {
+    validate(o);
+    return "valid";
+  } catch (const OptionError& e) {
+    return e.what();
+  }
+}
+
 std::string validation_error(const std::string& key, const std::string& value) {
   ExperimentOptions o = preset_options("default");
   try {
     set_parameter(o, key, value);
-    validate(o);
   } catch (const OptionError& e) {
     return e.what();
   }
-  return "valid";
+  return validate_error(o);
 }
 
 TEST(Options, PaperPresetHasThePapersValues) {
@@ -86,15 +95,19 @@ TEST(Options, ImpossibleValuesNameTheirKey) {
   {  // reflex-free candidates extend the reachability test: without it, an error
     ExperimentOptions o = preset_options("paper");
     set_parameter(o, "learner.reflex_free_candidates", "true");
-    try {
-      validate(o);
-      ADD_FAILURE() << "accepted reflex_free_candidates without reachable_candidates";
-    } catch (const OptionError& e) {
-      EXPECT_EQ(std::string(e.what()), "option 'learner.reflex_free_candidates': needs "
-                                       "learner.reachable_candidates=true (it extends that test)");
-    }
+    EXPECT_EQ(validate_error(o), "option 'learner.reflex_free_candidates': needs "
+                                 "learner.reachable_candidates=true (it extends that test)");
     EXPECT_EQ(validation_error("learner.reflex_free_candidates", "true"), "valid");  // default: reachable
     EXPECT_DOUBLE_EQ(o.candidate_reach(), 1.0 + 0.3 - 0.1);  // R + sensor range - speed
+  }
+  {  // batches are prioritized replay's: with uniform draws, an error
+    ExperimentOptions o = preset_options("model-free");
+    set_parameter(o, "learner.replay_order", "uniform");
+    set_parameter(o, "learner.replay_batch", "64");
+    EXPECT_EQ(validate_error(o), "option 'learner.replay_batch': batches prioritized replay only: with "
+                                 "learner.replay_order=uniform it must be 1, got 64");
+    EXPECT_EQ(validation_error("learner.replay_batch", "64"), "valid");  // default order: prioritized
+    EXPECT_EQ(validation_error("learner.replay_batch", "0"), "option 'learner.replay_batch': must be from 1 to 4096, got 0");
   }
   EXPECT_EQ(validation_error("learner.eta", "1.5"), "option 'learner.eta': must be in (0, 1], got 1.5");
   EXPECT_EQ(validation_error("learner.eta", "1"), "valid");

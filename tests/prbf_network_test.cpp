@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -73,8 +74,7 @@ TEST(PrbfNetwork, ValueByHand) {
 }
 
 // A network of the small structure with values uniform in [-3, 3] from rng.
-PrbfNetwork random_sign_network(Rng& rng) {
-  const auto s = small_structure();
+PrbfNetwork random_sign_network(Rng& rng, std::shared_ptr<const NetworkStructure> s = small_structure()) {
   std::vector<double> y(s->layout().size());
   for (double& v : y) v = rng.uniform(-3, 3);
   return PrbfNetwork(s, std::move(y));
@@ -123,6 +123,110 @@ TEST(PrbfNetwork, SupportAboveAThresholdKeepsExactlyThoseEntries) {
       EXPECT_EQ(ws.phi, want_phi);
     }
   }
+}
+
+// A larger lattice (41 x 31 and the target neuron) with random values of
+// both signs, and a gather around (20, 15) that covers the cutoff balls of
+// every point within 4 of it: what batched replay evaluates its groups in.
+PrbfNetwork random_wide_network(Rng& rng) {
+  return random_sign_network(rng, std::make_shared<const NetworkStructure>(
+                                      NeuronLayout::lattice_with_target({{0, 0}, {40, 30}}, 1.0, {20.5, 15.5}), 0.5,
+                                      1.0, 1e-6));
+}
+
+TEST(PrbfNetwork, BatchedSumsOverAGatherGiveTheOnePointValues) {
+  Rng rng(7);
+  const PrbfNetwork net = random_wide_network(rng);
+  EvalWorkspace ws;
+  Neighbourhood nb;
+  const Vec2 c{20.0, 15.0};
+  net.gather(c, 4.0 + net.structure().cutoff(), nb, ws);
+  ASSERT_GT(nb.lattice_count, 0u);
+  ASSERT_LT(nb.lattice_count, nb.size());  // the target neuron too
+  const std::size_t k = 70;  // (more than one block of the kernel's)
+  std::vector<Vec2> xs;
+  std::vector<float> qx, qy;
+  for (std::size_t j = 0; j < k; ++j) {
+    const double a = rng.uniform(0, 6.283), r = rng.uniform(0, 4);
+    xs.push_back(c + r * direction(a));
+    qx.push_back(static_cast<float>(xs.back().x - nb.origin.x));
+    qy.push_back(static_cast<float>(xs.back().y - nb.origin.y));
+  }
+  std::vector<double> num(k), den(k), extra_num(k), extra_den(k);
+  std::vector<float> scratch(PrbfNetwork::sums_scratch_floats(nb));
+  net.sums_in(nb, k, qx.data(), qy.data(), num.data(), den.data(), extra_num.data(), extra_den.data(), scratch.data());
+  for (std::size_t j = 0; j < k; ++j) {
+    ASSERT_TRUE(net.covers(nb, xs[j]));
+    EXPECT_NEAR(num[j] / den[j], net.value_in(nb, xs[j]), kFloatSlack * net.max_abs_y()) << j;
+    EXPECT_NEAR(num[j] / den[j], net.value_truncated_f64(xs[j], ws), (1e-6 + kFloatSlack) * net.max_abs_y()) << j;
+  }
+}
+
+TEST(PrbfNetwork, FloatSupportOverAGatherKeepsTheNeuronsAboveEps) {
+  Rng rng(8);
+  const PrbfNetwork net = random_wide_network(rng);
+  const double eps = net.structure().tolerance();
+  EvalWorkspace ws, own;
+  Neighbourhood nb;
+  const Vec2 c{20.0, 15.0};
+  net.gather(c, 4.0 + net.structure().cutoff(), nb, ws);
+  for (int q = 0; q < 50; ++q) {
+    const Vec2 x = c + rng.uniform(0, 4) * direction(rng.uniform(0, 6.283));
+    // The reference: the point's own cutoff ball, in double.
+    const double v = net.support(x, own);
+    std::vector<std::pair<std::uint32_t, double>> want;
+    for (std::size_t k = 0; k < own.index.size(); ++k) want.emplace_back(own.index[k], own.phi[k]);
+    const double v_f32 = net.support_in_f32(nb, x, ws, eps);
+    EXPECT_NEAR(v_f32, v, kFloatSlack * net.max_abs_y());
+    ASSERT_EQ(ws.slot.size(), ws.index.size());
+    std::map<std::uint32_t, double> got;
+    for (std::size_t k = 0; k < ws.index.size(); ++k) {
+      EXPECT_EQ(nb.index[ws.slot[k]], ws.index[k]);
+      EXPECT_GE(ws.phi[k], eps);
+      got[ws.index[k]] = ws.phi[k];
+    }
+    // Every neuron of the ball clearly above eps is kept, with its phi to
+    // float accuracy; none clearly below it is.
+    for (const auto& [i, phi] : want) {
+      if (phi >= 1.001 * eps) {
+        ASSERT_TRUE(got.count(i)) << "neuron " << i << " phi " << phi;
+        EXPECT_NEAR(got[i], phi, 1e-5 * phi + 1e-12);
+      } else if (phi < 0.999 * eps) {
+        EXPECT_FALSE(got.count(i)) << "neuron " << i << " phi " << phi;
+      }
+    }
+  }
+}
+
+TEST(PrbfNetwork, AStepInAGatherKeepsTheGatherCurrent) {
+  Rng rng(9);
+  PrbfNetwork net = random_wide_network(rng);
+  EvalWorkspace ws, fresh_ws;
+  Neighbourhood nb, fresh;
+  const Vec2 c{20.0, 15.0};
+  const double radius = 4.0 + net.structure().cutoff();
+  net.gather(c, radius, nb, ws);
+  for (int q = 0; q < 20; ++q) {
+    const Vec2 x = c + rng.uniform(0, 4) * direction(rng.uniform(0, 6.283));
+    const std::vector<double> before(net.ys().begin(), net.ys().end());
+    net.support_in_f32(nb, x, ws, net.structure().tolerance());
+    const double step = q % 2 == 0 ? 4.0 : -6.0;  // big enough to turn signs, and so widths
+    net.step_in(nb, ws, step);
+    for (std::size_t k = 0; k < ws.index.size(); ++k)
+      EXPECT_EQ(net.y(ws.index[k]), before[ws.index[k]] + step * ws.phi[k]);
+    ASSERT_TRUE(net.covers(nb, x)) << q;
+    // The same values as a gather made now.
+    net.gather(c, radius, fresh, fresh_ws);
+    ASSERT_EQ(nb.y, fresh.y) << q;
+    ASSERT_EQ(std::vector<float>(nb.w.begin() + static_cast<long>(nb.lattice_count), nb.w.end()),
+              std::vector<float>(fresh.w.begin() + static_cast<long>(fresh.lattice_count), fresh.w.end()));
+    const Vec2 z = c + rng.uniform(0, 4) * direction(rng.uniform(0, 6.283));
+    EXPECT_EQ(net.value_in(nb, z), net.value_in(fresh, z));
+  }
+  // A support from another gather: nb goes stale (and covers() says so).
+  net.support(c, ws);
+  net.step_in(nb, ws, 1.0);
+  EXPECT_FALSE(net.covers(nb, c));
 }
 
 TEST(Truncation, TailBoundHoldsOnALattice) {

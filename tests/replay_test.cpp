@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -110,36 +111,56 @@ MapSpec corridor() {
   return parse_text_map("name corridor\nbounds 0 0 20 10\ntarget 18 5\nrect 0 6 20 10\nrect 0 0 20 4\n", "corridor");
 }
 
+// One backup at a time and in batches (learner.replay_batch: the corridor's
+// 16 transitions in one group, their targets held while the group is
+// backed up): both carry the value back, the batches at least 0.8 as far
+// at every point (measured, 20000 transitions evaluated: V(3) 12.64 one at
+// a time, 15.32 in batches of 64; V(16) 14.53 and 17.71).
 TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
   const MapSpec map = corridor();
-  ExperimentOptions o = preset_options("model-free");
-  o.learner.replay_budget = 1.0;
-  validate(o);
-  auto structure = make_network_structure(map, o);
-  PrbfNetwork net(structure, std::vector<double>(structure->layout().size(), 0.0));  // V = 0: nothing learned
-  ReplayMemory memory(structure->layout().lattice(), o.learner.replay_directions);
-  for (int k = 2; k < 17; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
-  memory.add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
-  EvalWorkspace ws;
-  const auto v = [&](double x) { return net.value({x, 5.0}, ws); };
-  ASSERT_EQ(v(3.0), 0.0);
-  PrioritizedReplay replay(ReplayOptions::from(o, map.target));
-  // Without a budget nothing moves.
-  EXPECT_EQ(replay.run(net, memory, 0).backups, 0u);
-  EXPECT_EQ(v(3.0), 0.0);
-  const ReplayStats s = replay.run(net, memory, 20000);
-  EXPECT_GT(s.backups, 16u);
-  // V now falls off from the target along the corridor: positive all the way
-  // back to where the robot started, increasing toward the target.
-  double before = 0.0;
-  for (double x = 3.0; x <= 16.0; x += 1.0) {
-    EXPECT_GT(v(x), before) << "x = " << x;
-    before = v(x);
+  std::vector<double> sequential;
+  for (const int batch : {1, 64}) {
+    SCOPED_TRACE("batch " + std::to_string(batch));
+    ExperimentOptions o = preset_options("model-free");
+    o.learner.replay_budget = 1.0;
+    o.learner.replay_batch = batch;
+    validate(o);
+    auto structure = make_network_structure(map, o);
+    PrbfNetwork net(structure, std::vector<double>(structure->layout().size(), 0.0));  // V = 0: nothing learned
+    ReplayMemory memory(structure->layout().lattice(), o.learner.replay_directions);
+    for (int k = 2; k < 17; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
+    memory.add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
+    EvalWorkspace ws;
+    const auto v = [&](double x) { return net.value({x, 5.0}, ws); };
+    ASSERT_EQ(v(3.0), 0.0);
+    PrioritizedReplay replay(ReplayOptions::from(o, map.target));
+    // Without a budget nothing moves.
+    EXPECT_EQ(replay.run(net, memory, 0).backups, 0u);
+    EXPECT_EQ(v(3.0), 0.0);
+    const ReplayStats s = replay.run(net, memory, 20000);
+    EXPECT_GT(s.backups, 16u);
+    // V now falls off from the target along the corridor: positive all the way
+    // back to where the robot started, increasing toward the target.
+    double before = 0.0;
+    for (double x = 3.0; x <= 16.0; x += 1.0) {
+      EXPECT_GT(v(x), before) << "x = " << x;
+      before = v(x);
+    }
+    EXPECT_GT(v(3.0), 0.5);
+    // Never above a straight path's value, r_p / (1 - gamma) gamma^(d / R).
+    for (double x = 3.0; x <= 17.0; x += 1.0)
+      EXPECT_LE(v(x), 2.5 / (1 - o.learner.gamma) * std::pow(o.learner.gamma, (18.0 - x) / 1.0) + 1e-6) << x;
+    std::vector<double> values;
+    for (double x = 3.0; x <= 17.0; x += 1.0) values.push_back(v(x));
+    if (batch == 1) {
+      sequential = values;
+    } else {
+      for (std::size_t k = 0; k < values.size(); ++k)
+        EXPECT_GT(values[k], 0.8 * sequential[k]) << "x = " << 3 + k;
+    }
+    std::printf("batch %d: %zu evaluated, %zu backups, V(3) %.4f V(10) %.4f V(16) %.4f\n", batch, s.evaluated,
+                s.backups, v(3.0), v(10.0), v(16.0));
   }
-  EXPECT_GT(v(3.0), 0.5);
-  // Never above a straight path's value, r_p / (1 - gamma) gamma^(d / R).
-  for (double x = 3.0; x <= 17.0; x += 1.0)
-    EXPECT_LE(v(x), 2.5 / (1 - o.learner.gamma) * std::pow(o.learner.gamma, (18.0 - x) / 1.0) + 1e-6) << x;
 }
 
 // learner.replay_order uniform: the same corridor, transitions drawn at
@@ -232,13 +253,15 @@ std::string slurp(const std::filesystem::path& p) {
 TEST(PrioritizedReplay, AStoppedRunResumesToTheSameOutputs) {
   namespace fs = std::filesystem;
   const MapSpec map = load_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/env1.map");
-  for (const ReplayOrder order : {ReplayOrder::Prioritized, ReplayOrder::Uniform}) {
-    SCOPED_TRACE(order == ReplayOrder::Uniform ? "uniform" : "prioritized");
+  for (const auto& [order, batch] : {std::pair{ReplayOrder::Prioritized, 1}, std::pair{ReplayOrder::Prioritized, 64},
+                                      std::pair{ReplayOrder::Uniform, 1}}) {
+    SCOPED_TRACE(order == ReplayOrder::Uniform ? "uniform" : "prioritized, batch " + std::to_string(batch));
     ExperimentOptions o = preset_options("model-free");
     o.epochs = 16;
     o.seed = 5;
     o.learner.replay_budget = 5.0;
     o.learner.replay_order = order;
+    o.learner.replay_batch = batch;
     validate(o);
     const fs::path base = fs::temp_directory_path() / "rbfnav_replay_resume";
     fs::remove_all(base);

@@ -7,16 +7,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "rbfnav/kernels/gaussian_sums.hpp"
-#include "rbfnav/kernels/lattice_gaussian_sums.hpp"
 #include "base/tsan_handoff.hpp"
 
 namespace rbfnav {
-
-namespace {
-// Candidates per call of the lattice kernel (its local query copies).
-constexpr std::size_t kBlock = 64;
-}  // namespace
 
 CandidateSearch::CandidateSearch(int k, double radius, bool reachable_only, SearchOptions options, double reach)
     : radius_(radius), reach_(std::max(radius, reach)), reachable_only_(reachable_only), options_(options) {
@@ -47,41 +40,12 @@ void CandidateSearch::evaluate_shared(const PrbfNetwork& net, Vec2 pos, EvalWork
     ws.qy[j] = static_cast<float>(c.y - nb.origin.y);
   }
   const std::size_t n = nb.size();
-  const std::size_t lat = nb.lattice_count;  // the lattice rows first, then the rest
-  const float h = static_cast<float>(net.structure().layout().lattice().spacing);
-  const float wp = static_cast<float>(net.structure().w_positive());
-  const float wn = static_cast<float>(net.structure().w_negative());
-  // Lattice-row queries: relative to the rows' lattice point.
-  const Vec2 shift = nb.origin - nb.lattice_base;
-  const std::size_t scratch = lat > 0 ? kernels::lattice_gaussian_scratch_floats(nb.columns) : 0;
+  const std::size_t scratch = PrbfNetwork::sums_scratch_floats(nb);
   ws.extra_num.resize(k);
   ws.extra_den.resize(k);
   auto block = [&](std::size_t b, std::size_t e, std::vector<float>& scratch_space) {
-    if (lat == 0) {
-      kernels::gaussian_sums_batch_f32(e - b, ws.qx.data() + b, ws.qy.data() + b, n, nb.cx.data(), nb.cy.data(),
-                                       nb.w.data(), nb.y.data(), ws.num.data() + b, ws.den.data() + b);
-      return;
-    }
-    float lx[kBlock], ly[kBlock];
-    for (std::size_t j0 = b; j0 < e; j0 += kBlock) {
-      const std::size_t m = std::min(kBlock, e - j0);
-      for (std::size_t t = 0; t < m; ++t) {
-        lx[t] = static_cast<float>(ws.qx[j0 + t] + shift.x);
-        ly[t] = static_cast<float>(ws.qy[j0 + t] + shift.y);
-      }
-      kernels::lattice_gaussian_sums_batch_f32(m, lx, ly, h, nb.row.size(), nb.row.data(), nb.col.data(),
-                                               nb.len.data(), nb.y.data(), wp, wn, ws.num.data() + j0,
-                                               ws.den.data() + j0, scratch_space.data());
-    }
-    if (lat < n) {  // the target neuron
-      kernels::gaussian_sums_batch_f32(e - b, ws.qx.data() + b, ws.qy.data() + b, n - lat, nb.cx.data() + lat,
-                                       nb.cy.data() + lat, nb.w.data() + lat, nb.y.data() + lat,
-                                       ws.extra_num.data() + b, ws.extra_den.data() + b);
-      for (std::size_t j = b; j < e; ++j) {
-        ws.num[j] += ws.extra_num[j];
-        ws.den[j] += ws.extra_den[j];
-      }
-    }
+    net.sums_in(nb, e - b, ws.qx.data() + b, ws.qy.data() + b, ws.num.data() + b, ws.den.data() + b,
+                ws.extra_num.data() + b, ws.extra_den.data() + b, scratch_space.data());
   };
   const auto threshold = static_cast<std::size_t>(options_.parallel_threshold);
   if (threshold > 0 && k * n >= threshold && k >= 4) {

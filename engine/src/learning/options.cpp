@@ -40,6 +40,9 @@ void validate(const ExperimentOptions& o) {
   const LearnerOptions& l = o.learner;
   check(!l.reflex_free_candidates || l.reachable_candidates, "learner.reflex_free_candidates",
         "needs learner.reachable_candidates=true (it extends that test)");
+  check(l.replay_batch == 1 || l.replay_order == ReplayOrder::Prioritized, "learner.replay_batch",
+        "batches prioritized replay only: with learner.replay_order=uniform it must be 1, got " +
+            std::to_string(l.replay_batch));
   check(!l.reachable_candidates || o.candidate_reach() <= sn.range, "learner.reachable_candidates",
         "tests rays of " + format_double(o.candidate_reach()) + " map units to the candidates, beyond sensor.range (" +
             format_double(sn.range) + ")");

@@ -344,6 +344,11 @@ const std::vector<Entry>& entries() {
       entry("learner.replay_directions", "the replay memory keeps one transition per lattice cell and this many directions",
             "", RBFNAV_FIELD(learner.replay_directions))
           .in(from_to(1, 256)),
+      entry("learner.replay_batch",
+            "prioritized replay pops this many transitions at once and backs them up in groups by place, the "
+            "targets of a group from one batched evaluation (1: one at a time)",
+            "none", RBFNAV_FIELD(learner.replay_batch))
+          .in(from_to(1, 4096)),
       entry("learner.reflex_backup",
             "at a reflex, V at the point its ray hit moves this share of the way down to r_n + gamma V(where the robot "
             "is) (0: off)",

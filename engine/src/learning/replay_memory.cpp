@@ -44,6 +44,7 @@ void ReplayMemory::add(const Transition& t) {
 }
 
 void ReplayMemory::index_arrivals() {
+  if (indexed_) return;  // (no add since)
   tiles_x_ = (std::uint64_t{lattice_.nx} + kTile - 1) / kTile;
   numbers_ = tiles_x_ * ((std::uint64_t{lattice_.ny} + kTile - 1) / kTile) * kTileCells;  // (number numbers_: off the lattice)
   const std::size_t n = transitions_.size();

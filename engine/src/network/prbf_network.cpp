@@ -267,6 +267,65 @@ double PrbfNetwork::lattice_terms(const Neighbourhood& nb, Vec2 x, float* g, dou
       static_cast<float>(structure_->w_negative()), g, num, scratch);
 }
 
+std::size_t PrbfNetwork::sums_scratch_floats(const Neighbourhood& nb) {
+  return nb.lattice_count > 0 ? kernels::lattice_gaussian_scratch_floats(nb.columns) : 0;
+}
+
+void PrbfNetwork::sums_in(const Neighbourhood& nb, std::size_t k, const float* qx, const float* qy, double* num,
+                          double* den, double* extra_num, double* extra_den, float* scratch) const {
+  const std::size_t n = nb.size();
+  const std::size_t lat = nb.lattice_count;  // the lattice rows first, then the rest
+  if (lat == 0) {
+    kernels::gaussian_sums_batch_f32(k, qx, qy, n, nb.cx.data(), nb.cy.data(), nb.w.data(), nb.y.data(), num, den);
+    return;
+  }
+  const float h = static_cast<float>(structure_->layout().lattice().spacing);
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  // Lattice-row queries: relative to the rows' lattice point.
+  const Vec2 shift = nb.origin - nb.lattice_base;
+  constexpr std::size_t kBlock = 64;
+  float lx[kBlock], ly[kBlock];
+  for (std::size_t j0 = 0; j0 < k; j0 += kBlock) {
+    const std::size_t m = std::min(kBlock, k - j0);
+    for (std::size_t t = 0; t < m; ++t) {
+      lx[t] = static_cast<float>(qx[j0 + t] + shift.x);
+      ly[t] = static_cast<float>(qy[j0 + t] + shift.y);
+    }
+    kernels::lattice_gaussian_sums_batch_f32(m, lx, ly, h, nb.row.size(), nb.row.data(), nb.col.data(), nb.len.data(),
+                                             nb.y.data(), wp, wn, num + j0, den + j0, scratch);
+  }
+  if (lat < n) {  // the target neuron
+    kernels::gaussian_sums_batch_f32(k, qx, qy, n - lat, nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat,
+                                     nb.y.data() + lat, extra_num, extra_den);
+    for (std::size_t j = 0; j < k; ++j) {
+      num[j] += extra_num[j];
+      den[j] += extra_den[j];
+    }
+  }
+}
+
+void PrbfNetwork::step_in(Neighbourhood& nb, const EvalWorkspace& ws, double step) {
+  const std::size_t n = ws.index.size();
+  // Where each entry sits in nb: ws.slot (min_phi > 0), or every entry in
+  // nb's order (min_phi = 0).
+  const bool slots = ws.slot.size() == n;
+  const bool current = nb.network_id == id_ && nb.version == version_ &&
+                       (slots || (n == nb.size() && (n == 0 || ws.index.front() == nb.index.front())));
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  for (std::size_t k = 0; k < n; ++k) {
+    double& v = y_[ws.index[k]];
+    v += step * ws.phi[k];
+    if (!current) continue;
+    const std::size_t s = slots ? ws.slot[k] : k;
+    nb.y[s] = static_cast<float>(v);
+    if (s >= nb.lattice_count) nb.w[s] = v > 0.0 ? wp : wn;  // rows take their width from y
+  }
+  ++version_;
+  if (current) nb.version = version_;
+}
+
 double PrbfNetwork::value(Vec2 x, EvalWorkspace& ws) const {
   gather(x, structure_->cutoff(), ws.near, ws);
   return value_in(ws.near, x);
@@ -350,6 +409,7 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
   if (!(den > 0.0)) {  // no support: the nearest neuron alone
     ws.index.assign(1, nearest(x));
     ws.phi.assign(1, 1.0);
+    ws.slot.clear();
     return y_[ws.index[0]];
   }
   if (min_phi > 0.0) {
@@ -359,11 +419,14 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
     const double g_min = min_phi * den * (1.0 - 1e-9);
     ws.index.resize(n);
     ws.phi.resize(n);
+    ws.slot.resize(n);
     std::uint32_t* __restrict out_index = ws.index.data();
+    std::uint32_t* __restrict out_slot = ws.slot.data();
     double* __restrict out_phi = ws.phi.data();
     std::size_t m = 0;
     for (std::size_t k = 0; k < n; ++k) {  // the candidates, their g in out_phi
       out_index[m] = index[k];
+      out_slot[m] = static_cast<std::uint32_t>(k);
       out_phi[m] = g[k];
       m += g[k] >= g_min;
     }
@@ -371,16 +434,105 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
     for (std::size_t k = 0; k < m; ++k) {
       const double phi = out_phi[k] / den;
       out_index[kept] = out_index[k];
+      out_slot[kept] = out_slot[k];
       out_phi[kept] = phi;
       kept += phi >= min_phi;
     }
     ws.index.resize(kept);
     ws.phi.resize(kept);
+    ws.slot.resize(kept);
   } else {
     ws.index.assign(nb.index.begin(), nb.index.end());
     ws.phi.resize(n);
+    ws.slot.clear();
     for (std::size_t k = 0; k < n; ++k) ws.phi[k] = g[k] / den;
   }
+  return num / den;
+}
+
+double PrbfNetwork::support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi) const {
+  const std::size_t n = nb.size();
+  const std::size_t lat = nb.lattice_count;
+  if (ws.g.size() < n) ws.g.resize(n);  // (grown only: no zeroing of what the kernels write)
+  float* g = ws.g.data();
+  double den = 0.0, num = 0.0;
+  if (lat < n) {  // the target neuron
+    den = kernels::gaussian_terms_f32(static_cast<float>(x.x - nb.origin.x), static_cast<float>(x.y - nb.origin.y),
+                                      n - lat, nb.cx.data() + lat, nb.cy.data() + lat, nb.w.data() + lat, g + lat);
+    for (std::size_t k = lat; k < n; ++k) num += static_cast<double>(nb.y[k]) * g[k];
+  }
+  // The lattice rows within the cutoff of x (in y): with their whole
+  // length, a superset of x's cutoff ball, so the truncation bound holds;
+  // each maximal run of such rows through one kernel call.
+  const double h = structure_->layout().lattice().spacing;
+  const double c = structure_->cutoff();
+  const double qx = x.x - nb.lattice_base.x, qy = x.y - nb.lattice_base.y;
+  const std::size_t rows = nb.row.size();
+  const auto near_row = [&](std::size_t r) { return std::abs(nb.row[r] * h - qy) <= c; };
+  const std::size_t need = kernels::lattice_gaussian_terms_scratch_floats(nb.columns, rows);
+  if (ws.lattice_scratch.size() < need) ws.lattice_scratch.resize(need);
+  const float wp = static_cast<float>(structure_->w_positive());
+  const float wn = static_cast<float>(structure_->w_negative());
+  std::size_t offset = 0;  // of row r's first entry
+  for (std::size_t r = 0; r < rows;) {
+    if (!near_row(r)) {
+      offset += nb.len[r++];
+      continue;
+    }
+    std::size_t e = r, count = 0;
+    for (; e < rows && near_row(e); ++e) count += nb.len[e];
+    double run_num = 0.0;
+    den += kernels::lattice_gaussian_terms_f32(static_cast<float>(qx), static_cast<float>(qy), static_cast<float>(h),
+                                               e - r, nb.row.data() + r, nb.col.data() + r, nb.len.data() + r,
+                                               nb.y.data() + offset, wp, wn, g + offset, &run_num,
+                                               ws.lattice_scratch.data());
+    num += run_num;
+    r = e;
+    offset += count;
+  }
+  ws.index.clear();
+  ws.phi.clear();
+  ws.slot.clear();
+  if (!(den > 0.0)) {  // no support: the nearest neuron alone
+    ws.index.push_back(nearest(x));
+    ws.phi.push_back(1.0);
+    return y_[ws.index[0]];
+  }
+  // The neurons with phi >= min_phi: on the lattice, those within the
+  // radius where g >= min_phi den can hold for the wider width (within the
+  // cutoff: every neuron beyond it has phi below eps / 2, the truncation
+  // bound's, so min_phi >= eps loses none), each row's within its chord;
+  // and the rest.
+  const double inverse = 1.0 / den;
+  const auto keep = [&](std::size_t k) {
+    const double phi = g[k] * inverse;
+    if (!(phi >= min_phi)) return;
+    ws.index.push_back(nb.index[k]);
+    ws.phi.push_back(phi);
+    ws.slot.push_back(static_cast<std::uint32_t>(k));
+  };
+  const double w_wide = std::min(structure_->w_positive(), structure_->w_negative());
+  const double floor_g = min_phi * den;
+  const double reach = floor_g < 1.0 && floor_g > 0.0 ? std::min(c, std::sqrt(-std::log(floor_g) / w_wide) * (1.0 + 1e-6)) : c;
+  // (floor without the library call that default x86-64 flags make of
+  // std::floor; the values are small lattice column numbers)
+  const auto floor_int = [](double v) {
+    const auto i = static_cast<std::int64_t>(v);
+    return i - (v < static_cast<double>(i));
+  };
+  const double inv_h = 1.0 / h;
+  offset = 0;
+  for (std::size_t r = 0; r < rows; offset += nb.len[r++]) {
+    const double dy = nb.row[r] * h - qy;
+    if (!(std::abs(dy) <= reach)) continue;
+    const double half = std::sqrt(reach * reach - dy * dy);
+    const std::int64_t lo = -floor_int((half - qx) * inv_h) - nb.col[r];  // ceil((qx - half) / h)
+    const std::int64_t hi = floor_int((qx + half) * inv_h) - nb.col[r];
+    const std::int64_t first = std::max<std::int64_t>(lo, 0);
+    const std::int64_t last = std::min<std::int64_t>(hi, static_cast<std::int64_t>(nb.len[r]) - 1);
+    for (std::int64_t i = first; i <= last; ++i) keep(offset + static_cast<std::size_t>(i));
+  }
+  for (std::size_t k = lat; k < n; ++k) keep(k);
   return num / den;
 }
 

@@ -196,6 +196,12 @@ struct LearnerOptions {
   /// The replay memory keeps one transition per lattice cell and this many
   /// directions of the move (replay_memory.hpp). [1, 256].
   int replay_directions = 16;
+  /// Prioritized replay's batch: 1 backs up one transition at a time, each
+  /// from fresh values; more pops that many (the most urgent) at once and
+  /// backs them up in groups by place, each group through one gather, its
+  /// targets r + gamma V(x') from one batched kernel call
+  /// (prioritized_replay.hpp: the stability argument). [1, 4096].
+  int replay_batch = 1;
   /// Backups at reflexes (pessimism at walls from the paper's own senses):
   /// at a reflex, V at the point the reflex's ray hit (the robot's position
   /// + robot.sensor_range along the blocked heading) moves this share of

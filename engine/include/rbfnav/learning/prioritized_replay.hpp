@@ -19,6 +19,27 @@
 // No wall is assumed and no max is taken: every backup is along a move the
 // robot made, with the reward it got.
 //
+// Batches (learner.replay_batch = B > 1): the B most urgent transitions are
+// popped at once and taken in entry order (the memory orders its entries by
+// the lattice cell of x', so neighbours follow one another), in groups
+// whose points (x and x') fit in a square of kGroupCells lattice cells.
+// A group is backed up through one gather around it: the targets
+// r + gamma V(x') of all its transitions first, from one call of the
+// batched kernel (PrbfNetwork::sums_in), then each backup in turn, V(x) and
+// its support from the same gather, which each step keeps current
+// (PrbfNetwork::step_in). Stability: within a group the targets are held,
+// as a DQN target network held for one group; each backup is then a relaxed
+// projection of y onto the hyperplane V(x) = target (Kaczmarz's method)
+// with relaxation step sum phi^2 <= step <= 1 < 2, which moves V(x) toward
+// its target by that share of the gap and never past it, and moves no
+// other transition's held target. The targets lag by at most one group;
+// the group's end raises, as one backup would, the transitions arriving
+// within the cutoff of any of its points (one disc around the group) to
+// gamma * step * the group's largest |delta|. The sums over the group's
+// gather (a superset of each point's cutoff ball) are within the
+// truncation bound as the one-point sums are, but not the same bits: a
+// batched run differs from B = 1.
+//
 // run_uniform() is the baseline without priorities (experience replay as
 // in Lin 1992 and DQN): `budget` transitions drawn uniformly at random,
 // with replacement, from the run's random stream, each backed up the same
@@ -46,6 +67,7 @@ struct ReplayOptions {
   double gamma = 0;            ///< learner.gamma
   double reward_target = 0;    ///< learner.reward_target (r_p)
   double search_radius = 0;    ///< R, map units
+  int batch = 1;               ///< learner.replay_batch
   Vec2 target;                 ///< the fixed target (map units; the robot knows it)
   static ReplayOptions from(const ExperimentOptions& options, Vec2 target);
 };
@@ -58,6 +80,8 @@ struct ReplayStats {
 
 class PrioritizedReplay {
  public:
+  /// A batch's groups fit in squares of this many lattice cells a side.
+  static constexpr double kGroupCells = 16.0;
   explicit PrioritizedReplay(const ReplayOptions& options) : o_(options) {}
   /// Backs up transitions of `memory` on `net`, most urgent first, until
   /// `budget` transitions were evaluated or none is above the threshold.
@@ -71,9 +95,26 @@ class PrioritizedReplay {
   // support of x left in support_ws_ for the step.
   double delta_of(const PrbfNetwork& net, const Transition& t);
 
+  // The entries above the threshold onto heap_.
+  void queue_due(const ReplayMemory& memory);
+  void push(std::uint32_t entry, float priority);
+  // The backup of entry i alone (fresh values, its own gathers), its
+  // priority and its predecessors' after it.
+  void back_up_one(PrbfNetwork& net, ReplayMemory& memory, std::uint32_t i, ReplayStats& stats);
+  // run() with o_.batch > 1 (memory indexed, heap_ filled).
+  ReplayStats run_batched(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget);
+  // Backs up the group batch_[a, b) (points within the box lo-hi).
+  void back_up_group(PrbfNetwork& net, ReplayMemory& memory, std::size_t a, std::size_t b, Vec2 lo, Vec2 hi,
+                     ReplayStats& stats);
+
   ReplayOptions o_;
   EvalWorkspace support_ws_, value_ws_;
   std::vector<std::pair<float, std::uint32_t>> heap_;  // (priority, entry); stale where the memory's differs
+  // Batches: the popped entries, the group's gather and its sums.
+  std::vector<std::uint32_t> batch_;
+  Neighbourhood group_;
+  std::vector<float> qx_, qy_, scratch_;
+  std::vector<double> num_, den_, extra_num_, extra_den_, targets_;
 };
 
 }  // namespace rbfnav

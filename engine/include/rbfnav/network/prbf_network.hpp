@@ -114,6 +114,7 @@ struct EvalWorkspace {
   Neighbourhood near;          ///< value() and support(): the cutoff ball of one point
   std::vector<std::uint32_t> index;  ///< support(): the neurons ...
   std::vector<double> phi;           ///< ... and their normalized weights
+  std::vector<std::uint32_t> slot;   ///< support_in() with min_phi > 0, support_in_f32(): each entry's position in the neighbourhood (else empty)
   std::vector<float> g;
   Neighbourhood search;        ///< CandidateSearch: the shared gather, kept as a cache
   std::vector<float> qx, qy;   ///< CandidateSearch: admissible candidates, local coordinates
@@ -201,6 +202,28 @@ class PrbfNetwork {
   /// min_phi > 0 only the entries with phi >= min_phi, in nb's order (a TD
   /// update's features: the rest would be dropped; V(x) is over all).
   double support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi = 0.0) const;
+  /// support_in(), with V(x) and the normalization from the float kernels'
+  /// sums (value_in()'s accuracy) rather than sums in double: the cost of
+  /// one kernel call over a large neighbourhood (batched replay's, whose
+  /// gathers hold a group's cutoff balls). Fills ws.slot whatever min_phi.
+  double support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi) const;
+
+  /// The PRBF sums of k points over the neurons of nb through the batched
+  /// kernels (lattice rows and the rest): num[j] = sum y g, den[j] = sum g
+  /// at the point (qx[j], qy[j]), in map units relative to nb.origin, so
+  /// V = num / den where nb covers the point (den > 0). extra_num,
+  /// extra_den: k doubles of scratch each; scratch: at least
+  /// sums_scratch_floats(nb) floats. Reads
+  /// only nb and the structure: any number of threads may call it at once,
+  /// each with its own scratch.
+  void sums_in(const Neighbourhood& nb, std::size_t k, const float* qx, const float* qy, double* num, double* den,
+               double* extra_num, double* extra_den, float* scratch) const;
+  static std::size_t sums_scratch_floats(const Neighbourhood& nb);
+  /// The gradient rule's step over the support support_in(nb, x, ws, ...)
+  /// last left in ws: y_p <- y_p + step phi_p(x), and the same in nb's
+  /// copies, so nb stays current (covers() holds after it as before; a
+  /// support from elsewhere, or nb not current: nb goes stale).
+  void step_in(Neighbourhood& nb, const EvalWorkspace& ws, double step);
 
   /// Gathers every neuron within `radius` (map units) of `origin` into nb,
   /// replacing its contents. nb holds copies (no reference to the network);
