@@ -172,18 +172,24 @@ p("`search.parallel_threshold` (default 32768 = K x n) follows from this table: 
   "thread only pays for wide neurons (about 1,000 neighbours per candidate), and then little.")
 p()
 if os.path.isfile(os.path.join(out, "replay.json")):
-    r = medians(load("replay.json")).get("BM_PrioritizedReplayPass")
+    rm = medians(load("replay.json"))
+    passes = [(int(k.split("/")[1]), b) for k, b in rm.items() if k.startswith("BM_PrioritizedReplayPass/")]
+    passes.sort()
+    r = passes[0][1] if passes else None
     if r:
         p("## Replay of the robot's transitions at 10^6 neurons (`replay_benchmark`)")
         p()
         p("The room of 10^6 neurons with the `model-free` preset (spacing 1, sigma 0.5 / 1): a prioritized replay "
-          f"pass (PrioritizedReplay::run) over {r['transitions']:,.0f} transitions of a robot walk, every entry due. "
-          "A transition evaluated: one truncated V(x') and the support of x; a backup adds the sparse update and "
-          "the raising of the transitions arriving near x. Median over 5 repetitions, one core.")
+          f"pass (PrioritizedReplay::run) over {r['transitions']:,.0f} transitions of a robot walk, every entry due, "
+          "one at a time (`learner.replay_batch` 1) and in batches. A transition evaluated: one truncated V(x') "
+          "and the support of x; a backup adds the sparse update and the raising of the transitions arriving near "
+          "x (near its group, in batches). Medians over the repetitions, one core.")
         p()
-        p("| pass | transitions evaluated / s | backups / s | target |")
-        p("|---|---|---|---|")
-        p(f"| {ns(r) / 1e6:.1f} ms | {r['evaluated_per_s']:,.0f} | {r['backups_per_s']:,.0f} | 1,000,000 / s |")
+        p("| learner.replay_batch | pass | transitions evaluated / s | backups / s | against batch 1 | target |")
+        p("|---|---|---|---|---|---|")
+        for batch, b in passes:
+            p(f"| {batch} | {ns(b) / 1e6:.1f} ms | {b['evaluated_per_s']:,.0f} | {b['backups_per_s']:,.0f} | "
+              f"{b['evaluated_per_s'] / r['evaluated_per_s']:.2f}x | 1,000,000 / s |")
         p()
         a = medians(load("replay.json")).get("BM_RaiseArrivalsWithinCutoff")
         if a:

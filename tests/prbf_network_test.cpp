@@ -182,19 +182,24 @@ TEST(PrbfNetwork, FloatSupportOverAGatherKeepsTheNeuronsAboveEps) {
     std::map<std::uint32_t, double> got;
     for (std::size_t k = 0; k < ws.index.size(); ++k) {
       EXPECT_EQ(nb.index[ws.slot[k]], ws.index[k]);
-      EXPECT_GE(ws.phi[k], eps);
+      EXPECT_LE(distance(net.structure().layout().centre(ws.index[k]), x), net.structure().cutoff());
       got[ws.index[k]] = ws.phi[k];
     }
-    // Every neuron of the ball clearly above eps is kept, with its phi to
-    // float accuracy; none clearly below it is.
+    // Every neuron of the ball above eps is kept (and some below it, on
+    // the disc where either width could be above), each with its phi to
+    // float accuracy; none beyond the cutoff.
+    std::size_t above = 0;
     for (const auto& [i, phi] : want) {
-      if (phi >= 1.001 * eps) {
+      if (got.count(i)) {
+        EXPECT_NEAR(got[i], phi, 1e-5 * phi + 1e-12) << "neuron " << i;
+      }
+      if (phi >= eps) {
+        ++above;
         ASSERT_TRUE(got.count(i)) << "neuron " << i << " phi " << phi;
-        EXPECT_NEAR(got[i], phi, 1e-5 * phi + 1e-12);
-      } else if (phi < 0.999 * eps) {
-        EXPECT_FALSE(got.count(i)) << "neuron " << i << " phi " << phi;
       }
     }
+    EXPECT_LT(got.size(), want.size());  // fewer than the whole ball
+    EXPECT_GE(got.size(), above);
   }
 }
 

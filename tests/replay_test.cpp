@@ -113,9 +113,9 @@ MapSpec corridor() {
 
 // One backup at a time and in batches (learner.replay_batch: the corridor's
 // 16 transitions in one group, their targets held while the group is
-// backed up): both carry the value back, the batches at least 0.8 as far
-// at every point (measured, 20000 transitions evaluated: V(3) 12.64 one at
-// a time, 15.32 in batches of 64; V(16) 14.53 and 17.71).
+// backed up): both carry the value back, to within 5% at every point
+// (measured, 20000 transitions evaluated: V(3) 12.64 one at a time, 12.32
+// in batches of 64; V(16) 14.53 and 14.21).
 TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
   const MapSpec map = corridor();
   std::vector<double> sequential;
@@ -156,7 +156,7 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
       sequential = values;
     } else {
       for (std::size_t k = 0; k < values.size(); ++k)
-        EXPECT_GT(values[k], 0.8 * sequential[k]) << "x = " << 3 + k;
+        EXPECT_NEAR(values[k], sequential[k], 0.05 * sequential[k]) << "x = " << 3 + k;
     }
     std::printf("batch %d: %zu evaluated, %zu backups, V(3) %.4f V(10) %.4f V(16) %.4f\n", batch, s.evaluated,
                 s.backups, v(3.0), v(10.0), v(16.0));

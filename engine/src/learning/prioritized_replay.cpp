@@ -195,8 +195,8 @@ void PrioritizedReplay::back_up_group(PrbfNetwork& net, ReplayMemory& memory, st
   for (std::size_t j = 0; j < k; ++j) {
     const std::uint32_t i = batch_[a + j];
     if (!net.covers(group_, ts[i].from)) net.refresh(group_);  // (a support that fell back to the nearest neuron)
-    // (The support's neurons with phi >= eps, the truncation tolerance: the
-    // gather reaches beyond the cutoff ball, whose rest is below that.)
+    // (min_phi eps, the truncation tolerance: the step moves the neurons
+    // within the radius where phi can reach eps, not the whole gather.)
     const double delta = targets_[j] - net.support_in_f32(group_, ts[i].from, support_ws_, net.structure().tolerance());
     ++stats.evaluated;
     if (!(std::abs(delta) > o_.threshold)) {

@@ -498,22 +498,16 @@ double PrbfNetwork::support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspac
     ws.phi.push_back(1.0);
     return y_[ws.index[0]];
   }
-  // The neurons with phi >= min_phi: on the lattice, those within the
-  // radius where g >= min_phi den can hold for the wider width (within the
-  // cutoff: every neuron beyond it has phi below eps / 2, the truncation
-  // bound's, so min_phi >= eps loses none), each row's within its chord;
-  // and the rest.
+  // The support: on the lattice, the neurons within `reach` of x, the
+  // radius beyond which g < min_phi den for either width (so phi < min_phi;
+  // at most the cutoff, beyond which every phi is below eps / 2, the
+  // truncation bound's), each row's within its chord, whole runs at once;
+  // the rest (off the lattice) where phi >= min_phi.
   const double inverse = 1.0 / den;
-  const auto keep = [&](std::size_t k) {
-    const double phi = g[k] * inverse;
-    if (!(phi >= min_phi)) return;
-    ws.index.push_back(nb.index[k]);
-    ws.phi.push_back(phi);
-    ws.slot.push_back(static_cast<std::uint32_t>(k));
-  };
   const double w_wide = std::min(structure_->w_positive(), structure_->w_negative());
   const double floor_g = min_phi * den;
-  const double reach = floor_g < 1.0 && floor_g > 0.0 ? std::min(c, std::sqrt(-std::log(floor_g) / w_wide) * (1.0 + 1e-6)) : c;
+  const double reach =
+      floor_g < 1.0 && floor_g > 0.0 ? std::min(c, std::sqrt(-std::log(floor_g) / w_wide) * (1.0 + 1e-6)) : c;
   // (floor without the library call that default x86-64 flags make of
   // std::floor; the values are small lattice column numbers)
   const auto floor_int = [](double v) {
@@ -521,18 +515,41 @@ double PrbfNetwork::support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspac
     return i - (v < static_cast<double>(i));
   };
   const double inv_h = 1.0 / h;
+  // Each row's half chord first, in one loop (independent square roots;
+  // a negative one: the row is out of reach).
+  ws.chord.resize(rows);
+  double* __restrict chord = ws.chord.data();
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double dy = nb.row[r] * h - qy;
+    chord[r] = std::abs(dy) <= reach ? std::sqrt(std::max(0.0, reach * reach - dy * dy)) : -1.0;
+  }
   offset = 0;
   for (std::size_t r = 0; r < rows; offset += nb.len[r++]) {
-    const double dy = nb.row[r] * h - qy;
-    if (!(std::abs(dy) <= reach)) continue;
-    const double half = std::sqrt(reach * reach - dy * dy);
+    const double half = chord[r];
+    if (half < 0.0) continue;
     const std::int64_t lo = -floor_int((half - qx) * inv_h) - nb.col[r];  // ceil((qx - half) / h)
     const std::int64_t hi = floor_int((qx + half) * inv_h) - nb.col[r];
     const std::int64_t first = std::max<std::int64_t>(lo, 0);
     const std::int64_t last = std::min<std::int64_t>(hi, static_cast<std::int64_t>(nb.len[r]) - 1);
-    for (std::int64_t i = first; i <= last; ++i) keep(offset + static_cast<std::size_t>(i));
+    if (first > last) continue;
+    const std::size_t from = offset + static_cast<std::size_t>(first), count = static_cast<std::size_t>(last - first + 1);
+    const std::size_t at = ws.index.size();
+    ws.index.insert(ws.index.end(), nb.index.begin() + static_cast<std::ptrdiff_t>(from),
+                    nb.index.begin() + static_cast<std::ptrdiff_t>(from + count));
+    ws.phi.resize(at + count);
+    ws.slot.resize(at + count);
+    for (std::size_t t = 0; t < count; ++t) {
+      ws.phi[at + t] = g[from + t] * inverse;
+      ws.slot[at + t] = static_cast<std::uint32_t>(from + t);
+    }
   }
-  for (std::size_t k = lat; k < n; ++k) keep(k);
+  for (std::size_t k = lat; k < n; ++k) {
+    const double phi = g[k] * inverse;
+    if (!(phi >= min_phi)) continue;
+    ws.index.push_back(nb.index[k]);
+    ws.phi.push_back(phi);
+    ws.slot.push_back(static_cast<std::uint32_t>(k));
+  }
   return num / den;
 }
 

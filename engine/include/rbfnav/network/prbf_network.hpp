@@ -114,6 +114,7 @@ struct EvalWorkspace {
   Neighbourhood near;          ///< value() and support(): the cutoff ball of one point
   std::vector<std::uint32_t> index;  ///< support(): the neurons ...
   std::vector<double> phi;           ///< ... and their normalized weights
+  std::vector<double> chord;         ///< support_in_f32(): each row's half chord
   std::vector<std::uint32_t> slot;   ///< support_in() with min_phi > 0, support_in_f32(): each entry's position in the neighbourhood (else empty)
   std::vector<float> g;
   Neighbourhood search;        ///< CandidateSearch: the shared gather, kept as a cache
@@ -203,9 +204,15 @@ class PrbfNetwork {
   /// update's features: the rest would be dropped; V(x) is over all).
   double support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi = 0.0) const;
   /// support_in(), with V(x) and the normalization from the float kernels'
-  /// sums (value_in()'s accuracy) rather than sums in double: the cost of
-  /// one kernel call over a large neighbourhood (batched replay's, whose
-  /// gathers hold a group's cutoff balls). Fills ws.slot whatever min_phi.
+  /// sums (value_in()'s accuracy) over nb's lattice rows within the cutoff
+  /// of x (and the rest), rather than sums in double over all of nb: about
+  /// the cost of one point's kernel call however large nb is (batched
+  /// replay's, whose gathers hold a group's cutoff balls). The support
+  /// (ws.index, ws.phi, ws.slot): the lattice neurons within the radius
+  /// where phi >= min_phi can hold for either width (every one with
+  /// phi >= min_phi, and some below), and the others with phi >= min_phi;
+  /// min_phi >= the truncation tolerance (smaller ones keep at most the
+  /// cutoff ball).
   double support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspace& ws, double min_phi) const;
 
   /// The PRBF sums of k points over the neurons of nb through the batched
