@@ -195,7 +195,7 @@ if os.path.isfile(os.path.join(out, "replay.json")):
         if a:
             p(f"The raising alone (`BM_RaiseArrivalsWithinCutoff`: the transitions arriving within the cutoff of "
               f"each x of the memory, {a['arrivals_per_lookup']:.0f} a lookup on average): "
-              f"{1e9 / a['lookups_per_s']:.2f} us a lookup.")
+              f"{1e6 / a['lookups_per_s']:.2f} us a lookup.")
             p()
 p("## Scaling: 10^3 to 10^7 neurons (`scaling_benchmark`)")
 p()

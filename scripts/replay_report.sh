@@ -8,6 +8,7 @@
 #   uniformB     + replay of the transitions drawn uniformly, budget B;
 #   prioritizedB + prioritized sweeping over them, budget B;
 #   batchedB     the same in batches of 256 (learner.replay_batch);
+#   batchedB-N   in batches of N;
 # (B: each of BUDGETS, transitions evaluated per learning step), on env1,
 # env2, env3 (their own targets) and the MovingAI maps of MAPS (3 goals of
 # each scenario file as targets), each at its epoch count; then
@@ -62,6 +63,7 @@ variant_flags() {
     mf) echo "--preset model-free" ;;
     uniform*) echo "--preset model-free --set learner.replay_budget=${1#uniform} --set learner.replay_order=uniform" ;;
     prioritized*) echo "--preset model-free --set learner.replay_budget=${1#prioritized}" ;;
+    batched*-*) b=${1#batched}; echo "--preset model-free --set learner.replay_budget=${b%-*} --set learner.replay_batch=${b#*-}" ;;
     batched*) echo "--preset model-free --set learner.replay_budget=${1#batched} --set learner.replay_batch=256" ;;
     *) echo "replay_report: unknown variant '$1'" >&2; exit 2 ;;
   esac

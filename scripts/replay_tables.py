@@ -51,15 +51,16 @@ def label(v):
     if v.startswith("prioritized"):
         return "model-free + prioritized replay, budget " + v[len("prioritized"):]
     if v.startswith("batched"):
-        return "model-free + prioritized replay in batches of 256, budget " + v[len("batched"):]
+        budget, _, batch = v[len("batched"):].partition("-")
+        return f"model-free + prioritized replay in batches of {batch or 256}, budget {budget}"
     return v
 
 
 def order(v):
     for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized", "batched"]):
         if v == p or (p in ("uniform", "prioritized", "batched") and v.startswith(p)):
-            digits = v[len(p):]
-            return (i, int(digits) if digits.isdigit() else 0)
+            digits = v[len(p):].split("-")
+            return (i, *[int(d) if d.isdigit() else 0 for d in digits])
     return (9, 0)
 
 
