@@ -111,8 +111,8 @@ TEST(CandidateSearch, ReflexFreeCandidatesKeepTheSensorClear) {
   EXPECT_TRUE(world->segment_free(pos, pos + 1.2 * reflex_free.directions()[b.candidate]));
   EXPECT_FALSE(world->segment_free(pos, pos + 1.2 * reflex_free.directions()[0]));
   // Learning on env3 (the cup), 30 epochs: the model-free preset's training
-  // epochs meet hundreds of reflexes (344 with seed 1), reflex-free
-  // candidates about a sixth as many (56).
+  // epochs meet hundreds of reflexes (441 with seed 1, measured at stop 32),
+  // reflex-free candidates about a sixth as many (72).
   long reflexes[2] = {0, 0};
   for (int f = 0; f < 2; ++f) {
     ExperimentOptions lo = preset_options("model-free");
