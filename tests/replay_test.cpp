@@ -163,6 +163,37 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
   }
 }
 
+// A phase after new moves: the memory renumbers its entries (by the cell of
+// x') before the phase queues them, so every new transition is evaluated,
+// one at a time and in batches. (Queued before the renumbering, the
+// transitions added in cells before the old ones were never evaluated:
+// their heap entries named other transitions.)
+TEST(PrioritizedReplay, EvaluatesTheTransitionsAddedSinceTheLastPhase) {
+  const MapSpec map = corridor();
+  for (const int batch : {1, 64}) {
+    SCOPED_TRACE("batch " + std::to_string(batch));
+    ExperimentOptions o = preset_options("model-free");
+    o.learner.replay_budget = 1.0;
+    o.learner.replay_batch = batch;
+    validate(o);
+    auto structure = make_network_structure(map, o);
+    PrbfNetwork net(structure, std::vector<double>(structure->layout().size(), 0.0));
+    ReplayMemory memory(structure->layout().lattice(), o.learner.replay_directions);
+    for (int k = 10; k < 17; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
+    memory.add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
+    PrioritizedReplay replay(ReplayOptions::from(o, map.target));
+    replay.run(net, memory, 1000);
+    for (const float p : memory.priorities()) ASSERT_NE(p, ReplayMemory::kNew);
+    for (int k = 2; k < 10; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});  // cells before
+    ASSERT_EQ(memory.size(), 16u);
+    const ReplayStats s = replay.run(net, memory, memory.size());
+    EXPECT_EQ(s.evaluated, memory.size());
+    std::size_t unevaluated = 0;
+    for (const float p : memory.priorities()) unevaluated += p == ReplayMemory::kNew;
+    EXPECT_EQ(unevaluated, 0u);
+  }
+}
+
 // learner.replay_order uniform: the same corridor, transitions drawn at
 // random instead of by priority, also carry the value back (the baseline of
 // the comparison); the draws come from the given stream, so the same seed

@@ -71,8 +71,8 @@ void PrioritizedReplay::push(std::uint32_t entry, float priority) {
 }
 
 ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget) {
+  memory.index_arrivals();  // first: it renumbers the entries the heap names
   queue_due(memory);
-  memory.index_arrivals();
   if (o_.batch > 1) return run_batched(net, memory, budget);
   ReplayStats stats;
   const std::vector<float>& priority = memory.priorities();
@@ -182,19 +182,18 @@ void PrioritizedReplay::back_up_group(PrbfNetwork& net, ReplayMemory& memory, st
   if (scratch_.size() < need) scratch_.resize(need);
   net.sums_in(group_, k, qx_.data(), qy_.data(), num_.data(), den_.data(), extra_num_.data(), extra_den_.data(),
               scratch_.data());
-  // (The ceiling, straight_path_value, as v_T exp(|x - target| ln(gamma) / R).)
   const double v_target = o_.reward_target / (1.0 - o_.gamma);
-  const double decay = std::log(o_.gamma) / o_.search_radius;
   for (std::size_t j = 0; j < k; ++j) {
     const Transition& t = ts[batch_[a + j]];
     const double v_to = den_[j] > 0.0 ? num_[j] / den_[j] : net.value(t.to, value_ws_);
-    targets_[j] = std::min(t.reward + o_.gamma * v_to, v_target * std::exp(decay * distance(t.from, o_.target)));
+    targets_[j] = std::min(t.reward + o_.gamma * v_to,
+                           straight_path_value(t.from, o_.target, v_target, o_.gamma, o_.search_radius));
   }
   // The backups, in turn, over the same gather.
   double largest = 0.0;
   for (std::size_t j = 0; j < k; ++j) {
     const std::uint32_t i = batch_[a + j];
-    if (!net.covers(group_, ts[i].from)) net.refresh(group_);  // (a support that fell back to the nearest neuron)
+    if (!net.covers(group_, ts[i].from)) net.refresh(group_);  // (after a support that fell back to the nearest neuron)
     // (min_phi eps, the truncation tolerance: the step moves the neurons
     // within the radius where phi can reach eps, not the whole gather.)
     const double delta = targets_[j] - net.support_in_f32(group_, ts[i].from, support_ws_, net.structure().tolerance());

@@ -307,11 +307,19 @@ void PrbfNetwork::sums_in(const Neighbourhood& nb, std::size_t k, const float* q
 
 void PrbfNetwork::step_in(Neighbourhood& nb, const EvalWorkspace& ws, double step) {
   const std::size_t n = ws.index.size();
-  // Where each entry sits in nb: ws.slot (min_phi > 0), or every entry in
-  // nb's order (min_phi = 0).
-  const bool slots = ws.slot.size() == n;
-  const bool current = nb.network_id == id_ && nb.version == version_ &&
-                       (slots || (n == nb.size() && (n == 0 || ws.index.front() == nb.index.front())));
+  // Where each entry sits in nb: ws.slot (support_in with min_phi > 0,
+  // support_in_f32), or every entry in nb's order (min_phi = 0); checked
+  // entry by entry, so that a support of another gather (or slots left by
+  // an earlier call) only makes nb stale.
+  bool slots = ws.slot.size() == n;
+  bool current = nb.network_id == id_ && nb.version == version_;
+  if (current && slots) {
+    for (std::size_t k = 0; k < n && slots; ++k) slots = ws.slot[k] < nb.size() && nb.index[ws.slot[k]] == ws.index[k];
+  }
+  if (current && !slots) {
+    current = n == nb.size();
+    for (std::size_t k = 0; k < n && current; ++k) current = nb.index[k] == ws.index[k];
+  }
   const float wp = static_cast<float>(structure_->w_positive());
   const float wn = static_cast<float>(structure_->w_negative());
   for (std::size_t k = 0; k < n; ++k) {

@@ -32,10 +32,13 @@
 // projection of y onto the hyperplane V(x) = target (Kaczmarz's method)
 // with relaxation step sum phi^2 <= step <= 1 < 2, which moves V(x) toward
 // its target by that share of the gap and never past it, and moves no
-// other transition's held target. The targets lag by at most one group;
+// other transition's held target (exactly so where no step turns a y's
+// sign, which changes that neuron's width and so the normalization: the
+// one-at-a-time rule shares that caveat). The targets lag by at most one group;
 // the group's end raises, as one backup would, the transitions arriving
 // within the cutoff of any of its points (one disc around the group) to
-// gamma * step * the group's largest |delta|. The sums over the group's
+// gamma * step * the group's largest |delta|, the group's own included
+// (their x' moved with their neighbours' steps). The sums over the group's
 // gather (a superset of each point's cutoff ball) are within the
 // truncation bound as the one-point sums are, but not the same bits: a
 // batched run differs from B = 1.
