@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "rbfnav/experiment/experiment.hpp"
@@ -111,25 +112,45 @@ MapSpec corridor() {
   return parse_text_map("name corridor\nbounds 0 0 20 10\ntarget 18 5\nrect 0 6 20 10\nrect 0 0 20 4\n", "corridor");
 }
 
+// Prioritized replay in the corridor, in batches of `batch`: the model-free
+// preset, V = 0 everywhere (nothing learned), an empty memory.
+struct CorridorReplay {
+  explicit CorridorReplay(int batch) : o(preset_options("model-free")) {
+    o.learner.replay_budget = 1.0;
+    o.learner.replay_batch = batch;
+    validate(o);
+    structure = make_network_structure(map, o);
+    net = std::make_unique<PrbfNetwork>(structure, std::vector<double>(structure->layout().size(), 0.0));
+    memory = std::make_unique<ReplayMemory>(structure->layout().lattice(), o.learner.replay_directions);
+  }
+  // The moves east from x = k to k + 1 for k in [first, last), and the last
+  // one into the target if `into_target`.
+  void drive(int first, int last, bool into_target) {
+    for (int k = first; k < last; ++k) memory->add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
+    if (into_target) memory->add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
+  }
+  MapSpec map = corridor();
+  ExperimentOptions o;
+  std::shared_ptr<const NetworkStructure> structure;
+  std::unique_ptr<PrbfNetwork> net;
+  std::unique_ptr<ReplayMemory> memory;
+};
+
 // One backup at a time and in batches (learner.replay_batch: the corridor's
 // 16 transitions in one group, their targets held while the group is
 // backed up): both carry the value back, to within 5% at every point
 // (measured, 20000 transitions evaluated: V(3) 12.64 one at a time, 12.32
 // in batches of 64; V(16) 14.53 and 14.21).
 TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
-  const MapSpec map = corridor();
   std::vector<double> sequential;
   for (const int batch : {1, 64}) {
     SCOPED_TRACE("batch " + std::to_string(batch));
-    ExperimentOptions o = preset_options("model-free");
-    o.learner.replay_budget = 1.0;
-    o.learner.replay_batch = batch;
-    validate(o);
-    auto structure = make_network_structure(map, o);
-    PrbfNetwork net(structure, std::vector<double>(structure->layout().size(), 0.0));  // V = 0: nothing learned
-    ReplayMemory memory(structure->layout().lattice(), o.learner.replay_directions);
-    for (int k = 2; k < 17; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
-    memory.add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
+    CorridorReplay c(batch);
+    c.drive(2, 17, true);
+    const ExperimentOptions& o = c.o;
+    const MapSpec& map = c.map;
+    PrbfNetwork& net = *c.net;
+    ReplayMemory& memory = *c.memory;
     EvalWorkspace ws;
     const auto v = [&](double x) { return net.value({x, 5.0}, ws); };
     ASSERT_EQ(v(3.0), 0.0);
@@ -169,24 +190,17 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
 // transitions added in cells before the old ones were never evaluated:
 // their heap entries named other transitions.)
 TEST(PrioritizedReplay, EvaluatesTheTransitionsAddedSinceTheLastPhase) {
-  const MapSpec map = corridor();
   for (const int batch : {1, 64}) {
     SCOPED_TRACE("batch " + std::to_string(batch));
-    ExperimentOptions o = preset_options("model-free");
-    o.learner.replay_budget = 1.0;
-    o.learner.replay_batch = batch;
-    validate(o);
-    auto structure = make_network_structure(map, o);
-    PrbfNetwork net(structure, std::vector<double>(structure->layout().size(), 0.0));
-    ReplayMemory memory(structure->layout().lattice(), o.learner.replay_directions);
-    for (int k = 10; k < 17; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});
-    memory.add({{17.0, 5.0}, {17.9, 5.0}, o.learner.reward_target, true});
-    PrioritizedReplay replay(ReplayOptions::from(o, map.target));
-    replay.run(net, memory, 1000);
+    CorridorReplay c(batch);
+    c.drive(10, 17, true);
+    ReplayMemory& memory = *c.memory;
+    PrioritizedReplay replay(ReplayOptions::from(c.o, c.map.target));
+    replay.run(*c.net, memory, 1000);
     for (const float p : memory.priorities()) ASSERT_NE(p, ReplayMemory::kNew);
-    for (int k = 2; k < 10; ++k) memory.add({{k + 0.0, 5.0}, {k + 1.0, 5.0}, 0.0, false});  // cells before
+    c.drive(2, 10, false);  // cells before
     ASSERT_EQ(memory.size(), 16u);
-    const ReplayStats s = replay.run(net, memory, memory.size());
+    const ReplayStats s = replay.run(*c.net, memory, memory.size());
     EXPECT_EQ(s.evaluated, memory.size());
     std::size_t unevaluated = 0;
     for (const float p : memory.priorities()) unevaluated += p == ReplayMemory::kNew;
