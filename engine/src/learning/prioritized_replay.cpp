@@ -70,19 +70,31 @@ void PrioritizedReplay::push(std::uint32_t entry, float priority) {
   std::push_heap(heap_.begin(), heap_.end(), below);
 }
 
+bool PrioritizedReplay::pop_due(const std::vector<float>& priority, std::uint32_t& entry) {
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), below);
+    const auto [p, i] = heap_.back();
+    heap_.pop_back();
+    if (p != priority[i]) continue;  // stale: raised or lowered since
+    entry = i;
+    return true;
+  }
+  return false;
+}
+
+void PrioritizedReplay::settle(std::vector<float>& priority, std::uint32_t i, double delta) {
+  const auto rest = static_cast<float>(std::abs(1.0 - o_.step) * std::abs(delta));
+  priority[i] = rest;
+  if (rest > static_cast<float>(o_.threshold)) push(i, rest);
+}
+
 ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::size_t budget) {
   memory.index_arrivals();  // first: it renumbers the entries the heap names
   queue_due(memory);
   if (o_.batch > 1) return run_batched(net, memory, budget);
   ReplayStats stats;
-  const std::vector<float>& priority = memory.priorities();
-  while (stats.evaluated < budget && !heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), below);
-    const auto [p, i] = heap_.back();
-    heap_.pop_back();
-    if (p != priority[i]) continue;  // stale: raised or lowered since
-    back_up_one(net, memory, i, stats);
-  }
+  std::uint32_t i;
+  while (stats.evaluated < budget && pop_due(memory.priorities(), i)) back_up_one(net, memory, i, stats);
   return stats;
 }
 
@@ -97,13 +109,10 @@ void PrioritizedReplay::back_up_one(PrbfNetwork& net, ReplayMemory& memory, std:
   }
   gradient_step(net, support_ws_, o_.step * delta);  // the online rule, eta = learner.replay_step
   ++stats.backups;
-  const auto threshold = static_cast<float>(o_.threshold);
-  const auto rest = static_cast<float>(std::abs(1.0 - o_.step) * std::abs(delta));
-  priority[i] = rest;
-  if (rest > threshold) push(i, rest);
+  settle(priority, i, delta);
   // The transitions into the support's reach: their V(x') moved.
   const auto raised = static_cast<float>(o_.gamma * o_.step * std::abs(delta));
-  if (raised > threshold)
+  if (raised > static_cast<float>(o_.threshold))
     memory.raise_arrivals(t.from, net.structure().cutoff(), raised, i, [&](std::uint32_t j) { push(j, raised); });
 }
 
@@ -123,11 +132,8 @@ ReplayStats PrioritizedReplay::run_batched(PrbfNetwork& net, ReplayMemory& memor
   while (stats.evaluated < budget && !heap_.empty()) {
     batch_.clear();
     const std::size_t want = std::min<std::size_t>(static_cast<std::size_t>(o_.batch), budget - stats.evaluated);
-    while (batch_.size() < want && !heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), below);
-      const auto [p, i] = heap_.back();
-      heap_.pop_back();
-      if (p != priority[i]) continue;  // stale
+    std::uint32_t i;
+    while (batch_.size() < want && pop_due(priority, i)) {
       priority[i] = kInBatch;
       batch_.push_back(i);
     }
@@ -204,9 +210,7 @@ void PrioritizedReplay::back_up_group(PrbfNetwork& net, ReplayMemory& memory, st
     }
     net.step_in(group_, support_ws_, o_.step * delta);
     ++stats.backups;
-    const auto rest = static_cast<float>(std::abs(1.0 - o_.step) * std::abs(delta));
-    priority[i] = rest;
-    if (rest > threshold) push(i, rest);
+    settle(priority, i, delta);
     largest = std::max(largest, std::abs(delta));
   }
   // The transitions into the reach of the group's changes: their V(x') moved.

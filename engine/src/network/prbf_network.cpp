@@ -307,8 +307,8 @@ void PrbfNetwork::sums_in(const Neighbourhood& nb, std::size_t k, const float* q
 
 void PrbfNetwork::step_in(Neighbourhood& nb, const EvalWorkspace& ws, double step) {
   const std::size_t n = ws.index.size();
-  // Where each entry sits in nb: ws.slot (support_in with min_phi > 0,
-  // support_in_f32), or every entry in nb's order (min_phi = 0); checked
+  // Where each entry sits in nb: ws.slot (support_in_f32), or every entry
+  // in nb's order (support_in with min_phi = 0); checked
   // entry by entry, so that a support of another gather (or slots left by
   // an earlier call) only makes nb stale.
   bool slots = ws.slot.size() == n;
@@ -414,10 +414,10 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
     den += g[k];
     num += y[index[k]] * g[k];
   }
+  ws.slot.clear();  // (support_in_f32's)
   if (!(den > 0.0)) {  // no support: the nearest neuron alone
     ws.index.assign(1, nearest(x));
     ws.phi.assign(1, 1.0);
-    ws.slot.clear();
     return y_[ws.index[0]];
   }
   if (min_phi > 0.0) {
@@ -427,14 +427,11 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
     const double g_min = min_phi * den * (1.0 - 1e-9);
     ws.index.resize(n);
     ws.phi.resize(n);
-    ws.slot.resize(n);
     std::uint32_t* __restrict out_index = ws.index.data();
-    std::uint32_t* __restrict out_slot = ws.slot.data();
     double* __restrict out_phi = ws.phi.data();
     std::size_t m = 0;
     for (std::size_t k = 0; k < n; ++k) {  // the candidates, their g in out_phi
       out_index[m] = index[k];
-      out_slot[m] = static_cast<std::uint32_t>(k);
       out_phi[m] = g[k];
       m += g[k] >= g_min;
     }
@@ -442,17 +439,14 @@ double PrbfNetwork::support_in(const Neighbourhood& nb, Vec2 x, EvalWorkspace& w
     for (std::size_t k = 0; k < m; ++k) {
       const double phi = out_phi[k] / den;
       out_index[kept] = out_index[k];
-      out_slot[kept] = out_slot[k];
       out_phi[kept] = phi;
       kept += phi >= min_phi;
     }
     ws.index.resize(kept);
     ws.phi.resize(kept);
-    ws.slot.resize(kept);
   } else {
     ws.index.assign(nb.index.begin(), nb.index.end());
     ws.phi.resize(n);
-    ws.slot.clear();
     for (std::size_t k = 0; k < n; ++k) ws.phi[k] = g[k] / den;
   }
   return num / den;

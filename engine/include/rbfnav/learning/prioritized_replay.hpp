@@ -101,6 +101,12 @@ class PrioritizedReplay {
   // The entries above the threshold onto heap_.
   void queue_due(const ReplayMemory& memory);
   void push(std::uint32_t entry, float priority);
+  // Pops heap_ down to its first entry that is not stale (its priority
+  // still the memory's) into `entry`; false when none is left.
+  bool pop_due(const std::vector<float>& priority, std::uint32_t& entry);
+  // After entry i's backup of `delta`: its priority the TD error left,
+  // |1 - step| |delta|, queued again if above the threshold.
+  void settle(std::vector<float>& priority, std::uint32_t i, double delta);
   // The backup of entry i alone (fresh values, its own gathers), its
   // priority and its predecessors' after it.
   void back_up_one(PrbfNetwork& net, ReplayMemory& memory, std::uint32_t i, ReplayStats& stats);

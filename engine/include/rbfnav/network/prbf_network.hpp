@@ -115,7 +115,7 @@ struct EvalWorkspace {
   std::vector<std::uint32_t> index;  ///< support(): the neurons ...
   std::vector<double> phi;           ///< ... and their normalized weights
   std::vector<double> chord;         ///< support_in_f32(): each row's half chord
-  std::vector<std::uint32_t> slot;   ///< support_in() with min_phi > 0, support_in_f32(): each entry's position in the neighbourhood (else empty)
+  std::vector<std::uint32_t> slot;   ///< support_in_f32(): each entry's position in the neighbourhood (support_in() empties it)
   std::vector<float> g;
   Neighbourhood search;        ///< CandidateSearch: the shared gather, kept as a cache
   std::vector<float> qx, qy;   ///< CandidateSearch: admissible candidates, local coordinates
