@@ -9,6 +9,8 @@
 #   prioritizedB + prioritized sweeping over them, budget B;
 #   batchedB     the same in batches of 256 (learner.replay_batch);
 #   batchedB-N   in batches of N;
+#   V+best       variant V (a replay one) with learner.replay_target=best
+#                (the best target of the remembered moves from x's cell);
 # (B: each of BUDGETS, transitions evaluated per learning step), on env1,
 # env2, env3 (their own targets) and the MovingAI maps of MAPS (3 goals of
 # each scenario file as targets), each at its epoch count; then
@@ -58,6 +60,7 @@ map_flags() {
 }
 variant_flags() {
   case $1 in
+    *+best) echo "$(variant_flags "${1%+best}") --set learner.replay_target=best" ;;
     paper) echo "--preset paper" ;;
     mf1) echo "--preset model-free --set network.init_detour=1" ;;
     mf) echo "--preset model-free" ;;

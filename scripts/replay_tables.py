@@ -40,6 +40,8 @@ MAPS = ["env1", "env2", "env3", "arena", "lak303d", "Berlin_0_256", "maze512-32-
 
 
 def label(v):
+    if v.endswith("+best"):
+        return label(v[:-len("+best")]) + ", best target of the cell"
     if v == "paper":
         return "paper preset"
     if v == "mf1":
@@ -57,6 +59,8 @@ def label(v):
 
 
 def order(v):
+    if v.endswith("+best"):
+        return (*order(v[:-len("+best")]), 1)
     for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized", "batched"]):
         if v == p or (p in ("uniform", "prioritized", "batched") and v.startswith(p)):
             digits = v[len(p):].split("-")

@@ -17,6 +17,7 @@
 #include "rbfnav/learning/parameters.hpp"
 #include "rbfnav/learning/prioritized_replay.hpp"
 #include "rbfnav/learning/replay_memory.hpp"
+#include "rbfnav/scoring/evaluation.hpp"
 #include "rbfnav/world/map_loader.hpp"
 #include "rbfnav/world/text_map.hpp"
 
@@ -184,6 +185,34 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
   }
 }
 
+// learner.replay_target: the corridor driven east into the target, and
+// from every cell also a move back west (the wandering of early epochs).
+// Own targets replay the mix of both ways, a random walk's value that the
+// westward moves drag down; best targets take each cell's better move, the
+// eastward one, and give V as if only the way to the target had been
+// driven (measured, 20000 transitions evaluated: V(3) 12.64 east only,
+// best targets 12.50, own targets 0.16).
+TEST(PrioritizedReplay, BestTargetsValueEachCellByItsBestRememberedMove) {
+  const auto v3 = [](bool back_and_forth, ReplayTarget rule) {
+    CorridorReplay c(1);
+    c.o.learner.replay_target = rule;
+    c.drive(2, 17, true);
+    if (back_and_forth)
+      for (int k = 3; k <= 17; ++k) c.memory->add({{k + 0.0, 5.0}, {k - 1.0, 5.0}, 0.0, false});
+    PrioritizedReplay replay(ReplayOptions::from(c.o, c.map.target));
+    replay.run(*c.net, *c.memory, 20000);
+    EvalWorkspace ws;
+    return c.net->value({3.0, 5.0}, ws);
+  };
+  const double east = v3(false, ReplayTarget::Own);
+  const double own = v3(true, ReplayTarget::Own), best = v3(true, ReplayTarget::Best);
+  std::printf("V(3): east only %.4f; both ways, own targets %.4f, best targets %.4f\n", east, own, best);
+  EXPECT_GT(east, 0.5);
+  EXPECT_NEAR(best, east, 0.05 * east);
+  EXPECT_LT(own, 0.5 * east);
+  EXPECT_EQ(v3(false, ReplayTarget::Best), east);  // one move per cell: the same backups
+}
+
 // A phase after new moves: the memory renumbers its entries (by the cell of
 // x') before the phase queues them, so every new transition is evaluated,
 // one at a time and in batches. (Queued before the renumbering, the
@@ -348,6 +377,71 @@ TEST(PrioritizedReplay, AStoppedRunResumesToTheSameOutputs) {
     EXPECT_GT(backups, 0u);
     fs::remove_all(base);
   }
+}
+
+}  // namespace
+}  // namespace rbfnav
+
+namespace rbfnav {
+namespace {
+
+// The model-free preset with prioritized replay (budget 2) on env3, after
+// `epochs` epochs: the greedy success rate of each seed's network, and its
+// V at the target.
+struct Env3Run {
+  double success;
+  double v_target;
+};
+Env3Run model_free_env3(std::uint64_t seed, int epochs, double budget, ReplayTarget rule) {
+  const MapSpec map = load_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/env3.map");
+  ExperimentOptions o = preset_options("model-free");
+  o.seed = seed;
+  o.epochs = epochs;
+  o.learner.replay_budget = budget;
+  o.learner.replay_target = rule;
+  validate(o);
+  Learner learner(map, make_network_structure(map, o), o);
+  for (int e = 0; e < epochs; ++e) learner.run_epoch();
+  EvalWorkspace ws;
+  return {evaluate(learner.network(), map, o, 1000).success_rate, learner.network().value(map.target, ws)};
+}
+
+// Replay speeds learning up: after 10 epochs on env3 the model-free preset
+// with prioritized replay reaches the target from more starts than the same
+// runs without it (the control: budget 0). Measured: 0.77, 0.91, 0.87,
+// 0.98, 0.74 with replay against 0.71, 0.74, 0.71, 0.71, 0.70 (means 0.854
+// and 0.714).
+TEST(PrioritizedReplay, SpeedsUpModelFreeLearningOnEnv3) {
+  double with = 0.0, without = 0.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const double a = model_free_env3(seed, 10, 2.0, ReplayTarget::Own).success;
+    const double b = model_free_env3(seed, 10, 0.0, ReplayTarget::Own).success;
+    std::printf("env3, 10 epochs, seed %llu: success %.2f with replay, %.2f without\n",
+                static_cast<unsigned long long>(seed), a, b);
+    with += a / 5;
+    without += b / 5;
+  }
+  EXPECT_GT(with, without + 0.08);
+}
+
+// Over 200 epochs own targets erode V (they value the mix of every
+// remembered move: prioritized_replay.hpp) and the policy fails; best
+// targets hold it. Measured, seeds 1-3: best targets 1.00, 0.97, 0.97
+// (V at the target 249.1, 243.6, 225.6), own targets 0.02, 0.50, 0.08
+// (216.7, 247.5, 22.6). With best targets off (own in both runs) the test
+// fails.
+TEST(PrioritizedReplay, BestTargetsHoldEnv3WhereOwnTargetsErodeIt) {
+  double own = 0.0, best = 0.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Env3Run a = model_free_env3(seed, 200, 2.0, ReplayTarget::Best);
+    const Env3Run b = model_free_env3(seed, 200, 2.0, ReplayTarget::Own);
+    std::printf("env3, 200 epochs, seed %llu: best targets success %.2f V(target) %.1f; own %.2f, %.1f\n",
+                static_cast<unsigned long long>(seed), a.success, a.v_target, b.success, b.v_target);
+    EXPECT_GE(a.success, 0.9) << "seed " << seed;
+    best += a.success / 3;
+    own += b.success / 3;
+  }
+  EXPECT_LT(own, best - 0.3);
 }
 
 }  // namespace

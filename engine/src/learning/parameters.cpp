@@ -45,6 +45,10 @@ struct EnumNames<ReplayOrder> {
       {ReplayOrder::Prioritized, "prioritized"}, {ReplayOrder::Uniform, "uniform"}};
 };
 template <>
+struct EnumNames<ReplayTarget> {
+  static constexpr std::pair<ReplayTarget, const char*> v[] = {{ReplayTarget::Own, "own"}, {ReplayTarget::Best, "best"}};
+};
+template <>
 struct EnumNames<BootstrapRule> {
   static constexpr std::pair<BootstrapRule, const char*> v[] = {
       {BootstrapRule::Position, "position"}, {BootstrapRule::Chosen, "chosen"}};
@@ -349,6 +353,10 @@ const std::vector<Entry>& entries() {
             "targets of a group from one batched evaluation (1: one at a time)",
             "none", RBFNAV_FIELD(learner.replay_batch))
           .in(from_to(1, 4096)),
+      entry("learner.replay_target",
+            "a replayed backup's target: own (the transition's r + gamma V(x')) or best (the best of the "
+            "remembered moves from the same lattice cell)",
+            "none", RBFNAV_FIELD(learner.replay_target)),
       entry("learner.reflex_backup",
             "at a reflex, V at the point its ray hit moves this share of the way down to r_n + gamma V(where the robot "
             "is) (0: off)",

@@ -17,6 +17,7 @@ ReplayOptions ReplayOptions::from(const ExperimentOptions& o, Vec2 target) {
   r.threshold = o.learner.replay_threshold;
   r.gamma = o.learner.gamma;
   r.batch = o.learner.replay_batch;
+  r.target_rule = o.learner.replay_target;
   return r;
 }
 
@@ -33,12 +34,24 @@ constexpr Below below;
 
 }  // namespace
 
-double PrioritizedReplay::delta_of(const PrbfNetwork& net, const Transition& t) {
+double PrioritizedReplay::target_of(const PrbfNetwork& net, const ReplayMemory& memory, std::uint32_t i,
+                                    double v_to) {
+  const Transition& t = memory.transitions()[i];
+  double target = t.reward + o_.gamma * v_to;
+  if (o_.target_rule == ReplayTarget::Best)
+    memory.for_each_in_cell(i, [&](std::uint32_t j) {
+      if (j == i) return;
+      const Transition& s = memory.transitions()[j];
+      target = std::max(target, s.reward + o_.gamma * net.value(s.to, value_ws_));
+    });
+  return std::min(target, straight_path_value(t.from, o_.target, o_.reward_target / (1.0 - o_.gamma), o_.gamma,
+                                              o_.search_radius));
+}
+
+double PrioritizedReplay::delta_of(const PrbfNetwork& net, const ReplayMemory& memory, std::uint32_t i) {
+  const Transition& t = memory.transitions()[i];
   const double v_from = net.support(t.from, support_ws_);
-  const double target = t.reward + o_.gamma * net.value(t.to, value_ws_);
-  const double ceiling =
-      straight_path_value(t.from, o_.target, o_.reward_target / (1.0 - o_.gamma), o_.gamma, o_.search_radius);
-  return std::min(target, ceiling) - v_from;
+  return target_of(net, memory, i, net.value(t.to, value_ws_)) - v_from;
 }
 
 ReplayStats PrioritizedReplay::run_uniform(PrbfNetwork& net, const ReplayMemory& memory, std::size_t budget, Rng& rng) {
@@ -47,8 +60,8 @@ ReplayStats PrioritizedReplay::run_uniform(PrbfNetwork& net, const ReplayMemory&
   if (ts.empty()) return stats;
   for (; stats.evaluated < budget; ++stats.evaluated) {
     // (next() % size: a bias below 2^-32 for a memory of 32-bit entry numbers)
-    const Transition& t = ts[static_cast<std::size_t>(rng.next() % ts.size())];
-    const double delta = delta_of(net, t);
+    const auto i = static_cast<std::uint32_t>(rng.next() % ts.size());
+    const double delta = delta_of(net, memory, i);
     if (!(std::abs(delta) > o_.threshold)) continue;
     gradient_step(net, support_ws_, o_.step * delta);
     ++stats.backups;
@@ -101,7 +114,7 @@ ReplayStats PrioritizedReplay::run(PrbfNetwork& net, ReplayMemory& memory, std::
 void PrioritizedReplay::back_up_one(PrbfNetwork& net, ReplayMemory& memory, std::uint32_t i, ReplayStats& stats) {
   std::vector<float>& priority = memory.priorities();
   const Transition& t = memory.transitions()[i];
-  const double delta = delta_of(net, t);
+  const double delta = delta_of(net, memory, i);
   ++stats.evaluated;
   if (!(std::abs(delta) > o_.threshold)) {
     priority[i] = static_cast<float>(std::abs(delta));
@@ -188,12 +201,10 @@ void PrioritizedReplay::back_up_group(PrbfNetwork& net, ReplayMemory& memory, st
   if (scratch_.size() < need) scratch_.resize(need);
   net.sums_in(group_, k, qx_.data(), qy_.data(), num_.data(), den_.data(), extra_num_.data(), extra_den_.data(),
               scratch_.data());
-  const double v_target = o_.reward_target / (1.0 - o_.gamma);
   for (std::size_t j = 0; j < k; ++j) {
-    const Transition& t = ts[batch_[a + j]];
-    const double v_to = den_[j] > 0.0 ? num_[j] / den_[j] : net.value(t.to, value_ws_);
-    targets_[j] = std::min(t.reward + o_.gamma * v_to,
-                           straight_path_value(t.from, o_.target, v_target, o_.gamma, o_.search_radius));
+    const std::uint32_t i = batch_[a + j];
+    const double v_to = den_[j] > 0.0 ? num_[j] / den_[j] : net.value(ts[i].to, value_ws_);
+    targets_[j] = target_of(net, memory, i, v_to);
   }
   // The backups, in turn, over the same gather.
   double largest = 0.0;

@@ -54,6 +54,12 @@ enum class ReplayOrder {
   Uniform,      ///< drawn uniformly at random, with replacement (experience replay: Lin 1992)
 };
 
+/// The target of a replayed backup of transition (x, r, x').
+enum class ReplayTarget {
+  Own,   ///< its own r + gamma V(x') (TD(0): values the mix of remembered moves)
+  Best,  ///< the best r + gamma V(x') of the remembered moves from x's lattice cell (a max over moves made)
+};
+
 /// The V(x_t) of the TD target.
 enum class BootstrapRule {
   Position,  ///< V at the robot's actual position at the learning step
@@ -202,6 +208,10 @@ struct LearnerOptions {
   /// targets r + gamma V(x') from one batched kernel call
   /// (prioritized_replay.hpp: the stability argument). [1, 4096].
   int replay_batch = 1;
+  /// A replayed backup's target: the transition's own r + gamma V(x'), or
+  /// the best of the remembered moves from the same lattice cell
+  /// (prioritized_replay.hpp).
+  ReplayTarget replay_target = ReplayTarget::Own;
   /// Backups at reflexes (pessimism at walls from the paper's own senses):
   /// at a reflex, V at the point the reflex's ray hit (the robot's position
   /// + robot.sensor_range along the blocked heading) moves this share of

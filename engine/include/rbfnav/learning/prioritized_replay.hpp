@@ -16,8 +16,25 @@
 // transition's delta is computed afresh
 // before it is backed up, and one with |delta| <= threshold is set aside.
 //
-// No wall is assumed and no max is taken: every backup is along a move the
-// robot made, with the reward it got.
+// No wall is assumed: every backup is along a move the robot made, with the
+// reward it got.
+//
+// Which target (learner.replay_target). Own: each transition's own
+// r + gamma V(x'). Replayed to convergence, that is TD(0) evaluation of the
+// mix of every move remembered, the early wandering ones and the reflexes
+// included, not of the greedy policy: on env3 (model-free preset, budget
+// 2) it first speeds learning (10 epochs: success 0.87 against 0.77
+// without replay, 10 seeds) and then erodes V's peak at the target (seed
+// 1, lambda 0: V(18, 10) 248 after 20 epochs, 208 after 40) until the
+// policy fails (200 epochs: 0.32, 5 seeds). Best: the largest r + gamma
+// V(x') over the remembered moves from the lattice cell of x (one per
+// direction), a max over moves the robot made, not over places: a backup
+// of a deterministic world's Bellman optimality equation restricted to the
+// actions tried. On env3 it holds (200 epochs: 0.99); its cost is one more
+// V(x') per remembered direction of the cell (up to learner.replay_directions).
+// Where optimistic values of corridors never driven lie behind a move's
+// x', the max carries them (lak303d: 0.48, 5 seeds x 3 targets, against
+// 0.67 with own targets and 0.77 without replay): docs/design/replay.md.
 //
 // Batches (learner.replay_batch = B > 1): the B most urgent transitions are
 // popped at once and taken in entry order (the memory orders its entries by
@@ -71,6 +88,7 @@ struct ReplayOptions {
   double reward_target = 0;    ///< learner.reward_target (r_p)
   double search_radius = 0;    ///< R, map units
   int batch = 1;               ///< learner.replay_batch
+  ReplayTarget target_rule = ReplayTarget::Own;  ///< learner.replay_target
   Vec2 target;                 ///< the fixed target (map units; the robot knows it)
   static ReplayOptions from(const ExperimentOptions& options, Vec2 target);
 };
@@ -94,9 +112,13 @@ class PrioritizedReplay {
   ReplayStats run_uniform(PrbfNetwork& net, const ReplayMemory& memory, std::size_t budget, Rng& rng);
 
  private:
-  // r + gamma V(x') (clamped to the straight path's value) - V(x), with the
-  // support of x left in support_ws_ for the step.
-  double delta_of(const PrbfNetwork& net, const Transition& t);
+  // Entry i's target, r + gamma V(x') from v_to = V(x') (with
+  // ReplayTarget::Best the largest over the entries from x's cell, theirs
+  // evaluated here), clamped to the straight path's value.
+  double target_of(const PrbfNetwork& net, const ReplayMemory& memory, std::uint32_t i, double v_to);
+  // Entry i's target - V(x), with the support of x left in support_ws_ for
+  // the step.
+  double delta_of(const PrbfNetwork& net, const ReplayMemory& memory, std::uint32_t i);
 
   // The entries above the threshold onto heap_.
   void queue_due(const ReplayMemory& memory);

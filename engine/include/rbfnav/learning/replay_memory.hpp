@@ -73,6 +73,15 @@ class ReplayMemory {
   /// transitions within the radius.
   template <class F>
   std::size_t raise_arrivals(Vec2 p, double radius, float value, std::uint32_t skip, F&& f);
+  /// Calls f(j) for every entry j whose x_{t-1} is in the lattice cell of
+  /// entry i's (i itself included), in direction order.
+  template <class F>
+  void for_each_in_cell(std::uint32_t i, F&& f) const {
+    const std::uint64_t base = key_of(transitions_[i]) / static_cast<std::uint64_t>(directions_) *
+                               static_cast<std::uint64_t>(directions_);
+    for (int d = 0; d < directions_; ++d)
+      if (const auto it = slot_.find(base + static_cast<std::uint64_t>(d)); it != slot_.end()) f(it->second);
+  }
 
   /// The entries and their priorities as bytes (a checkpoint's), and back:
   /// restore() replaces the memory (std::invalid_argument for bytes that
