@@ -182,6 +182,8 @@ void PrbfNetwork::gather(Vec2 origin, double radius, Neighbourhood& nb, EvalWork
   std::size_t n = 0;
   const bool rows = spans_form_rows(ws.spans, target, n);
   nb.network_id = id_;
+  static std::atomic<std::uint64_t> gathers{0};
+  nb.gathered = gathers.fetch_add(1, std::memory_order_relaxed) + 1;
   nb.origin = origin;
   nb.radius = radius;
   reset_neighbourhood(nb, n);
@@ -307,15 +309,13 @@ void PrbfNetwork::sums_in(const Neighbourhood& nb, std::size_t k, const float* q
 
 void PrbfNetwork::step_in(Neighbourhood& nb, const EvalWorkspace& ws, double step) {
   const std::size_t n = ws.index.size();
-  // Where each entry sits in nb: ws.slot (support_in_f32), or every entry
-  // in nb's order (support_in with min_phi = 0); checked
-  // entry by entry, so that a support of another gather (or slots left by
-  // an earlier call) only makes nb stale.
-  bool slots = ws.slot.size() == n;
+  // Where each entry sits in nb: ws.slot, where support_in_f32 took the
+  // support from this very gather (its stamp and size), or every entry in
+  // nb's order (support_in with min_phi = 0), checked entry by entry, so
+  // that a support of another gather only makes nb stale.
+  const bool slots =
+      ws.slot.size() == n && nb.gathered != 0 && ws.slot_gather == nb.gathered && ws.slot_size == nb.size();
   bool current = nb.network_id == id_ && nb.version == version_;
-  if (current && slots) {
-    for (std::size_t k = 0; k < n && slots; ++k) slots = ws.slot[k] < nb.size() && nb.index[ws.slot[k]] == ws.index[k];
-  }
   if (current && !slots) {
     current = n == nb.size();
     for (std::size_t k = 0; k < n && current; ++k) current = nb.index[k] == ws.index[k];
@@ -492,12 +492,10 @@ double PrbfNetwork::support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspac
     r = e;
     offset += count;
   }
-  ws.index.clear();
-  ws.phi.clear();
-  ws.slot.clear();
   if (!(den > 0.0)) {  // no support: the nearest neuron alone
-    ws.index.push_back(nearest(x));
-    ws.phi.push_back(1.0);
+    ws.index.assign(1, nearest(x));
+    ws.phi.assign(1, 1.0);
+    ws.slot.clear();
     return y_[ws.index[0]];
   }
   // The support: on the lattice, the neurons within `reach` of x, the
@@ -525,33 +523,57 @@ double PrbfNetwork::support_in_f32(const Neighbourhood& nb, Vec2 x, EvalWorkspac
     const double dy = nb.row[r] * h - qy;
     chord[r] = std::abs(dy) <= reach ? std::sqrt(std::max(0.0, reach * reach - dy * dy)) : -1.0;
   }
+  // Then each row's columns within its chord (first[r] > last[r]: none),
+  // and the support written in one pass, sized once.
+  ws.span.resize(2 * rows);
+  std::int64_t* __restrict span = ws.span.data();
+  std::size_t total = n - lat;  // (the off-lattice neurons, at most)
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double half = chord[r];
+    std::int64_t first = 0, last = -1;
+    if (half >= 0.0) {
+      const std::int64_t lo = -floor_int((half - qx) * inv_h) - nb.col[r];  // ceil((qx - half) / h)
+      const std::int64_t hi = floor_int((qx + half) * inv_h) - nb.col[r];
+      first = std::max<std::int64_t>(lo, 0);
+      last = std::min<std::int64_t>(hi, static_cast<std::int64_t>(nb.len[r]) - 1);
+    }
+    span[2 * r] = first;
+    span[2 * r + 1] = last;
+    if (first <= last) total += static_cast<std::size_t>(last - first + 1);
+  }
+  ws.index.resize(total);
+  ws.phi.resize(total);
+  ws.slot.resize(total);
+  std::uint32_t* __restrict out_index = ws.index.data();
+  double* __restrict out_phi = ws.phi.data();
+  std::uint32_t* __restrict out_slot = ws.slot.data();
+  const std::uint32_t* __restrict in_index = nb.index.data();
+  std::size_t m = 0;
   offset = 0;
   for (std::size_t r = 0; r < rows; offset += nb.len[r++]) {
-    const double half = chord[r];
-    if (half < 0.0) continue;
-    const std::int64_t lo = -floor_int((half - qx) * inv_h) - nb.col[r];  // ceil((qx - half) / h)
-    const std::int64_t hi = floor_int((qx + half) * inv_h) - nb.col[r];
-    const std::int64_t first = std::max<std::int64_t>(lo, 0);
-    const std::int64_t last = std::min<std::int64_t>(hi, static_cast<std::int64_t>(nb.len[r]) - 1);
-    if (first > last) continue;
-    const std::size_t from = offset + static_cast<std::size_t>(first), count = static_cast<std::size_t>(last - first + 1);
-    const std::size_t at = ws.index.size();
-    ws.index.insert(ws.index.end(), nb.index.begin() + static_cast<std::ptrdiff_t>(from),
-                    nb.index.begin() + static_cast<std::ptrdiff_t>(from + count));
-    ws.phi.resize(at + count);
-    ws.slot.resize(at + count);
+    if (span[2 * r] > span[2 * r + 1]) continue;
+    const std::size_t from = offset + static_cast<std::size_t>(span[2 * r]);
+    const auto count = static_cast<std::size_t>(span[2 * r + 1] - span[2 * r] + 1);
     for (std::size_t t = 0; t < count; ++t) {
-      ws.phi[at + t] = g[from + t] * inverse;
-      ws.slot[at + t] = static_cast<std::uint32_t>(from + t);
+      out_index[m + t] = in_index[from + t];
+      out_phi[m + t] = g[from + t] * inverse;
+      out_slot[m + t] = static_cast<std::uint32_t>(from + t);
     }
+    m += count;
   }
   for (std::size_t k = lat; k < n; ++k) {
     const double phi = g[k] * inverse;
     if (!(phi >= min_phi)) continue;
-    ws.index.push_back(nb.index[k]);
-    ws.phi.push_back(phi);
-    ws.slot.push_back(static_cast<std::uint32_t>(k));
+    out_index[m] = in_index[k];
+    out_phi[m] = phi;
+    out_slot[m] = static_cast<std::uint32_t>(k);
+    ++m;
   }
+  ws.index.resize(m);
+  ws.phi.resize(m);
+  ws.slot.resize(m);
+  ws.slot_gather = nb.gathered;
+  ws.slot_size = n;
   return num / den;
 }
 

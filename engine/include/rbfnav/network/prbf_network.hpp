@@ -102,6 +102,9 @@ struct Neighbourhood {
   Vec2 lattice_base;
   std::size_t lattice_count = 0;
   std::size_t columns = 0;
+  /// Which gather filled it: unique in the process (0: none), so that a
+  /// support's slots (EvalWorkspace::slot) are known to be its positions.
+  std::uint64_t gathered = 0;
   std::size_t size() const { return index.size(); }
 };
 
@@ -114,8 +117,11 @@ struct EvalWorkspace {
   Neighbourhood near;          ///< value() and support(): the cutoff ball of one point
   std::vector<std::uint32_t> index;  ///< support(): the neurons ...
   std::vector<double> phi;           ///< ... and their normalized weights
-  std::vector<double> chord;         ///< support_in_f32(): each row's half chord
+  std::vector<double> chord;         ///< support_in_f32(): each row's half chord ...
+  std::vector<std::int64_t> span;    ///< ... and its first and last column within it
   std::vector<std::uint32_t> slot;   ///< support_in_f32(): each entry's position in the neighbourhood (support_in() empties it)
+  std::uint64_t slot_gather = 0;     ///< the Neighbourhood::gathered that slot refers to
+  std::size_t slot_size = 0;         ///< and its size then
   std::vector<float> g;
   Neighbourhood search;        ///< CandidateSearch: the shared gather, kept as a cache
   std::vector<float> qx, qy;   ///< CandidateSearch: admissible candidates, local coordinates
