@@ -79,6 +79,11 @@ TEST(HiddenWall, MapsThatDifferOnlyOutOfSightTrainTheSame) {
          o.learner.replay_budget = 5.0;
          o.learner.replay_batch = 64;
        }},
+      {"model-free", "model-free-best-target-replay",
+       [](ExperimentOptions& o) {
+         o.learner.replay_budget = 5.0;
+         o.learner.replay_target = ReplayTarget::Best;
+       }},
       {"model-free", "model-free-uniform-replay",
        [](ExperimentOptions& o) {
          o.learner.replay_budget = 5.0;
