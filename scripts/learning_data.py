@@ -5,8 +5,9 @@ commit (docs/learning_data/): the tables can then be rebuilt, and checked,
 without rerunning hours of sweeps, and a comparison can span sessions.
 
 Per sweep: its sweep.json (map, preset, sets, epochs, seeds, grid), the
-commit its binary was built from (environment LEARNING_COMMIT, if set: the
-report sets it), and per finished run: the combination's parameters, the
+commit its binary was built from (the sweep folder's commit.txt, which the
+reports write when they run the sweep; else the environment's
+LEARNING_COMMIT, if set), and per finished run: the combination's parameters, the
 seed, the evaluation's figures the tables use, the training epochs reached
 as a string of 0 and 1, the learning steps, the training seconds, and the
 hash of the learned values (model.json's values_fnv1a64: a later run of the
@@ -89,10 +90,18 @@ def condense(sweep):
     return {
         "format": "rbfnav-learning-data",
         "version": 1,
-        "commit": os.environ.get("LEARNING_COMMIT", ""),
+        "commit": sweep_commit(sweep),
         "sweep": read_json(os.path.join(sweep, "sweep.json")),
         "runs": runs,
     }
+
+
+def sweep_commit(sweep):
+    path = os.path.join(sweep, "commit.txt")
+    if os.path.isfile(path):
+        with open(path) as f:
+            return f.read().strip()
+    return os.environ.get("LEARNING_COMMIT", "")
 
 
 def main():

@@ -5,6 +5,8 @@
 #   mf1          model-free as it was before network.init_detour (1: the
 #                straight line's optimism);
 #   mf           the model-free preset (init_detour 2);
+#   mapping      the mapping preset (graph planning on the map its range
+#                sensor builds: the planner mode, beside, not model-free);
 #   uniformB     + replay of the transitions drawn uniformly, budget B;
 #   prioritizedB + prioritized sweeping over them, budget B;
 #   batchedB     the same in batches of 256 (learner.replay_batch);
@@ -64,6 +66,7 @@ variant_flags() {
     paper) echo "--preset paper" ;;
     mf1) echo "--preset model-free --set network.init_detour=1" ;;
     mf) echo "--preset model-free" ;;
+    mapping) echo "--preset mapping" ;;
     uniform*) echo "--preset model-free --set learner.replay_budget=${1#uniform} --set learner.replay_order=uniform" ;;
     prioritized*) echo "--preset model-free --set learner.replay_budget=${1#prioritized}" ;;
     batched*-*) b=${1#batched}; echo "--preset model-free --set learner.replay_budget=${b%-*} --set learner.replay_batch=${b#*-}" ;;
@@ -80,6 +83,7 @@ for map in $maps; do
     # shellcheck disable=SC2046,SC2086
     "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$seeds" --threads "$threads" \
       $flags --quiet --out "$out/$name" >/dev/null
+    echo "$LEARNING_COMMIT" >"$out/$name/commit.txt"  # (what scripts/learning_data.py records)
   done
 done
 names=()

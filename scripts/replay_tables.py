@@ -48,6 +48,8 @@ def label(v):
         return "model-free, init_detour 1 (the preset before)"
     if v == "mf":
         return "**model-free preset** (init_detour 2)"
+    if v == "mapping":
+        return "mapping preset (plans on the map its sensor builds: not model-free)"
     if v.startswith("uniform"):
         return "model-free + uniform replay, budget " + v[len("uniform"):]
     if v.startswith("prioritized"):
@@ -61,7 +63,7 @@ def label(v):
 def order(v):
     if v.endswith("+best"):
         return (*order(v[:-len("+best")]), 1)
-    for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized", "batched"]):
+    for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized", "batched", "mapping"]):
         if v == p or (p in ("uniform", "prioritized", "batched") and v.startswith(p)):
             digits = v[len(p):].split("-")
             return (i, *[int(d) if d.isdigit() else 0 for d in digits])
@@ -94,13 +96,18 @@ def figure(m, variants, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5))
+    # One colour per variant without its target rule (tab20: distinct for up
+    # to 20), dashed with best targets.
+    bases = sorted({v[:-len("+best")] if v.endswith("+best") else v for v in variants}, key=order)
     for v in variants:
         runs = variants[v]
+        base = v[:-len("+best")] if v.endswith("+best") else v
+        style = {"color": plt.cm.tab20(bases.index(base) * 2 % 20), "linestyle": "--" if base != v else "-"}
         curves = [trailing(r["epoch_learning_steps"]) for r in runs]
         epochs = min(len(c) for c in curves)
         mean = [statistics.median(c[e] for c in curves) for e in range(epochs)]
-        a.plot(range(1, epochs + 1), mean, label=label(v).replace("**", ""))
+        a.plot(range(1, epochs + 1), mean, label=label(v).replace("**", ""), **style)
         # Against each run's cumulative seconds, on a log grid shared by the runs.
         times = []
         for r in runs:
@@ -121,7 +128,7 @@ def figure(m, variants, path):
                     i += 1
                 vals.append(c[i])
             ys.append(statistics.median(vals))
-        b.plot(grid, ys)
+        b.plot(grid, ys, **style)
     a.set_xlabel("epoch")
     a.set_ylabel("learning steps per epoch (trailing 10, median of runs)")
     b.set_xlabel("training seconds (each run's own clock)")
@@ -129,9 +136,9 @@ def figure(m, variants, path):
     for ax in (a, b):
         ax.set_yscale("log")
         ax.grid(alpha=0.3)
-    a.legend(fontsize=7, loc="lower right")
+    fig.legend(*a.get_legend_handles_labels(), fontsize=7, loc="lower center", ncol=3, frameon=False)
     fig.suptitle(m)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.17, 1, 1))
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=90)
     plt.close(fig)
