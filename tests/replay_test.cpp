@@ -190,27 +190,36 @@ TEST(PrioritizedReplay, CarriesTheTargetsValueBackAlongTheDrivenWay) {
 // Own targets replay the mix of both ways, a random walk's value that the
 // westward moves drag down; best targets take each cell's better move, the
 // eastward one, and give V as if only the way to the target had been
-// driven (measured, 20000 transitions evaluated: V(3) 12.64 east only,
-// best targets 12.50, own targets 0.16).
+// driven, or more: in a batch both moves of a cell may back V(x) up toward
+// the same best target, one after the other (measured, 20000 transitions
+// evaluated, V(3): one at a time 12.64 east only, 12.50 best targets, 0.16
+// own targets; in batches of 64 12.32, 15.70, 2.83). The values are still
+// rising there (V starts at 0; the straight path's value from x = 3 is
+// 215): the figures compare how far each rule got.
 TEST(PrioritizedReplay, BestTargetsValueEachCellByItsBestRememberedMove) {
-  const auto v3 = [](bool back_and_forth, ReplayTarget rule) {
-    CorridorReplay c(1);
-    c.o.learner.replay_target = rule;
-    c.drive(2, 17, true);
-    if (back_and_forth)
-      for (int k = 3; k <= 17; ++k) c.memory->add({{k + 0.0, 5.0}, {k - 1.0, 5.0}, 0.0, false});
-    PrioritizedReplay replay(ReplayOptions::from(c.o, c.map.target));
-    replay.run(*c.net, *c.memory, 20000);
-    EvalWorkspace ws;
-    return c.net->value({3.0, 5.0}, ws);
-  };
-  const double east = v3(false, ReplayTarget::Own);
-  const double own = v3(true, ReplayTarget::Own), best = v3(true, ReplayTarget::Best);
-  std::printf("V(3): east only %.4f; both ways, own targets %.4f, best targets %.4f\n", east, own, best);
-  EXPECT_GT(east, 0.5);
-  EXPECT_NEAR(best, east, 0.05 * east);
-  EXPECT_LT(own, 0.5 * east);
-  EXPECT_EQ(v3(false, ReplayTarget::Best), east);  // one move per cell: the same backups
+  for (const int batch : {1, 64}) {
+    SCOPED_TRACE("batch " + std::to_string(batch));
+    const auto v3 = [batch](bool back_and_forth, ReplayTarget rule) {
+      CorridorReplay c(batch);
+      c.o.learner.replay_target = rule;
+      c.drive(2, 17, true);
+      if (back_and_forth)
+        for (int k = 3; k <= 17; ++k) c.memory->add({{k + 0.0, 5.0}, {k - 1.0, 5.0}, 0.0, false});
+      PrioritizedReplay replay(ReplayOptions::from(c.o, c.map.target));
+      replay.run(*c.net, *c.memory, 20000);
+      EvalWorkspace ws;
+      return c.net->value({3.0, 5.0}, ws);
+    };
+    const double east = v3(false, ReplayTarget::Own);
+    const double own = v3(true, ReplayTarget::Own), best = v3(true, ReplayTarget::Best);
+    std::printf("batch %d, V(3): east only %.4f; both ways, own targets %.4f, best targets %.4f\n", batch, east, own,
+                best);
+    EXPECT_GT(east, 0.5);
+    EXPECT_GT(best, 0.95 * east);
+    EXPECT_LE(best, 2.5 / (1 - 0.99) * std::pow(0.99, 15.0));  // the straight path's value from x = 3
+    EXPECT_LT(own, 0.5 * east);
+    EXPECT_EQ(v3(false, ReplayTarget::Best), east);  // one move per cell: the same backups
+  }
 }
 
 // A phase after new moves: the memory renumbers its entries (by the cell of
