@@ -23,18 +23,20 @@
 // r + gamma V(x'). Replayed to convergence, that is TD(0) evaluation of the
 // mix of every move remembered, the early wandering ones and the reflexes
 // included, not of the greedy policy: on env3 (model-free preset, budget
-// 2) it first speeds learning (10 epochs: success 0.87 against 0.77
-// without replay, 10 seeds) and then erodes V's peak at the target (seed
-// 1, lambda 0: V(18, 10) 248 after 20 epochs, 208 after 40) until the
-// policy fails (200 epochs: 0.32, 5 seeds). Best: the largest r + gamma
-// V(x') over the remembered moves from the lattice cell of x (one per
-// direction), a max over moves the robot made, not over places: a backup
-// of a deterministic world's Bellman optimality equation restricted to the
-// actions tried. On env3 it holds (200 epochs: 0.99); its cost is one more
-// V(x') per remembered direction of the cell (up to learner.replay_directions).
-// Where optimistic values of corridors never driven lie behind a move's
-// x', the max carries them (lak303d: 0.48, 5 seeds x 3 targets, against
-// 0.67 with own targets and 0.77 without replay): docs/design/replay.md.
+// 2) it first speeds learning (10 epochs: success 0.854 against 0.714
+// without replay, seeds 1-5) and then erodes V (seed 1, lambda 0: V next
+// to the target 248 after 20 epochs, 208 after 40) until the policy fails
+// (200 epochs: 0.653 over 10 seeds, against 1.000 without replay). Best:
+// the largest r + gamma V(x') over the remembered moves from the lattice
+// cell of x (one per direction), a max over moves the robot made, not over
+// places: a backup of a deterministic world's Bellman optimality equation
+// restricted to the actions tried. On env3 it holds (0.941; 0.981 in
+// batches of 256); its cost is one more V(x') per remembered direction of
+// the cell (up to learner.replay_directions), evaluated alone. Where
+// optimistic values of corridors never driven lie behind a move's x', the
+// max carries them (lak303d: 0.459 against 0.671 with own targets and 0.770
+// without replay, 10 seeds x 3 targets): docs/replay_comparison.md,
+// docs/design/replay.md.
 //
 // Batches (learner.replay_batch = B > 1): the B most urgent transitions are
 // popped at once and taken in entry order (the memory orders its entries by
