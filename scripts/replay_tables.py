@@ -39,9 +39,15 @@ MAPS = ["env1", "env2", "env3", "arena", "lak303d", "Berlin_0_256", "maze512-32-
         "den312d", "maze512-4-6", "random512-40-5", "32room_000"]
 
 
+def split_best(v):
+    """(the variant without its "+best", whether it had one)"""
+    return (v[:-len("+best")], True) if v.endswith("+best") else (v, False)
+
+
 def label(v):
-    if v.endswith("+best"):
-        return label(v[:-len("+best")]) + ", best target of the cell"
+    base, best = split_best(v)
+    if best:
+        return label(base) + ", best target of the cell"
     if v == "paper":
         return "paper preset"
     if v == "mf1":
@@ -61,8 +67,9 @@ def label(v):
 
 
 def order(v):
-    if v.endswith("+best"):
-        return (*order(v[:-len("+best")]), 1)
+    base, best = split_best(v)
+    if best:
+        return (*order(base), 1)
     for i, p in enumerate(["paper", "mf1", "mf", "uniform", "prioritized", "batched", "mapping"]):
         if v == p or (p in ("uniform", "prioritized", "batched") and v.startswith(p)):
             digits = v[len(p):].split("-")
@@ -99,11 +106,11 @@ def figure(m, variants, path):
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5))
     # One colour per variant without its target rule (tab20: distinct for up
     # to 20), dashed with best targets.
-    bases = sorted({v[:-len("+best")] if v.endswith("+best") else v for v in variants}, key=order)
+    bases = sorted({split_best(v)[0] for v in variants}, key=order)
     for v in variants:
         runs = variants[v]
-        base = v[:-len("+best")] if v.endswith("+best") else v
-        style = {"color": plt.cm.tab20(bases.index(base) * 2 % 20), "linestyle": "--" if base != v else "-"}
+        base, best = split_best(v)
+        style = {"color": plt.cm.tab20(bases.index(base) * 2 % 20), "linestyle": "--" if best else "-"}
         curves = [trailing(r["epoch_learning_steps"]) for r in runs]
         epochs = min(len(c) for c in curves)
         mean = [statistics.median(c[e] for c in curves) for e in range(epochs)]

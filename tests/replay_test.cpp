@@ -394,9 +394,10 @@ TEST(PrioritizedReplay, AStoppedRunResumesToTheSameOutputs) {
 namespace rbfnav {
 namespace {
 
-// The model-free preset with prioritized replay (budget 2) on env3, after
-// `epochs` epochs: the greedy success rate of each seed's network, and its
-// V at the target.
+// The model-free preset with prioritized replay (`budget` transitions per
+// learning step, 0: none; targets by `rule`) on env3, after `epochs`
+// epochs: the greedy success rate of the seed's network, and its V at the
+// target.
 struct Env3Run {
   double success;
   double v_target;
