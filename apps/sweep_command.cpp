@@ -165,9 +165,16 @@ Command add_sweep_command(CLI::App& app) {
       ->check(at_least(1))
       ->capture_default_str();
   cmd->add_option("--out", f->out, "output folder")->check(non_empty_path());
-  cmd->add_option("--resume", f->resume, "finish the sweep in this folder (its sweep.json): only missing runs");
+  CLI::Option* resume = cmd->add_option(
+      "--resume", f->resume,
+      "finish the sweep in this folder (its sweep.json): only missing runs; with --seeds A-B, that sweep with "
+      "seeds A-B (they must include its own: its finished runs are kept, and the summary covers A-B)");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
   f->experiment.add_to(*cmd);
+  // The folder's sweep.json is the sweep: what would change it is refused
+  // (but --seeds, which widens it).
+  for (const char* other : {"--config", "--map", "--epochs", "--grid", "--scen", "--goals", "--out", "--preset", "--set"})
+    resume->excludes(cmd->get_option(other));
   return [f] {
     SweepSpec spec;
     std::string dir;
@@ -175,6 +182,13 @@ Command add_sweep_command(CLI::App& app) {
       dir = f->resume;
       const std::string path = (std::filesystem::path(dir) / "sweep.json").string();
       spec = parse_sweep_spec(read_file(path), path);
+      if (f->seeds_flag->count() > 0) {  // more seeds for the same sweep
+        const auto range = parse_seed_range(f->seeds);
+        if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f->seeds + "'");
+        spec.first_seed = range->first;
+        spec.last_seed = range->second;
+        widen_sweep_seeds(dir, spec);
+      }
     } else {
       if (f->out.empty()) throw OptionError("--out", "a sweep needs an output folder (--out DIR)");
       dir = f->out;

@@ -35,6 +35,23 @@ PGM_SMALL = b"P5\n8 8\n255\n" + bytes([254] * 64)
 
 # (group, what is wrong, files to create {name: text or bytes}, arguments)
 # Arguments are split on spaces; DIR is the case's own folder.
+# A finished sweep's definition as rbfnav writes it (seeds 2-3).
+SWEEP_2_3 = """{
+  "format": "rbfnav-sweep",
+  "version": 1,
+  "map": "env1",
+  "preset": "default",
+  "sets": [],
+  "epochs": 1,
+  "seeds": [
+    2,
+    3
+  ],
+  "grid": [],
+  "eval_seed": 1000
+}
+"""
+
 CASES = [
     ("maps", "a text map with an unknown directive", {"m.map": "name m\nbounds 0 0 10 10\ntarget 5 5\nwall 1 1 2 2\n"}, "eval --policy potential_field --map DIR/m.map"),
     ("maps", "a text map's bounds with three numbers", {"m.map": "name m\nbounds 0 0 10\ntarget 5 5\n"}, "eval --policy potential_field --map DIR/m.map"),
@@ -79,6 +96,8 @@ CASES = [
     ("sweeps", "10^8 seeds (it filled the memory)", {}, "sweep --map env1 --epochs 1 --seeds 1-100000000 --out DIR/s"),
     ("sweeps", "a sweep.json whose seeds hold 1e308", {"s/sweep.json": '{"format": "rbfnav-sweep", "version": 1, "map": "env1", "preset": "default", "sets": [], "epochs": 1, "seeds": [1e308], "grid": [], "eval_seed": 1000}'}, "sweep --resume DIR/s"),
     ("sweeps", "a sweep.json whose version is 1.7e24 (cast undefined; found by fuzzing)", {"s/sweep.json": '{"format": "rbfnav-sweep", "version": 17e23, "map": "env1", "preset": "default", "sets": [], "epochs": 1, "seeds": [1], "grid": [], "eval_seed": 1000}'}, "sweep --resume DIR/s"),
+    ("sweeps", "--resume with --seeds that leave out one of the folder's", {"s/sweep.json": SWEEP_2_3}, "sweep --resume DIR/s --seeds 3-5"),
+    ("sweeps", "--resume with a flag that would change the sweep", {"s/sweep.json": SWEEP_2_3}, "sweep --resume DIR/s --epochs 3"),
     ("sweeps", "an empty grid axis", {}, "sweep --map env1 --epochs 1 --grid learner.eta= --out DIR/s"),
     ("sweeps", "--out at a training run (it mixed them)", {"t/config.yaml": "map: env1\n", "t/model.json": "{}"}, "sweep --map env1 --epochs 1 --out DIR/t"),
     ("runs", "train --out into a non-empty folder", {"t/notes.txt": "mine"}, "train --map env1 --epochs 1 --out DIR/t"),

@@ -5,8 +5,8 @@ commit (docs/learning_data/): the tables can then be rebuilt, and checked,
 without rerunning hours of sweeps, and a comparison can span sessions.
 
 Per sweep: its sweep.json (map, preset, sets, epochs, seeds, grid), the
-commit its binary was built from (the sweep folder's commit.txt, which the
-reports write when they run the sweep; else the environment's
+commit its binary was built from (SWEEP.commit beside the sweep folder, which
+the reports write when they run the sweep; else the environment's
 LEARNING_COMMIT, if set), and per finished run: the combination's parameters, the
 seed, the evaluation's figures the tables use, the training epochs reached
 as a string of 0 and 1, the learning steps, the training seconds, and the
@@ -97,7 +97,7 @@ def condense(sweep):
 
 
 def sweep_commit(sweep):
-    path = os.path.join(sweep, "commit.txt")
+    path = os.path.normpath(sweep) + ".commit"
     if os.path.isfile(path):
         with open(path) as f:
             return f.read().strip()

@@ -23,7 +23,11 @@
 # (docs/replay_data/, scripts/learning_data.py).
 #   usage: scripts/replay_report.sh [BUILD_DIR]
 #   env:   OUT=runs/replay-report   sweep folders (kept: a rerun finishes what
-#                                   is missing and reuses the rest)
+#                                   is missing and reuses the rest; with more
+#                                   SEEDS it adds the seeds a folder lacks,
+#                                   `rbfnav sweep --resume DIR --seeds`), each
+#                                   with NAME.commit beside it (the commit that
+#                                   ran it: what scripts/learning_data.py records)
 #          SEEDS=1-10
 #          MAPS="env1 env2 env3 arena lak303d"   (also: Berlin_0_256,
 #                                   maze512-32-9, and the untuned maps of
@@ -74,16 +78,31 @@ variant_flags() {
     *) echo "replay_report: unknown variant '$1'" >&2; exit 2 ;;
   esac
 }
+# A-B of a sweep folder's sweep.json; of SEEDS (A alone: A-A).
+seeds_of() { tr -d ' \n' <"$1/sweep.json" | sed -n 's/.*"seeds":\[\([0-9]*\),\([0-9]*\)\].*/\1-\2/p'; }
+case $seeds in *-*) range=$seeds ;; *) range=$seeds-$seeds ;; esac
 for map in $maps; do
   for v in $variants; do
     name="$map-rp-$v"
-    [ -f "$out/$name/final.json" ] && continue
-    echo "replay_report: $name" >&2
-    flags=$(variant_flags "$v")
-    # shellcheck disable=SC2046,SC2086
-    "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$seeds" --threads "$threads" \
-      $flags --quiet --out "$out/$name" >/dev/null
-    echo "$LEARNING_COMMIT" >"$out/$name/commit.txt"  # (what scripts/learning_data.py records)
+    if [ -f "$out/$name/sweep.json" ]; then
+      [ -f "$out/$name/final.json" ] && [ "$(seeds_of "$out/$name")" = "$range" ] && continue
+      echo "replay_report: $name (resumed, seeds $range)" >&2
+      "$bin" sweep --resume "$out/$name" --seeds "$seeds" --threads "$threads" --quiet >/dev/null
+    else
+      echo "replay_report: $name" >&2
+      flags=$(variant_flags "$v")
+      # shellcheck disable=SC2046,SC2086
+      "$bin" sweep $(map_flags "$map") --epochs "$(epochs_of "$map")" --seeds "$seeds" --threads "$threads" \
+        $flags --quiet --out "$out/$name" >/dev/null
+    fi
+    # The commit that ran it (what scripts/learning_data.py records); a
+    # folder run by two, "first, then second".
+    commit="$LEARNING_COMMIT"
+    if [ -f "$out/$name.commit" ]; then
+      before=$(cat "$out/$name.commit")
+      case $before in "$commit" | *", then $commit") commit=$before ;; *) commit="$before, then $commit" ;; esac
+    fi
+    echo "$commit" >"$out/$name.commit"
   done
 done
 names=()

@@ -162,6 +162,37 @@ TEST_F(Sweep, RefusesAFolderHoldingAnotherSweep) {
   EXPECT_FALSE(fs::exists(dir_ / "t" / "runs"));
 }
 
+// More seeds for a finished sweep (`--resume DIR --seeds A-B`): the runs it
+// has are kept, the rest run, and the folder then holds what a sweep of
+// A-B from scratch writes; a range that leaves out one of its seeds, or a
+// flag that would change the sweep, is refused with the folder left as it was.
+TEST_F(Sweep, ResumeWithMoreSeedsGivesTheWiderSweep) {
+  const std::string common = "sweep --map env3 --preset model-free --epochs 6 --grid learner.eta=0.3,0.5 --quiet";
+  const std::string out = (dir_ / "s").string();
+  ASSERT_EQ(run(common + " --seeds 2-3 --threads 1 --out " + out), 0);
+  const std::string narrow = slurp(dir_ / "s" / "summary.csv");
+  const fs::path kept = dir_ / "s" / "runs" / "c001-s3" / "model.bin";
+  const auto kept_time = fs::last_write_time(kept);
+  EXPECT_EQ(run("sweep --quiet --threads 1 --resume " + out + " --seeds 3-5"), 1);  // leaves out seed 2
+  EXPECT_EQ(run("sweep --quiet --threads 1 --resume " + out + " --seeds 1-5 --epochs 7"), 1);
+  EXPECT_EQ(slurp(dir_ / "s" / "summary.csv"), narrow);
+  EXPECT_EQ(finished_runs(dir_ / "s"), 4u);
+
+  ASSERT_EQ(run("sweep --quiet --threads 2 --resume " + out + " --seeds 1-5"), 0);
+  ASSERT_EQ(run(common + " --seeds 1-5 --threads 2 --out " + (dir_ / "whole").string()), 0);
+  EXPECT_EQ(finished_runs(dir_ / "s"), 10u);
+  EXPECT_EQ(slurp(dir_ / "s" / "sweep.json"), slurp(dir_ / "whole" / "sweep.json"));
+  const std::string wide = slurp(dir_ / "s" / "summary.csv");
+  EXPECT_EQ(wide, slurp(dir_ / "whole" / "summary.csv"));
+  EXPECT_EQ(slurp(dir_ / "s" / "final.json"), slurp(dir_ / "whole" / "final.json"));
+  EXPECT_NE(wide, narrow);
+  EXPECT_NE(wide.find(",5,"), std::string::npos);  // the seeds column: 5 seeds
+  EXPECT_EQ(fs::last_write_time(kept), kept_time);  // kept, not run again
+  // Again: nothing to run, the same folder.
+  ASSERT_EQ(run("sweep --quiet --threads 1 --resume " + out + " --seeds 1-5"), 0);
+  EXPECT_EQ(slurp(dir_ / "s" / "summary.csv"), wide);
+}
+
 TEST_F(Sweep, BadGridNamesTheKey) {
   const std::string out = (dir_ / "bad").string();
   EXPECT_EQ(run("sweep --epochs 2 --grid learner.etaa=0.1 --out " + out), 1);

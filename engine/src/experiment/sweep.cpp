@@ -237,7 +237,8 @@ void check_sweep_folder(const SweepSpec& spec, const std::string& dir) {
   const fs::path spec_path = fs::path(dir) / "sweep.json";
   if (fs::is_regular_file(spec_path) && read_file(spec_path.string()) != sweep_spec_json(spec))
     throw InputError(spec_path.string(), 0,
-                     "the folder holds a different sweep: sweep into another folder, or resume that sweep to finish it");
+                     "the folder holds a different sweep: sweep into another folder, or resume that sweep to finish it "
+                     "(`rbfnav sweep --resume " + dir + "`; with --seeds A-B for more seeds)");
   if (!fs::is_directory(dir)) return;
   static const char* const kSweepFiles[] = {"sweep.json", "runs", "summary.csv", "final.json",
                                             "learning_curves.png", "learning_curves.svg"};
@@ -254,6 +255,36 @@ void check_sweep_folder(const SweepSpec& spec, const std::string& dir) {
   if (!foreign.empty())
     throw InputError(dir, 0, "holds " + foreign + ", which no sweep writes (not a sweep folder): sweep into a new or empty folder");
 }
+
+std::string seed_range_text(const SweepSpec& s) {
+  return std::to_string(s.first_seed) + "-" + std::to_string(s.last_seed);
+}
+
+}  // namespace
+
+void widen_sweep_seeds(const std::string& dir, const SweepSpec& wider) {
+  const fs::path spec_path = fs::path(dir) / "sweep.json";
+  if (!fs::is_regular_file(spec_path)) throw InputError(spec_path.string(), 0, "no sweep to resume here");
+  const std::string text = read_file(spec_path.string());
+  const SweepSpec held = parse_sweep_spec(text, spec_path.string());
+  if (text == sweep_spec_json(wider)) return;
+  SweepSpec same_seeds = wider;
+  same_seeds.first_seed = held.first_seed;
+  same_seeds.last_seed = held.last_seed;
+  if (sweep_spec_json(same_seeds) != text)
+    throw InputError(spec_path.string(), 0, "--seeds widens the folder's own sweep only: it differs from this one "
+                                            "in more than its seeds");
+  if (wider.first_seed > held.first_seed || wider.last_seed < held.last_seed)
+    throw OptionError("--seeds", "seeds " + seed_range_text(wider) + " leave out some of the folder's, " +
+                                     seed_range_text(held) + ": a resumed sweep can only add seeds");
+  // Unfinished before anything else changes: a stop between here and the
+  // new sweep.json leaves the narrower sweep, unfinished (resume finishes it).
+  for (const char* name : {"summary.csv", "final.json", "learning_curves.png", "learning_curves.svg"})
+    fs::remove(fs::path(dir) / name);
+  write_file_atomic(spec_path.string(), sweep_spec_json(wider));
+}
+
+namespace {
 
 // Leftovers of these runs that were stopped or killed: never complete.
 void remove_leftovers(const std::string& dir, const std::vector<const SweepRun*>& runs) {

@@ -119,6 +119,18 @@ SweepPlan plan_sweep(const SweepSpec& spec);
 bool run_sweep(const SweepPlan& plan, const std::string& dir, int threads, const std::atomic<bool>* stop = nullptr,
                const SweepCallback& on_run = {}, SweepShare share = {}, std::atomic<bool>* in_runs = nullptr);
 
+/// `sweep --resume DIR --seeds A-B`: the sweep in dir with more seeds.
+/// `wider` is the folder's sweep (dir/sweep.json) with seeds A-B, which
+/// must include the folder's; its finished runs stay (a run depends only on
+/// its combination and seed: they are the wider sweep's runs), the summary
+/// and figures of the narrower range go (the folder is an unfinished sweep
+/// until run_sweep and the summary finish it), and sweep.json becomes
+/// wider's. Nothing changes if the folder already holds wider. Throws
+/// InputError naming sweep.json if it cannot be read or describes another
+/// sweep, OptionError (--seeds) if A-B leaves out a seed of the folder's.
+/// Idempotent: every MPI rank may call it.
+void widen_sweep_seeds(const std::string& dir, const SweepSpec& wider);
+
 /// The files of a finished run that the summary reads (metrics.csv,
 /// eval.json), for shipping them between machines, and back: (file name,
 /// content) pairs. Throws InputError if one cannot be read.
