@@ -80,6 +80,44 @@ TEST(Learner, Env3TrapIsALocalMaximumOfTheInitialV) {
   }
 }
 
+// A learning episode's path (learner.path_replay's input): inside the U of
+// env3 the stuck detector fires, and each escape is a break; between two
+// breaks the transitions chain (each starts where the one before ended),
+// across one they do not (the escape drove the robot on).
+TEST(Learner, LearningPathBreaksAtEachEscape) {
+  const MapSpec map = shipped("env3");
+  const ExperimentOptions o = preset_options("paper");
+  PrbfNetwork net = make_initial_network(make_network_structure(map, o), map, o);
+  const RangeSensor sensor(map.world, o.sensor);
+  Rng rng(1);
+  int escapes = 0;
+  std::size_t chained = 0, transitions = 0;
+  for (int episode = 0; episode < 4; ++episode) {
+    LearningPath path;
+    const EpisodeStats s = run_episode(net, sensor, map.target, o, {12.95, 10.0}, true, {20000, 2000.0}, rng,
+                                       nullptr, nullptr, nullptr, nullptr, &path);
+    escapes += s.escapes;
+    ASSERT_EQ(path.breaks.size(), static_cast<std::size_t>(s.escapes)) << "episode " << episode;
+    EXPECT_TRUE(std::is_sorted(path.breaks.begin(), path.breaks.end()));
+    if (!path.breaks.empty()) {
+      EXPECT_LE(path.breaks.back(), path.transitions.size());
+    }
+    EXPECT_LE(path.transitions.size(), static_cast<std::size_t>(s.learning_steps) + 1);
+    std::size_t b = 0;
+    for (std::size_t k = 1; k < path.transitions.size(); ++k) {
+      for (; b < path.breaks.size() && path.breaks[b] < k; ++b) {}
+      const bool broken = b < path.breaks.size() && path.breaks[b] == k;
+      const Vec2 end = path.transitions[k - 1].to, from = path.transitions[k].from;
+      EXPECT_EQ(end.x == from.x && end.y == from.y, !broken) << "episode " << episode << ", transition " << k;
+      chained += !broken;
+    }
+    transitions += path.transitions.size();
+  }
+  // Measured: 7 escapes, 4,154 transitions, 4,143 of them chained.
+  EXPECT_GE(escapes, 2);
+  EXPECT_GT(chained, transitions / 2);
+}
+
 }  // namespace
 }  // namespace rbfnav
 

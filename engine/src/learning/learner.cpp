@@ -93,7 +93,7 @@ class Episode {
  public:
   Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
           Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay,
-          std::vector<Transition>* steps)
+          LearningPath* steps)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
         sensor_(sensor),
@@ -187,7 +187,7 @@ class Episode {
         stats.escaped_at.push_back(pos);
         previous_.reset();
         update_.reset();
-        if (steps_) steps_->push_back({pos, pos, 0.0, false});  // the chain breaks
+        if (steps_) steps_->breaks.push_back(steps_->transitions.size());  // the chain breaks
       }
       anchor_ = pos;
     }
@@ -216,7 +216,7 @@ class Episode {
     if (!learn_) return;
     update_.apply(net_, previous_->pos, previous_->nearest, reward, v_next, ws_, covering);
     if (replay_) replay_->add({previous_->pos, robot_.position(), reward, at_target});
-    if (steps_) steps_->push_back({previous_->pos, robot_.position(), reward, at_target});
+    if (steps_) steps_->transitions.push_back({previous_->pos, robot_.position(), reward, at_target});
   }
 
   // learner.reflex_backup: V where the reflex's ray hit (the robot's
@@ -244,7 +244,7 @@ class Episode {
   CandidateSearch search_;
   TdUpdate update_;
   ReplayMemory* replay_;
-  std::vector<Transition>* steps_;
+  LearningPath* steps_;
   MovedNeurons* moved_;
   EvalWorkspace hit_ws_;  // reflex_backup()'s
   Vec2 anchor_;
@@ -259,7 +259,7 @@ class Episode {
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
                          EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay,
-                         std::vector<Transition>* steps) {
+                         LearningPath* steps) {
   return Episode(net, sensor, target, options, learn, rng, start, trajectory, scratch, moved, replay, steps)
       .run(limits);
 }
@@ -332,12 +332,10 @@ void Learner::replay_path() {
   for (int pass = 0; pass < l.path_replay; ++pass) {
     bool fresh = true;
     double g = 0.0;
-    for (auto it = steps_.rbegin(); it != steps_.rend(); ++it) {
-      const Transition& t = *it;
-      if (t.from.x == t.to.x && t.from.y == t.to.y) {  // a break
-        fresh = true;
-        continue;
-      }
+    std::size_t breaks = steps_.breaks.size();  // those before it: not passed yet
+    for (std::size_t k = steps_.transitions.size(); k-- > 0;) {
+      const Transition& t = steps_.transitions[k];
+      for (; breaks > 0 && steps_.breaks[breaks - 1] > k; --breaks) fresh = true;  // a break after t
       const double v_to = net_.value(t.to, ws);
       g = t.reward + l.gamma * (fresh ? v_to : (1.0 - l.lambda) * v_to + l.lambda * g);
       fresh = false;

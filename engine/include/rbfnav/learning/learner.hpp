@@ -56,6 +56,21 @@ ExperimentOptions options_for_map(ExperimentOptions options, const MapSpec& map)
 PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structure,
                                  const MapSpec& map, const ExperimentOptions& options);
 
+/// An episode's learning transitions in order (learner.path_replay replays
+/// them backward), and where the greedy chain broke: an escape ends one
+/// chain, and the next learning step starts another without a transition
+/// between them.
+struct LearningPath {
+  std::vector<Transition> transitions;
+  /// A break before transitions[k] for each k here, ascending (k may be
+  /// transitions.size(): a break after the last).
+  std::vector<std::size_t> breaks;
+  void clear() {
+    transitions.clear();
+    breaks.clear();
+  }
+};
+
 /// Runs one episode from `start` with `net`, the robot reading `sensor`,
 /// toward `target`. learn: TD updates as the paper's section 3 (net
 /// changes); otherwise a pure greedy rollout. rng draws the reflex turns and
@@ -65,13 +80,12 @@ PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structu
 /// in (reused across calls, it saves their allocations; the outcome is the
 /// same), else the call's own. moved: if not null, the neurons the TD
 /// updates move are added to it. replay: if not null, every learning transition
-/// (x_{t-1}, r, x_t, at the target) is recorded in it. steps: if not null,
-/// appended with every learning transition in order; a chain's break (an
-/// escape) is a transition with from = to.
+/// (x_{t-1}, r, x_t, at the target) is recorded in it. path: if not null,
+/// appended with every learning transition in order and the chain's breaks.
 EpisodeStats run_episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng, Trajectory* trajectory,
                          EvalWorkspace* scratch = nullptr, MovedNeurons* moved = nullptr,
-                         ReplayMemory* replay = nullptr, std::vector<Transition>* steps = nullptr);
+                         ReplayMemory* replay = nullptr, LearningPath* path = nullptr);
 /// The same with a RangeSensor on map.world (options.sensor) and map.target.
 EpisodeStats run_episode(PrbfNetwork& net, const MapSpec& map, const ExperimentOptions& options,
                          Vec2 start, bool learn, const EpisodeLimits& limits, Rng& rng,
@@ -181,7 +195,7 @@ class Learner {
   std::unique_ptr<SensedGraphPlanner> graph_planner_;  // null unless learner.graph_planning
   std::unique_ptr<ReplayMemory> replay_memory_;   // null unless learner.replay_budget > 0
   std::unique_ptr<PrioritizedReplay> replay_;     // (with it)
-  std::vector<Transition> steps_;                 // learner.path_replay: the epoch's learning transitions
+  LearningPath steps_;                            // learner.path_replay: the epoch's learning transitions
   // Reused by every epoch (no state carries over: their allocations only).
   EvalWorkspace scratch_;
   Trajectory path_;
