@@ -7,7 +7,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "rbfnav/learning/candidate_search.hpp"
+#include "rbfnav/learning/learner.hpp"
 #include "rbfnav/learning/parameters.hpp"
+#include "rbfnav/world/range_sensor.hpp"
 #include "rbfnav/world/text_map.hpp"
 
 namespace rbfnav {
@@ -103,6 +106,50 @@ TEST(NavigationEnvironment, TheScanReportsTheWallAndNothingBehindIt) {
   EXPECT_NEAR(r[0], 2.0, 1e-6);  // beam 0 east: the wall's face at x = 5
   EXPECT_NEAR(r[static_cast<std::size_t>(env.beams() / 2)], 3.0, 1e-6);  // west: the bound at x = 0
   EXPECT_THROW(env.reset_at({5.5, 5.0}), std::invalid_argument);  // inside the wall
+}
+
+// The environment drives as the learner's episode does (its loop between
+// two learning steps is written again in navigation_environment.cpp): given
+// the headings a greedy rollout chooses, from the same start with the same
+// seed, it retraces the rollout (run_episode, learn = false, no escapes)
+// step for step, reflexes and all, to the same end (measured: the target
+// reached from each start, after 505, 1,071 and 99 steps with 24, 53 and 2
+// reflexes). With the environment's straight run after a reflex not ending
+// its step, it fails.
+TEST(NavigationEnvironment, GreedyHeadingsRetraceTheLearnersRollout) {
+  ExperimentOptions o = preset_options("model-free");
+  o.learner.escape_steps = 0;          // (the environment has no escapes)
+  o.learner.target_candidate = false;  // (the caller would add the target as a candidate)
+  o.learner.reachable_candidates = false;  // so that it runs into the wall
+  o.learner.reflex_free_candidates = false;
+  validate(o);
+  const MapSpec map = wall_room();
+  NavigationEnvironment env(map, o);
+  const ExperimentOptions& run = env.options();  // the map's form of the options
+  const PrbfNetwork net = make_initial_network(make_network_structure(map, run), map, run);
+  for (const Vec2 start : {Vec2{2.0, 5.0}, Vec2{1.0, 9.0}, Vec2{3.0, 1.0}}) {
+    PrbfNetwork copy = net;
+    Rng rng(7);
+    const EpisodeStats rollout = run_episode(copy, map, run, start, /*learn=*/false,
+                                             {env.max_simulation_steps(), std::numeric_limits<double>::infinity()},
+                                             rng, nullptr);
+    env.seed(7);
+    env.reset_at(start);
+    const RangeSensor sensor(map.world, run.sensor);
+    const CandidateSearch search(run.learner.candidates, run.search_radius(), run.learner.reachable_candidates,
+                                 run.search, run.candidate_reach());
+    EvalWorkspace ws;
+    while (!env.done()) {
+      const CandidateChoice c = search.choose(net, sensor, env.position(), ws);
+      env.step(c.found ? c.heading : env.heading());
+    }
+    const EpisodeStats& stepped = env.stats();
+    EXPECT_EQ(stepped.reached, rollout.reached) << start.x << ", " << start.y;
+    EXPECT_EQ(stepped.simulation_steps, rollout.simulation_steps);
+    EXPECT_EQ(stepped.reflexes, rollout.reflexes);
+    EXPECT_EQ(stepped.path_length, rollout.path_length);  // the same moves: bit for bit
+    EXPECT_GT(rollout.reflexes, 0);  // the wall was in the way
+  }
 }
 
 }  // namespace
