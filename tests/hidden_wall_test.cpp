@@ -84,6 +84,11 @@ TEST(HiddenWall, MapsThatDifferOnlyOutOfSightTrainTheSame) {
          o.learner.replay_budget = 5.0;
          o.learner.replay_target = ReplayTarget::Best;
        }},
+      {"model-free", "model-free-replay-during-epochs",
+       [](ExperimentOptions& o) {
+         o.learner.replay_budget = 5.0;
+         o.learner.replay_interval = 20;
+       }},
       {"model-free", "model-free-uniform-replay",
        [](ExperimentOptions& o) {
          o.learner.replay_budget = 5.0;

@@ -416,6 +416,40 @@ Env3Run model_free_env3(std::uint64_t seed, int epochs, double budget, ReplayTar
   return {evaluate(learner.network(), map, o, 1000).success_rate, learner.network().value(map.target, ws)};
 }
 
+// learner.replay_interval N: a phase every N learning steps of the epoch
+// and one after it (learning steps / N + 1 in all), together evaluating at
+// most the budget of the epoch's learning steps, as the one phase after it
+// does with N = 0; the phases during the epoch change what the robot then
+// does. Measured (env3, seed 1, budget 2, N = 5): a first epoch of 91
+// learning steps, 19 phases, 182 transitions evaluated (each phase its
+// whole budget); with N = 0, 53 steps, one phase, 106.
+TEST(PrioritizedReplay, AnIntervalReplaysDuringTheEpochWithinItsBudget) {
+  const MapSpec map = load_map(std::string(RBFNAV_TEST_MAPS_DIR) + "/env3.map");
+  const auto first_epoch = [&](int interval, EpisodeStats* s) {
+    ExperimentOptions o = preset_options("model-free");
+    o.seed = 1;
+    o.learner.replay_budget = 2.0;
+    o.learner.replay_interval = interval;
+    validate(o);
+    Learner learner(map, make_network_structure(map, o), o);
+    *s = learner.run_epoch();
+    std::printf("interval %d: %ld learning steps, %zu phases, %zu evaluated, %zu backups\n", interval,
+                s->learning_steps, learner.last_replay().phases, learner.last_replay().evaluated,
+                learner.last_replay().backups);
+    return std::make_pair(learner.last_replay(), learner.network());
+  };
+  EpisodeStats after, during;
+  const auto [one, net_after] = first_epoch(0, &after);
+  const auto [many, net_during] = first_epoch(5, &during);
+  EXPECT_EQ(one.phases, 1u);
+  EXPECT_EQ(many.phases, static_cast<std::size_t>(during.learning_steps / 5 + 1));
+  ASSERT_GE(many.phases, 5u);  // a long first epoch: many phases
+  EXPECT_LE(many.evaluated, static_cast<std::size_t>(2 * during.learning_steps));
+  EXPECT_GT(many.evaluated, static_cast<std::size_t>(during.learning_steps));  // the phases did evaluate
+  EXPECT_NE(during.learning_steps, after.learning_steps);  // the robot drove otherwise
+  EXPECT_FALSE(std::equal(net_after.ys().begin(), net_after.ys().end(), net_during.ys().begin()));
+}
+
 // Replay speeds learning up: after 10 epochs on env3 the model-free preset
 // with prioritized replay reaches the target from more starts than the same
 // runs without it (the control: budget 0). Measured: 0.77, 0.91, 0.87,

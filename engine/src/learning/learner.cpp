@@ -87,13 +87,51 @@ PrbfNetwork make_initial_network(std::shared_ptr<const NetworkStructure> structu
 
 namespace {
 
+// An epoch's replay phases (learner.replay_budget > 0): with
+// learner.replay_interval N > 0 one every N learning steps while the epoch
+// runs, each evaluating replay_budget x the learning steps since the last;
+// finish(), at the epoch's end, the rest. The epoch's budget is the same
+// whatever N (0: the one phase after the epoch).
+class ReplayPhases {
+ public:
+  ReplayPhases(PrioritizedReplay& replay, ReplayMemory& memory, const LearnerOptions& l, Rng& rng)
+      : replay_(replay), memory_(memory), l_(l), rng_(rng) {}
+  // After a learning step: a phase if one is due.
+  void after_learning_step(PrbfNetwork& net, long learning_steps) {
+    if (l_.replay_interval > 0 && learning_steps - last_ >= l_.replay_interval) run(net, learning_steps);
+  }
+  // The phase after the epoch; what every phase did.
+  ReplayStats finish(PrbfNetwork& net, long learning_steps) {
+    run(net, learning_steps);
+    return stats_;
+  }
+
+ private:
+  void run(PrbfNetwork& net, long learning_steps) {
+    const auto budget = static_cast<std::size_t>(std::llround(l_.replay_budget * static_cast<double>(learning_steps - last_)));
+    last_ = learning_steps;
+    const ReplayStats r = l_.replay_order == ReplayOrder::Uniform ? replay_.run_uniform(net, memory_, budget, rng_)
+                                                                  : replay_.run(net, memory_, budget);
+    stats_.evaluated += r.evaluated;
+    stats_.backups += r.backups;
+    ++stats_.phases;
+  }
+
+  PrioritizedReplay& replay_;
+  ReplayMemory& memory_;
+  const LearnerOptions& l_;
+  Rng& rng_;
+  long last_ = 0;  // learning steps at the last phase
+  ReplayStats stats_;
+};
+
 // One episode's controller: the learning steps (greedy search, reward, TD
 // update), the stuck detector and its escapes, steering the Robot.
 class Episode {
  public:
   Episode(PrbfNetwork& net, const RangeSensor& sensor, Vec2 target, const ExperimentOptions& o, bool learn, Rng& rng,
           Vec2 start, Trajectory* trajectory, EvalWorkspace* scratch, MovedNeurons* moved, ReplayMemory* replay,
-          LearningPath* steps)
+          LearningPath* steps, ReplayPhases* phases = nullptr)
       : ws_(scratch ? *scratch : own_ws_),
         net_(net),
         sensor_(sensor),
@@ -107,6 +145,7 @@ class Episode {
         update_(o.learner, moved),
         replay_(replay),
         steps_(steps),
+        phases_(phases),
         moved_(moved),
         anchor_(start) {
     ws_.search.network_id = 0;  // a reused workspace's last gather is not this episode's
@@ -191,6 +230,9 @@ class Episode {
       }
       anchor_ = pos;
     }
+    // (Last: the phase's changes reach the next step's search; this step's
+    // chosen value, which the next TD update may bootstrap from, predates them.)
+    if (!first && phases_) phases_->after_learning_step(net_, stats.learning_steps);
   }
 
   // learner.target_candidate: the target, if within R + the target radius
@@ -245,6 +287,7 @@ class Episode {
   TdUpdate update_;
   ReplayMemory* replay_;
   LearningPath* steps_;
+  ReplayPhases* phases_;  // learner.replay_interval's phases during the episode
   MovedNeurons* moved_;
   EvalWorkspace hit_ws_;  // reflex_backup()'s
   Vec2 anchor_;
@@ -356,17 +399,15 @@ EpisodeStats Learner::run_epoch(Trajectory* trajectory) {
   Trajectory* path = trajectory ? trajectory : (planner_ || graph_planner_) ? &path_ : nullptr;
   const std::size_t first = path ? path->size() : 0;
   MovedNeurons* const moved = moved_.tracking() ? &moved_ : nullptr;
-  const EpisodeStats s =
-      run_episode(net_, sensor_, target_, options_, start, /*learn=*/true, limits, rng_, path, &scratch_, moved,
-                  replay_memory_.get(), options_.learner.path_replay > 0 ? &steps_ : nullptr);
+  std::optional<ReplayPhases> phases;
+  if (replay_) phases.emplace(*replay_, *replay_memory_, l, rng_);
+  const EpisodeStats s = Episode(net_, sensor_, target_, options_, /*learn=*/true, rng_, start, path, &scratch_, moved,
+                                 replay_memory_.get(), options_.learner.path_replay > 0 ? &steps_ : nullptr,
+                                 phases ? &*phases : nullptr)
+                             .run(limits);
   if (curriculum_) curriculum_->record(s);
   if (options_.learner.path_replay > 0) replay_path();
-  if (replay_) {
-    const auto budget = static_cast<std::size_t>(std::llround(options_.learner.replay_budget * s.learning_steps));
-    last_replay_ = options_.learner.replay_order == ReplayOrder::Uniform
-                       ? replay_->run_uniform(net_, *replay_memory_, budget, rng_)
-                       : replay_->run(net_, *replay_memory_, budget);
-  }
+  if (phases) last_replay_ = phases->finish(net_, s.learning_steps);
   if (planner_) {
     planner_->remember({path->begin() + static_cast<std::ptrdiff_t>(first), path->end()}, net_);
     planner_->sweep(net_);

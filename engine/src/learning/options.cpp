@@ -43,6 +43,8 @@ void validate(const ExperimentOptions& o) {
   check(l.replay_batch == 1 || l.replay_order == ReplayOrder::Prioritized, "learner.replay_batch",
         "batches prioritized replay only: with learner.replay_order=uniform it must be 1, got " +
             std::to_string(l.replay_batch));
+  check(l.replay_interval == 0 || l.replay_budget > 0.0, "learner.replay_interval",
+        "replays during the epoch only with learner.replay_budget > 0, got " + std::to_string(l.replay_interval));
   check(!l.reachable_candidates || o.candidate_reach() <= sn.range, "learner.reachable_candidates",
         "tests rays of " + format_double(o.candidate_reach()) + " map units to the candidates, beyond sensor.range (" +
             format_double(sn.range) + ")");

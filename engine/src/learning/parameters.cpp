@@ -331,8 +331,8 @@ const std::vector<Entry>& entries() {
             "none", RBFNAV_FIELD(learner.exploit_final_plan))
           .mapping("true"),
       entry("learner.replay_budget",
-            "replay of the robot's own transitions after each epoch (order: learner.replay_order): transitions "
-            "evaluated per learning step of the epoch (0: none)",
+            "replay of the robot's own transitions after each epoch (order: learner.replay_order; during it too: "
+            "learner.replay_interval): transitions evaluated per learning step of the epoch (0: none)",
             "none", RBFNAV_FIELD(learner.replay_budget))
           .in(at_least(0)),
       entry("learner.replay_order",
@@ -357,6 +357,11 @@ const std::vector<Entry>& entries() {
             "a replayed backup's target: own (the transition's r + gamma V(x')) or best (the best of the "
             "remembered moves from the same lattice cell)",
             "none", RBFNAV_FIELD(learner.replay_target)),
+      entry("learner.replay_interval",
+            "replay during each epoch too: a phase every this many learning steps, evaluating learner.replay_budget "
+            "x that many transitions (0: after each epoch only)",
+            "none", RBFNAV_FIELD(learner.replay_interval))
+          .in(at_least(0)),
       entry("learner.reflex_backup",
             "at a reflex, V at the point its ray hit moves this share of the way down to r_n + gamma V(where the robot "
             "is) (0: off)",

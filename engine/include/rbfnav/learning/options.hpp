@@ -188,8 +188,8 @@ struct LearnerOptions {
   /// (SensedGraphPlanner::plan_to_exploit): the trained V leads where the
   /// robot knows a way, not to the unknown cells it would explore next.
   bool exploit_final_plan = false;
-  /// Replay of the robot's own transitions after each epoch
-  /// (prioritized_replay.hpp; which ones: replay_order): transitions
+  /// Replay of the robot's own transitions after each epoch (and during
+  /// it: replay_interval; prioritized_replay.hpp; which ones: replay_order): transitions
   /// evaluated per learning step of the epoch; 0: no replay. >= 0.
   double replay_budget = 0.0;
   /// Which transitions replay backs up: prioritized, or uniform (the
@@ -212,6 +212,11 @@ struct LearnerOptions {
   /// the best of the remembered moves from the same lattice cell
   /// (prioritized_replay.hpp).
   ReplayTarget replay_target = ReplayTarget::Own;
+  /// Replay during an epoch too: a phase every this many learning steps,
+  /// evaluating replay_budget x that many transitions, the phase after
+  /// the epoch the rest (the epoch's budget the same); 0: the phase after
+  /// the epoch only. >= 0; > 0 needs replay_budget > 0.
+  int replay_interval = 0;
   /// Backups at reflexes (pessimism at walls from the paper's own senses):
   /// at a reflex, V at the point the reflex's ray hit (the robot's position
   /// + robot.sensor_range along the blocked heading) moves this share of

@@ -1,5 +1,6 @@
 // Prioritized sweeping over the robot's own transitions (Moore and Atkeson
 // 1993; prioritized experience replay, Schaul et al. 2016): between epochs
+// (and with learner.replay_interval every so many learning steps of one)
 // the learner backs up remembered transitions (replay_memory.hpp), the
 // largest TD error first, so that values spread along the ways the robot
 // has driven without its driving them again.
@@ -95,10 +96,12 @@ struct ReplayOptions {
   static ReplayOptions from(const ExperimentOptions& options, Vec2 target);
 };
 
-/// What one replay phase did.
+/// What replay did: one phase (run(), run_uniform()), or an epoch's
+/// phases (Learner::last_replay(): learner.replay_interval).
 struct ReplayStats {
   std::size_t evaluated = 0;  ///< transitions whose delta was computed (the budget's unit)
   std::size_t backups = 0;    ///< of those, backed up (|delta| > threshold)
+  std::size_t phases = 0;     ///< replay phases run (not written to replay.csv)
 };
 
 class PrioritizedReplay {
