@@ -73,6 +73,14 @@ SweepAxis scenario_target_axis(const SweepFlags& f, const SweepSpec& spec) {
   return axis;
 }
 
+// --seeds into the spec's seed range.
+void set_seeds(const SweepFlags& f, SweepSpec& spec) {
+  const auto range = parse_seed_range(f.seeds);
+  if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f.seeds + "'");
+  spec.first_seed = range->first;
+  spec.last_seed = range->second;
+}
+
 // The sweep the flags describe (a new one: --out, with or without --config).
 SweepSpec spec_from_flags(const SweepFlags& f) {
   SweepSpec spec;
@@ -88,12 +96,7 @@ SweepSpec spec_from_flags(const SweepFlags& f) {
     spec.sets = f.experiment.sets;
     spec.epochs = f.epochs_flag->count() > 0 ? f.epochs : preset_options(spec.preset).epochs;
   }
-  if (f.config.empty() || f.seeds_flag->count() > 0) {
-    const auto range = parse_seed_range(f.seeds);
-    if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f.seeds + "'");
-    spec.first_seed = range->first;
-    spec.last_seed = range->second;
-  }
+  if (f.config.empty() || f.seeds_flag->count() > 0) set_seeds(f, spec);
   for (const std::string& g : f.grid) spec.grid.push_back(grid_axis(g));
   if (!f.scen.empty()) spec.grid.insert(spec.grid.begin(), scenario_target_axis(f, spec));
   return spec;
@@ -183,10 +186,7 @@ Command add_sweep_command(CLI::App& app) {
       const std::string path = (std::filesystem::path(dir) / "sweep.json").string();
       spec = parse_sweep_spec(read_file(path), path);
       if (f->seeds_flag->count() > 0) {  // more seeds for the same sweep
-        const auto range = parse_seed_range(f->seeds);
-        if (!range) throw OptionError("--seeds", "expected A-B or A with unsigned integers, got '" + f->seeds + "'");
-        spec.first_seed = range->first;
-        spec.last_seed = range->second;
+        set_seeds(*f, spec);
         widen_sweep_seeds(dir, spec);
       }
     } else {

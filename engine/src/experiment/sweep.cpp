@@ -230,6 +230,9 @@ void store_finished_run(const std::string& dir, const std::string& id,
 
 namespace {
 
+// What a sweep writes once its runs are done (summary.csv: it finished).
+const char* const kSummaryFiles[] = {"summary.csv", "final.json", "learning_curves.png", "learning_curves.svg"};
+
 // A folder holding another sweep (its runs would pass for this one's), or
 // anything a sweep does not write (a train run's outputs: the sweep would
 // mix into it), is refused.
@@ -240,15 +243,13 @@ void check_sweep_folder(const SweepSpec& spec, const std::string& dir) {
                      "the folder holds a different sweep: sweep into another folder, or resume that sweep to finish it "
                      "(`rbfnav sweep --resume " + dir + "`; with --seeds A-B for more seeds)");
   if (!fs::is_directory(dir)) return;
-  static const char* const kSweepFiles[] = {"sweep.json", "runs", "summary.csv", "final.json",
-                                            "learning_curves.png", "learning_curves.svg"};
   std::string foreign;  // the first in name order, so the message is the same every time
   for (const auto& e : fs::directory_iterator(dir)) {
     std::string name = e.path().filename().string();
     // (another rank's write of one in progress: NAME.tmp-PID, atomic_file.hpp)
     if (const std::size_t tmp = name.find(".tmp-"); tmp != std::string::npos) name.resize(tmp);
-    if (name.empty() || name.front() == '.' ||
-        std::find(std::begin(kSweepFiles), std::end(kSweepFiles), name) != std::end(kSweepFiles))
+    if (name.empty() || name.front() == '.' || name == "sweep.json" || name == "runs" ||
+        std::find(std::begin(kSummaryFiles), std::end(kSummaryFiles), name) != std::end(kSummaryFiles))
       continue;
     if (foreign.empty() || name < foreign) foreign = name;
   }
@@ -279,8 +280,7 @@ void widen_sweep_seeds(const std::string& dir, const SweepSpec& wider) {
                                      seed_range_text(held) + ": a resumed sweep can only add seeds");
   // Unfinished before anything else changes: a stop between here and the
   // new sweep.json leaves the narrower sweep, unfinished (resume finishes it).
-  for (const char* name : {"summary.csv", "final.json", "learning_curves.png", "learning_curves.svg"})
-    fs::remove(fs::path(dir) / name);
+  for (const char* name : kSummaryFiles) fs::remove(fs::path(dir) / name);
   write_file_atomic(spec_path.string(), sweep_spec_json(wider));
 }
 

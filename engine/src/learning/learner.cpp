@@ -108,7 +108,8 @@ class ReplayPhases {
 
  private:
   void run(PrbfNetwork& net, long learning_steps) {
-    const auto budget = static_cast<std::size_t>(std::llround(l_.replay_budget * static_cast<double>(learning_steps - last_)));
+    const double steps = static_cast<double>(learning_steps - last_);
+    const auto budget = static_cast<std::size_t>(std::llround(l_.replay_budget * steps));
     last_ = learning_steps;
     const ReplayStats r = l_.replay_order == ReplayOrder::Uniform ? replay_.run_uniform(net, memory_, budget, rng_)
                                                                   : replay_.run(net, memory_, budget);
